@@ -1,0 +1,22 @@
+# The boilcht executable: command line, scene loading, the run driver and output.
+add_library(boilcht_app STATIC
+  scene_reader.cpp
+  scene.cpp
+  power_table_csv.cpp
+  cost_estimate.cpp
+  simulation.cpp
+  run_log.cpp
+  progress.cpp
+  output/atomic_file.cpp
+  output/pvd_collection.cpp
+  output/timeseries.cpp
+  output/heater_frame.cpp)
+target_include_directories(boilcht_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(boilcht_app PUBLIC BOILCHT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(boilcht_app PUBLIC boilcht::heater tomlplusplus::tomlplusplus fmt::fmt
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+boilcht_warnings(boilcht_app)
+
+add_executable(boilcht main.cpp)
+target_link_libraries(boilcht PRIVATE boilcht_app CLI11::CLI11 OpenMP::OpenMP_CXX)
+boilcht_warnings(boilcht)

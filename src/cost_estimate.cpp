@@ -1,0 +1,49 @@
+#include "cost_estimate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace boilcht {
+
+namespace {
+
+// A rough count of BDF steps: a start-up cost that grows with the number of decades between the
+// fastest cell diffusion time and the run, plus a cost per e-fold of the power for the local
+// error rtol (BDF of order ~3-5: steps per unit of ln q scale as rtol^(-1/4)). The constants
+// were fitted to the standard scenes (cases/README.md lists measured against estimated).
+double estimated_cvode_steps(const heater::HeaterConfig& h, const RunConfig& run) {
+  double fastest = run.end_time_s;
+  for (const auto& layer : h.layers) {
+    const double dy = layer.thickness_m / layer.cells;
+    const double alpha = layer.conductivity_W_mK / (layer.density_kg_m3 * layer.specific_heat_J_kgK);
+    fastest = std::min(fastest, dy * dy / alpha);
+  }
+  const double decades = std::max(0.0, std::log10(run.end_time_s / fastest));
+  double e_folds = 1.0;
+  if (h.power.shape == heater::PowerShape::exponential) e_folds += run.end_time_s / h.power.period_s;
+  if (h.power.shape == heater::PowerShape::table) e_folds += static_cast<double>(h.power.table_time_s.size());
+  return 15.0 * (1.0 + decades) + 4.0 * e_folds * std::pow(h.solver.rtol, -0.25);
+}
+
+}  // namespace
+
+std::string cost_estimate(const Scene& scene) {
+  std::string out = "# cost estimate\n";
+  const double frames = std::floor(scene.run.end_time_s / scene.run.output_interval_s + 1e-9) + 1.0;
+  out += fmt::format("#   output frames: {:.0f}\n", frames);
+  if (scene.heater) {
+    const auto& h = *scene.heater;
+    long rows = 0;
+    for (const auto& layer : h.layers) rows += layer.cells;
+    const long cells = rows * h.cells_x;
+    out += fmt::format("#   heater cells: {} ({} x {})\n", cells, h.cells_x, rows);
+    out += fmt::format("#   heater unknowns: {} temperatures + {} energy integrals\n", cells, 3 + h.cells_x);
+    out += fmt::format("#   CVODE steps (rough estimate): {:.0f}\n", estimated_cvode_steps(h, scene.run));
+  }
+  out += "#   fluid particles: 0 (physics.fluid = \"none\")\n";
+  return out;
+}
+
+}  // namespace boilcht

@@ -1,0 +1,83 @@
+// boilcht command line (interface.md): run | check | --version; exit 0/1/2/3.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <omp.h>
+
+#include <iostream>
+
+#include "cost_estimate.hpp"
+#include "errors.hpp"
+#include "scene.hpp"
+#include "simulation.hpp"
+
+namespace {
+
+std::string joined_command_line(int argc, char** argv) {
+  std::string s;
+  for (int k = 0; k < argc; ++k) s += (k ? " " : "") + std::string(argv[k]);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace boilcht;
+  CLI::App app{"boilcht: boiling on a heated solid (CVODE heater + MPS-MAFL fluid)", "boilcht"};
+  app.set_version_flag("--version", std::string("boilcht ") + BOILCHT_VERSION);
+  app.require_subcommand(1);
+
+  std::string scene_file;
+  std::vector<std::string> overrides;
+  std::string out_dir;
+  int threads = 1;
+  bool quiet = false;
+
+  CLI::App* run = app.add_subcommand("run", "simulate a scene and write its outputs");
+  run->add_option("scene", scene_file, "scene file (TOML)")->required();
+  run->add_option("--out", out_dir, "output folder (default: out/<scene file stem>)");
+  run->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
+  run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
+  run->add_flag("--quiet", quiet, "no progress on the terminal");
+
+  CLI::App* check = app.add_subcommand("check", "validate a scene, print it resolved and its cost; run nothing");
+  check->add_option("scene", scene_file, "scene file (TOML)")->required();
+  check->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return exit_input;
+  }
+
+  try {
+    const Scene scene = load_scene(scene_file, overrides);
+    if (check->parsed()) {
+      std::cout << "# boilcht " << BOILCHT_VERSION << ": " << scene_file << " resolved\n"
+                << scene.resolved << "\n\n"
+                << cost_estimate(scene);
+      return exit_ok;
+    }
+    RunOptions options;
+    options.out_dir = out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(scene_file).stem()
+                                      : std::filesystem::path(out_dir);
+    options.threads = threads;
+    options.quiet = quiet;
+    options.command_line = joined_command_line(argc, argv);
+    omp_set_num_threads(threads);
+    run_simulation(scene, options);
+    return exit_ok;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "boilcht: error: {}\n", e.what());
+    return exit_input;
+  } catch (const RunFailure& e) {
+    fmt::print(stderr, "boilcht: run failed: {}\n", e.what());
+    return exit_failure;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "boilcht: {}\n", e.what());
+    return exit_other;
+  }
+}

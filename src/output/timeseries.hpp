@@ -1,0 +1,25 @@
+// timeseries.csv: one header row of quantity_unit names and one row per output time.
+// The whole file is rewritten atomically at each row (it is small), so a failed run keeps
+// every complete row before the failure.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace boilcht::output {
+
+class Timeseries {
+ public:
+  Timeseries(std::filesystem::path file, std::vector<std::string> columns);
+  void append(const std::vector<double>& row);   // throws std::logic_error on a width mismatch
+  std::size_t rows() const { return rows_; }
+
+ private:
+  std::filesystem::path file_;
+  std::vector<std::string> columns_;
+  std::string text_;
+  std::size_t rows_ = 0;
+};
+
+}  // namespace boilcht::output

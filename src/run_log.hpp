@@ -1,0 +1,23 @@
+// run.log: what was run, solver statistics and timings; rewritten atomically on each flush.
+#pragma once
+
+#include <boilcht/heater/heater.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace boilcht {
+
+class RunLog {
+ public:
+  explicit RunLog(std::filesystem::path file) : file_(std::move(file)) {}
+  void line(const std::string& text) { text_ += text + "\n"; }
+  void statistics(const heater::SolverStatistics& s);
+  void flush();
+
+ private:
+  std::filesystem::path file_;
+  std::string text_;
+};
+
+}  // namespace boilcht

@@ -1,0 +1,90 @@
+// Typed, checked access to one TOML scene. Every key is read through this class, which
+//  - names the file, line and dotted key in every error (or "--set" for overrides),
+//  - checks type and range, and rejects unknown keys with a "did you mean" suggestion,
+//  - records every value actually used (defaults included) into the resolved scene.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace boilcht {
+
+struct Range {
+  std::optional<double> min;       // inclusive unless min_exclusive
+  std::optional<double> max;
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+  static Range positive() { return {0.0, std::nullopt, true, false}; }
+  static Range non_negative() { return {0.0, std::nullopt, false, false}; }
+  static Range at_least(double v) { return {v, std::nullopt, false, false}; }
+  static Range between(double a, double b) { return {a, b, false, false}; }
+};
+
+class SceneTable;
+
+class SceneReader {
+ public:
+  // Parses the file; applies "--set key=value" overrides (value in TOML syntax).
+  SceneReader(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+  SceneTable root();
+  const std::filesystem::path& file() const { return file_; }
+  // Throws InputError naming the first key that no reader asked for.
+  void reject_unknown_keys() const;
+  // The resolved scene: every key used, with defaults filled in.
+  const toml::table& resolved() const { return resolved_; }
+
+  [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& reason) const;
+  void mark_used(const std::string& key) { used_.push_back(key); }
+
+ private:
+  void apply_override(const std::string& assignment);
+  void collect_unknown(const toml::table& table, const std::string& prefix,
+                       std::vector<std::pair<std::string, const toml::node*>>& out) const;
+  std::filesystem::path file_;
+  toml::table doc_;
+  toml::table resolved_;
+  std::vector<std::string> used_;
+  std::vector<std::string> overridden_;
+};
+
+// A view of one table of the scene, at a dotted path, e.g. "heater.power".
+class SceneTable {
+ public:
+  SceneTable(SceneReader& reader, const toml::table* table, std::string path, toml::table* resolved);
+
+  double real(const std::string& key, Range range) const;                        // required
+  double real(const std::string& key, double fallback, Range range) const;      // optional
+  long integer(const std::string& key, Range range) const;
+  long integer(const std::string& key, long fallback, Range range) const;
+  bool boolean(const std::string& key, bool fallback) const;
+  std::string text(const std::string& key, const std::vector<std::string>& choices) const;
+  std::string text(const std::string& key, const std::string& fallback,
+                   const std::vector<std::string>& choices) const;  // empty choices: any text
+  // Records a value in the resolved scene in place of what was read (e.g. an absolute path).
+  void set_resolved(const std::string& key, const std::string& value) const;
+  SceneTable table(const std::string& key) const;  // missing table: an empty view
+  std::vector<SceneTable> array_of_tables(const std::string& key) const;
+  const std::string& path() const { return path_; }
+  std::string key_path(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  SceneReader& reader() const { return *reader_; }
+
+ private:
+  const toml::node* node(const std::string& key) const;
+  double checked_real(const std::string& key, const toml::node& n, Range range) const;
+  void check_range(const std::string& key, const toml::node* n, double v, Range range) const;
+  SceneReader* reader_;
+  const toml::table* table_;
+  std::string path_;
+  toml::table* resolved_;
+};
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace boilcht

@@ -1,0 +1,6 @@
+# Each module owns a subfolder of tests; labels: unit, verification, cli, bench (not run by default).
+foreach(_dir heater fluid cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
+endforeach()

@@ -1,0 +1,51 @@
+// Runs the boilcht executable as a user would and captures its exit status and messages.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace boilcht::testing {
+
+struct CommandResult {
+  int status = -1;
+  std::string output;   // stdout and stderr
+};
+
+inline CommandResult run_boilcht(const std::string& arguments) {
+  const std::filesystem::path log =
+      std::filesystem::temp_directory_path() / fmt::format("boilcht_cli_{}.log", ::getpid());
+  const std::string command = fmt::format("'{}' {} > '{}' 2>&1 < /dev/null", BOILCHT_EXE, arguments, log.string());
+  const int raw = std::system(command.c_str());
+  CommandResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.output = s.str();
+  std::filesystem::remove(log);
+  return r;
+}
+
+// A fresh empty folder for one test.
+inline std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / fmt::format("boilcht_{}_{}", name, ::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+}
+
+}  // namespace boilcht::testing

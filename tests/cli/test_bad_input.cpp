@@ -1,0 +1,162 @@
+// Bad input must exit 2, name the offending key (and file), and never start the run: the output
+// folder is not even created.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "cli_harness.hpp"
+
+namespace {
+
+using boilcht::testing::run_boilcht;
+using boilcht::testing::scratch_dir;
+using boilcht::testing::write_text;
+
+const std::string base_scene = R"([run]
+end_time_s = 0.01
+output_interval_s = 1e-3
+
+[heater]
+width_m = 2.0e-3
+cells_x = 4
+
+[[heater.layers]]
+name = "film"
+thickness_m = 1.0e-4
+cells = 5
+density_kg_m3 = 21450.0
+specific_heat_J_kgK = 133.0
+conductivity_W_mK = 71.6
+heated = true
+
+[[heater.layers]]
+name = "substrate"
+thickness_m = 5.0e-4
+cells = 5
+density_kg_m3 = 3980.0
+specific_heat_J_kgK = 750.0
+conductivity_W_mK = 35.0
+
+[heater.power]
+shape = "constant"
+power_density_W_m3 = 1.0e9
+
+[heater.top]
+bc = "temperature"
+temperature_K = 300.0
+)";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  const auto at = base_scene.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  std::string s = base_scene;
+  return s.replace(at, from.size(), to);
+}
+
+struct BadCase {
+  std::string name;
+  std::string scene;
+  std::string extra_arguments;
+  std::vector<std::string> expected;   // fragments the message must contain
+};
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, ExitsTwoNamingTheKeyAndRunsNothing) {
+  const BadCase& c = GetParam();
+  const auto dir = scratch_dir("bad_" + c.name);
+  write_text(dir / "scene.toml", c.scene);
+  write_text(dir / "bad_rows.csv", "time_s,power_density_W_m3\n0,1e9\n0.005,abc\n0.02,0\n");
+  write_text(dir / "backwards.csv", "time_s,power_density_W_m3\n0,1e9\n0.005,2e9\n0.004,0\n0.02,0\n");
+  write_text(dir / "short.csv", "time_s,power_density_W_m3\n0,1e9\n0.005,2e9\n");
+  const auto out = dir / "out";
+  for (const std::string verb : {"check", "run"}) {
+    const std::string args = fmt::format("{} '{}' {}{}", verb, (dir / "scene.toml").string(), c.extra_arguments,
+                                         verb == std::string("run") ? " --out '" + out.string() + "'" : "");
+    const auto r = run_boilcht(args);
+    EXPECT_EQ(r.status, 2) << verb << ": " << r.output;
+    for (const auto& fragment : c.expected) {
+      EXPECT_NE(r.output.find(fragment), std::string::npos)
+          << verb << ": message lacks '" << fragment << "':\n" << r.output;
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(out)) << "the run started";
+}
+
+std::vector<BadCase> bad_cases() {
+  return {
+      {"unknown_key", replaced("width_m = 2.0e-3", "widht_m = 2.0e-3"), "",
+       {"scene.toml:6", "heater.widht_m", "did you mean width_m"}},
+      {"wrong_type", replaced("width_m = 2.0e-3", "width_m = \"2 mm\""), "", {"heater.width_m", "must be a number"}},
+      {"negative_thickness", replaced("thickness_m = 1.0e-4", "thickness_m = -1.0e-4"), "",
+       {"heater.layers[0].thickness_m", "must be > 0"}},
+      {"zero_width", replaced("width_m = 2.0e-3", "width_m = 0.0"), "", {"heater.width_m", "must be > 0"}},
+      {"zero_cells", replaced("cells = 5\ndensity_kg_m3 = 3980.0", "cells = 0\ndensity_kg_m3 = 3980.0"), "",
+       {"heater.layers[1].cells", ">= 1"}},
+      {"fractional_cells", replaced("cells_x = 4", "cells_x = 2.5"), "", {"heater.cells_x", "must be an integer"}},
+      {"unknown_bc", replaced("bc = \"temperature\"", "bc = \"temprature\""), "",
+       {"heater.top.bc", "did you mean \"temperature\""}},
+      {"unknown_shape", replaced("shape = \"constant\"", "shape = \"gaussian\""), "", {"heater.power.shape"}},
+      {"missing_table", replaced("shape = \"constant\"\npower_density_W_m3 = 1.0e9", "shape = \"table\"\nfile = \"nope.csv\""),
+       "", {"heater.power.file", "nope.csv", "not found"}},
+      {"malformed_table",
+       replaced("shape = \"constant\"\npower_density_W_m3 = 1.0e9", "shape = \"table\"\nfile = \"bad_rows.csv\""), "",
+       {"heater.power.file", "bad_rows.csv:3"}},
+      {"non_increasing_table",
+       replaced("shape = \"constant\"\npower_density_W_m3 = 1.0e9", "shape = \"table\"\nfile = \"backwards.csv\""), "",
+       {"heater.power.file", "must increase"}},
+      {"table_too_short",
+       replaced("shape = \"constant\"\npower_density_W_m3 = 1.0e9", "shape = \"table\"\nfile = \"short.csv\""), "",
+       {"heater.power.file", "covers"}},
+      {"negative_end_time", replaced("end_time_s = 0.01", "end_time_s = -0.01"), "", {"run.end_time_s", "> 0"}},
+      {"missing_required", replaced("density_kg_m3 = 21450.0\n", ""), "",
+       {"heater.layers[0].density_kg_m3", "missing"}},
+      {"unused_for_shape", replaced("power_density_W_m3 = 1.0e9", "power_density_W_m3 = 1.0e9\nperiod_s = 1e-3"), "",
+       {"heater.power.period_s", "not used"}},
+      {"coupled_without_fluid", replaced("bc = \"temperature\"\ntemperature_K = 300.0", "bc = \"coupled\""), "",
+       {"heater.top.bc", "needs a fluid"}},
+      {"unphysical_temperature", replaced("temperature_K = 300.0", "temperature_K = -5.0"), "",
+       {"heater.top.temperature_K", "> 0"}},
+      {"toml_syntax", replaced("cells_x = 4", "cells_x = = 4"), "", {"scene.toml:7", "TOML syntax error"}},
+      {"set_unknown_key", base_scene, "--set heater.power.perod_s=1e-3",
+       {"heater.power.perod_s", "(--set)", "did you mean"}},
+      {"set_bad_value", base_scene, "--set heater.width_m=1e", {"heater.width_m", "not valid TOML"}},
+      {"set_wrong_type", base_scene, "--set heater.cells_x=true", {"heater.cells_x", "must be an integer"}},
+      {"set_out_of_range", base_scene, "--set 'heater.layers[1].cells=-3'", {"heater.layers[1].cells"}},
+      {"set_missing_equals", base_scene, "--set heater.width_m", {"--set heater.width_m", "KEY=VALUE"}},
+      {"bad_threads", base_scene, "--threads 0", {"--threads"}},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, BadInput, ::testing::ValuesIn(bad_cases()),
+                         [](const ::testing::TestParamInfo<BadCase>& p) { return p.param.name; });
+
+TEST(CommandLine, MissingSceneFileExitsTwo) {
+  const auto r = run_boilcht("check /nonexistent/scene.toml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/nonexistent/scene.toml"), std::string::npos) << r.output;
+}
+
+TEST(CommandLine, UnknownOptionExitsTwo) {
+  const auto r = run_boilcht(fmt::format("run '{}/heater_exponential_ramp.toml' --frobnicate", CASES_DIR));
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+TEST(CommandLine, VersionPrintsTheVersion) {
+  const auto r = run_boilcht("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("boilcht [0-9]+\\.[0-9]+\\.[0-9]+"))) << r.output;
+}
+
+TEST(CommandLine, CheckPrintsResolvedSceneAndCost) {
+  const auto r = run_boilcht(fmt::format("check '{}/heater_exponential_ramp.toml' --set heater.power.period_s=2e-3",
+                                         CASES_DIR));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("period_s = 0.002"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("heater cells: 240"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("CVODE steps"), std::string::npos) << r.output;
+  // Defaults are filled in: max_step_s is not in the file.
+  EXPECT_NE(r.output.find("max_step_s = 0"), std::string::npos) << r.output;
+}
+
+}  // namespace

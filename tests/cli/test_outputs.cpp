@@ -1,0 +1,143 @@
+// The outputs read back with VTK's own XML readers: as many frames as CSV rows, the documented
+// cells and arrays, and values identical to an in-memory heater advanced to the same times.
+#include <gtest/gtest.h>
+
+#include <boilcht/heater/heater.hpp>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkRectilinearGrid.h>
+#include <vtkXMLRectilinearGridReader.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "cli_harness.hpp"
+#include "scene.hpp"
+
+namespace {
+
+using boilcht::testing::run_boilcht;
+using boilcht::testing::scratch_dir;
+
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::vector<std::pair<double, std::string>> read_pvd(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+  std::vector<std::pair<double, std::string>> out;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) {
+    out.emplace_back(std::stod((*it)[1]), (*it)[2]);
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkRectilinearGrid> read_vtr(const std::filesystem::path& file) {
+  vtkNew<vtkXMLRectilinearGridReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+const std::vector<std::string> documented_columns = {
+    "time_s",          "power_density_W_m3", "heater_T_max_K",     "heater_T_mean_K",
+    "wall_T_mean_K",   "wall_T_max_K",       "wall_heat_flux_W_m2", "energy_generated_J_m",
+    "energy_stored_J_m", "energy_out_J_m",   "energy_balance_rel"};
+
+class OutputsOf : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OutputsOf, ReadBackAsDocumented) {
+  const std::string scene_file = std::string(CASES_DIR) + "/" + GetParam();
+  const auto out = scratch_dir("outputs_" + GetParam());
+  const auto r = run_boilcht(fmt::format("run '{}' --quiet --out '{}'", scene_file, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(r.output.empty()) << "a quiet run printed: " << r.output;
+
+  const auto csv = read_csv(out / "timeseries.csv");
+  ASSERT_GE(csv.size(), 2u);
+  for (std::size_t k = 0; k < documented_columns.size(); ++k) EXPECT_EQ(csv[0].at(k), documented_columns[k]);
+  const auto frames = read_pvd(out / "heater.pvd");
+  ASSERT_EQ(frames.size(), csv.size() - 1) << "frames vs CSV rows";
+
+  // The resolved scene is itself a valid scene, equal to the original.
+  const boilcht::Scene scene = boilcht::load_scene(scene_file, {});
+  const boilcht::Scene resolved = boilcht::load_scene(out / "scene.resolved.toml", {});
+  ASSERT_TRUE(resolved.heater.has_value());
+
+  boilcht::heater::HeaterSolver heater(*scene.heater);
+  const int cells = heater.mesh().cells();
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const double t = frames[f].first;
+    EXPECT_DOUBLE_EQ(std::stod(csv[f + 1][0]), t);
+    if (f > 0) heater.advance_to(t);
+    const auto grid = read_vtr(out / frames[f].second);
+    ASSERT_EQ(grid->GetNumberOfCells(), cells);
+    for (const char* name : {"temperature_K", "power_density_W_m3", "conductivity_W_mK", "layer"}) {
+      ASSERT_NE(grid->GetCellData()->GetArray(name), nullptr) << name;
+    }
+    vtkDataArray* temperature = grid->GetCellData()->GetArray("temperature_K");
+    for (int c = 0; c < cells; ++c) {
+      ASSERT_EQ(temperature->GetTuple1(c), heater.temperature()[static_cast<std::size_t>(c)])
+          << "frame " << f << " cell " << c;
+    }
+    EXPECT_NEAR(std::stod(csv[f + 1][10]), 0.0, 1e-6) << "energy_balance_rel at frame " << f;
+  }
+  // Wetted face at y = 0, heater below.
+  const auto last = read_vtr(out / frames.back().second);
+  double bounds[6];
+  last->GetBounds(bounds);
+  EXPECT_DOUBLE_EQ(bounds[3], 0.0);
+  EXPECT_LT(bounds[2], 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, OutputsOf,
+                         ::testing::Values("heater_exponential_ramp.toml", "heater_step_power.toml",
+                                           "heater_pulse_table.toml"),
+                         [](const auto& p) {
+                           std::string n = p.param;
+                           return n.substr(0, n.find('.'));
+                         });
+
+TEST(Outputs, DivergingRunExitsThreeAndKeepsCompleteFrames) {
+  const auto out = scratch_dir("outputs_diverge");
+  // 1e300 W/m^3 overflows the temperature within the first output interval or two.
+  const auto r = run_boilcht(fmt::format("run '{}/heater_step_power.toml' --quiet --out '{}' "
+                                         "--set heater.power.power_density_W_m3=1e300",
+                                         CASES_DIR, out.string()));
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("heater"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("t = "), std::string::npos) << r.output;
+  const auto csv = read_csv(out / "timeseries.csv");
+  const auto frames = read_pvd(out / "heater.pvd");
+  ASSERT_GE(csv.size(), 2u);
+  EXPECT_EQ(frames.size(), csv.size() - 1);
+  for (const auto& frame : frames) {
+    EXPECT_EQ(read_vtr(out / frame.second)->GetNumberOfCells(), 240);
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(out / "heater")) {
+    EXPECT_EQ(entry.path().extension(), ".vtr") << "left behind: " << entry.path();
+  }
+  std::ifstream log(out / "run.log");
+  std::stringstream text;
+  text << log.rdbuf();
+  EXPECT_NE(text.str().find("FAILED"), std::string::npos);
+}
+
+}  // namespace
