@@ -24,7 +24,7 @@ double estimated_cvode_steps(const heater::HeaterConfig& h, const RunConfig& run
   double e_folds = 1.0;
   if (h.power.shape == heater::PowerShape::exponential) e_folds += run.end_time_s / h.power.period_s;
   if (h.power.shape == heater::PowerShape::table) e_folds += static_cast<double>(h.power.table_time_s.size());
-  return 15.0 * (1.0 + decades) + 4.0 * e_folds * std::pow(h.solver.rtol, -0.25);
+  return 30.0 * (1.0 + decades) + 0.4 * e_folds * std::pow(h.solver.rtol, -0.25);
 }
 
 }  // namespace

@@ -242,9 +242,22 @@ double SceneTable::checked_real(const std::string& key, const toml::node& n, Ran
   return v;
 }
 
+void SceneTable::fail_missing(const std::string& key) const {
+  // A missing required key is most often a typo of it: point at the typo, on its line.
+  if (table_) {
+    for (const auto& [k, v] : *table_) {
+      const std::string candidate(k.str());
+      if (candidate != key && edit_distance(candidate, key) <= std::max<std::size_t>(2, key.size() / 4)) {
+        reader_->fail(key_path(candidate), &v, fmt::format("unknown key; did you mean {}?", key));
+      }
+    }
+  }
+  reader_->fail(key_path(key), nullptr, "required key is missing");
+}
+
 double SceneTable::real(const std::string& key, Range range) const {
   const toml::node* n = node(key);
-  if (!n) reader_->fail(key_path(key), nullptr, "required key is missing");
+  if (!n) fail_missing(key);
   const double v = checked_real(key, *n, range);
   resolved_->insert_or_assign(key, v);
   return v;
@@ -259,7 +272,7 @@ double SceneTable::real(const std::string& key, double fallback, Range range) co
 
 long SceneTable::integer(const std::string& key, Range range) const {
   const toml::node* n = node(key);
-  if (!n) reader_->fail(key_path(key), nullptr, "required key is missing");
+  if (!n) fail_missing(key);
   return integer(key, 0, range);
 }
 
@@ -289,7 +302,7 @@ bool SceneTable::boolean(const std::string& key, bool fallback) const {
 }
 
 std::string SceneTable::text(const std::string& key, const std::vector<std::string>& choices) const {
-  if (!node(key)) reader_->fail(key_path(key), nullptr, "required key is missing");
+  if (!node(key)) fail_missing(key);
   return text(key, std::string(), choices);
 }
 

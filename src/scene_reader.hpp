@@ -76,6 +76,7 @@ class SceneTable {
 
  private:
   const toml::node* node(const std::string& key) const;
+  [[noreturn]] void fail_missing(const std::string& key) const;
   double checked_real(const std::string& key, const toml::node& n, Range range) const;
   void check_range(const std::string& key, const toml::node* n, double v, Range range) const;
   SceneReader* reader_;

@@ -53,15 +53,15 @@ void write_heater_frame(const std::filesystem::path& file, const heater::HeaterS
   for (std::size_t k = 0; k < layers.size(); ++k) layer->SetValue(static_cast<vtkIdType>(k), layers[k]);
   grid->GetCellData()->AddArray(layer);
 
-  replace_atomically(file, [&](const std::filesystem::path& temporary) {
-    vtkNew<vtkXMLRectilinearGridWriter> writer;
-    writer->SetFileName(temporary.c_str());
-    writer->SetInputData(grid);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1) throw std::runtime_error(fmt::format("{}: VTK writer failed", temporary.string()));
-  });
+  // Serialise in memory, then one atomic write: VTK's file path writes in many small pieces.
+  vtkNew<vtkXMLRectilinearGridWriter> writer;
+  writer->WriteToOutputStringOn();
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error(fmt::format("{}: VTK writer failed", file.string()));
+  write_file_atomically(file, writer->GetOutputString());
 }
 
 }  // namespace boilcht::output

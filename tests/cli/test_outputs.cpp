@@ -117,9 +117,9 @@ INSTANTIATE_TEST_SUITE_P(Cases, OutputsOf,
 
 TEST(Outputs, DivergingRunExitsThreeAndKeepsCompleteFrames) {
   const auto out = scratch_dir("outputs_diverge");
-  // 1e300 W/m^3 overflows the temperature within the first output interval or two.
-  const auto r = run_boilcht(fmt::format("run '{}/heater_step_power.toml' --quiet --out '{}' "
-                                         "--set heater.power.power_density_W_m3=1e300",
+  // 1e300 W/m^3 growing as exp(t / 0.1 ms) overflows a double at t = 1.9 ms, the fourth frame.
+  const auto r = run_boilcht(fmt::format("run '{}/heater_exponential_ramp.toml' --quiet --out '{}' "
+                                         "--set heater.power.power_density_W_m3=1e300 --set heater.power.period_s=1e-4",
                                          CASES_DIR, out.string()));
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("heater"), std::string::npos) << r.output;
