@@ -4,6 +4,8 @@
 
 #include <omp.h>
 
+#include <cstdlib>
+#include <malloc.h>
 #include <iostream>
 
 #include "cost_estimate.hpp"
@@ -23,6 +25,15 @@ std::string joined_command_line(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace boilcht;
+  // Output frames are small: VTK's threaded (TBB) back end only spins idle workers on them
+  // (measured: most of a heater run's system time went to their sched_yield). A user's own
+  // choice of back end is kept.
+  ::setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 0);
+  // Each frame allocates and frees a few large zeroed buffers (VTK writer, zlib); by default
+  // glibc returns them to the kernel every time and re-faults them in (measured: ~half of a
+  // heater run's wall time). Keep up to 64 MiB of freed memory instead.
+  ::mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  ::mallopt(M_TOP_PAD, 16 << 20);
   CLI::App app{"boilcht: boiling on a heated solid (CVODE heater + MPS-MAFL fluid)", "boilcht"};
   app.set_version_flag("--version", std::string("boilcht ") + BOILCHT_VERSION);
   app.require_subcommand(1);

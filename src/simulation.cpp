@@ -117,7 +117,10 @@ void run_simulation(const Scene& scene, const RunOptions& options) {
       output::write_heater_frame(options.out_dir / name, *heater);
       heater_pvd.add_frame(t, name);
     }
-    progress.update(t, static_cast<long>(frame), frame > 0 ? t - times[frame - 1] : 0.0);
+    if (heater) {
+      const heater::SolverStatistics stats = heater->statistics();
+      progress.update(t, stats.steps, stats.last_step_s);
+    }
   }
   progress.finish();
 

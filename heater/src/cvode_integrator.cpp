@@ -215,6 +215,7 @@ void CvodeIntegrator::accumulate_statistics(SolverStatistics& s) const {
 SolverStatistics CvodeIntegrator::statistics() const {
   SolverStatistics s = base_;
   accumulate_statistics(s);
+  if (stepped_since_reinit_) check(CVodeGetLastStep(cvode_.get(), &s.last_step_s), "CVodeGetLastStep");
   return s;
 }
 

@@ -118,7 +118,8 @@ struct SolverStatistics {
   long nonlinear_iterations = 0;
   long error_test_failures = 0;
   long nonlinear_convergence_failures = 0;
-  long reinits = 0;                // CVodeReInit calls: table corners and coupled-flux changes
+  long reinits = 0;
+  double last_step_s = 0.0;        // size of the last internal step taken (progress display)                // CVodeReInit calls: table corners and coupled-flux changes
 };
 
 // Cumulative energies per metre of depth since t = 0, J/m.
