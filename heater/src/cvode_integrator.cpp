@@ -2,6 +2,7 @@
 // solver; static trampolines forward CVODE's C callbacks to the conduction operator.
 #include "cvode_integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -176,6 +177,17 @@ void CvodeIntegrator::integrate_to(double t_stop) {
 void CvodeIntegrator::reinit() {
   accumulate_statistics(base_);
   base_.reinits += 1;
+  check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
+  stepped_since_reinit_ = false;
+}
+
+void CvodeIntegrator::restart_from(double t, const std::vector<double>& state) {
+  if (static_cast<int>(state.size()) != op_->layout().size())
+    throw SolverFailure("restart_from: the saved heater state has the wrong size", t_);
+  accumulate_statistics(base_);
+  base_.reinits += 1;
+  std::copy(state.begin(), state.end(), N_VGetArrayPointer(y_.get()));
+  t_ = t;
   check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
   stepped_since_reinit_ = false;
 }

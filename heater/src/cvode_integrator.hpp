@@ -34,6 +34,8 @@ class CvodeIntegrator {
   // side has a derivative discontinuity (table corner) or a jump (new coupled flux).
   void reinit();
   bool has_history() const { return stepped_since_reinit_; }
+  // Go back to a saved state (coupling iterations): copy it in and restart BDF at t.
+  void restart_from(double t, const std::vector<double>& state);
 
   double time() const { return t_; }
   const double* state() const;

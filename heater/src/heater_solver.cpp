@@ -136,6 +136,24 @@ std::vector<double> HeaterSolver::top_face_temperature() const {
   return out;
 }
 
+HeaterCheckpoint HeaterSolver::checkpoint() const {
+  const Impl& m = *impl_;
+  const double* y = m.integrator.state();
+  return {m.integrator.time(), std::vector<double>(y, y + m.op.layout().size()), m.top_flux};
+}
+
+void HeaterSolver::restore(const HeaterCheckpoint& saved) {
+  Impl& m = *impl_;
+  if (saved.top_flux_W_m2.size() != m.top_flux.size())
+    throw SolverFailure("restore: the checkpoint belongs to another heater", m.integrator.time());
+  m.integrator.restart_from(saved.time_s, saved.state);
+  m.top_flux = saved.top_flux_W_m2;
+  m.op.set_top_prescribed_flux(m.top_flux);
+  m.top_flux_changed = false;
+  std::fill(m.top_energy_last.begin(), m.top_energy_last.end(), 0.0);
+  m.refresh_temperature();
+}
+
 std::vector<double> HeaterSolver::top_energy_last_advance() const { return impl_->top_energy_last; }
 
 const HeaterMesh& HeaterSolver::mesh() const { return impl_->mesh; }

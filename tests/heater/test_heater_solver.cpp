@@ -117,6 +117,30 @@ TEST(HeaterSolver, CoupledTopFaceDefaultsToZeroFluxAndBooksItsEnergyExactly) {
   EXPECT_THROW(h.set_top_heat_flux({1.0}), ConfigError);
 }
 
+TEST(HeaterSolver, RestoredCheckpointRepeatsTheWindowBitForBit) {
+  HeaterConfig c = film_on_substrate();
+  c.top.bc = FaceBc::coupled;
+  HeaterSolver h(c);
+  h.advance_to(1e-3);
+  const HeaterCheckpoint saved = h.checkpoint();
+  std::vector<double> q(c.cells_x, 2e5);
+  h.set_top_heat_flux(q);
+  h.advance_to(2e-3);
+  const std::vector<double> first = h.temperature();
+  const double first_out = h.energy().out_top_J_m;
+  // A different guess of the window's flux, then back to the saved state and the same flux.
+  h.restore(saved);
+  EXPECT_EQ(h.time(), 1e-3);
+  h.set_top_heat_flux(std::vector<double>(c.cells_x, 9e5));
+  h.advance_to(2e-3);
+  h.restore(saved);
+  h.set_top_heat_flux(q);
+  h.advance_to(2e-3);
+  EXPECT_EQ(h.temperature(), first);
+  EXPECT_EQ(h.energy().out_top_J_m, first_out);
+  EXPECT_LE(h.energy().balance_rel(), testing::kBalanceTolerance);
+}
+
 TEST(HeaterSolver, BadConfigurationsThrowConfigErrorNamingTheKey) {
   auto expect_error = [](HeaterConfig c, const char* key) {
     try {

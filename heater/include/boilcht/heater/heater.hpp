@@ -132,6 +132,13 @@ struct EnergyLedger {
   double balance_rel() const;      // |generated − stored − out| / max(generated, tiny)
 };
 
+// A saved heater state, for coupling iterations that repeat a window.
+struct HeaterCheckpoint {
+  double time_s = 0.0;
+  std::vector<double> state;          // the full ODE state (temperature rises and energy integrals)
+  std::vector<double> top_flux_W_m2;  // the coupled flux in force
+};
+
 class HeaterSolver {
  public:
   explicit HeaterSolver(const HeaterConfig& config);  // throws ConfigError
@@ -151,6 +158,9 @@ class HeaterSolver {
   std::vector<double> top_face_temperature() const;
   // Energy that crossed the top face during the last advance_to, per top cell, J/m.
   std::vector<double> top_energy_last_advance() const;
+
+  HeaterCheckpoint checkpoint() const;
+  void restore(const HeaterCheckpoint& saved);  // throws SolverFailure on a foreign checkpoint
 
   const HeaterMesh& mesh() const;
   const HeaterConfig& config() const;
