@@ -10,6 +10,7 @@ add_library(boilcht_app STATIC
   output/atomic_file.cpp
   output/pvd_collection.cpp
   output/timeseries.cpp
+  output/vtk_xml_file.cpp
   output/heater_frame.cpp)
 target_include_directories(boilcht_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(boilcht_app PUBLIC BOILCHT_VERSION="${PROJECT_VERSION}")

@@ -9,11 +9,7 @@
 #include <vtkRectilinearGrid.h>
 #include <vtkXMLRectilinearGridWriter.h>
 
-#include <fmt/format.h>
-
-#include <stdexcept>
-
-#include "atomic_file.hpp"
+#include "vtk_xml_file.hpp"
 
 namespace boilcht::output {
 
@@ -53,15 +49,8 @@ void write_heater_frame(const std::filesystem::path& file, const heater::HeaterS
   for (std::size_t k = 0; k < layers.size(); ++k) layer->SetValue(static_cast<vtkIdType>(k), layers[k]);
   grid->GetCellData()->AddArray(layer);
 
-  // Serialise in memory, then one atomic write: VTK's file path writes in many small pieces.
   vtkNew<vtkXMLRectilinearGridWriter> writer;
-  writer->WriteToOutputStringOn();
-  writer->SetInputData(grid);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error(fmt::format("{}: VTK writer failed", file.string()));
-  write_file_atomically(file, writer->GetOutputString());
+  write_vtk_xml(*writer, grid, file);
 }
 
 }  // namespace boilcht::output
