@@ -1,0 +1,21 @@
+# boilcht fluid: single-phase MPS core (particles, neighbour search, operators, pressure, walls,
+# free surface, liquid conduction). Depends on no other boilcht module.
+add_library(boilcht_fluid
+  src/setup.cpp
+  src/neighbour_search.cpp
+  src/operators.cpp
+  src/pressure_poisson.cpp
+  src/fluid_solver.cpp)
+add_library(boilcht::fluid ALIAS boilcht_fluid)
+target_include_directories(boilcht_fluid
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(boilcht_fluid PUBLIC cxx_std_20)
+target_link_libraries(boilcht_fluid
+  PRIVATE Eigen3::Eigen SuiteSparse::cholmod OpenMP::OpenMP_CXX)
+boilcht_warnings(boilcht_fluid)
+
+# Internal headers for the unit tests of the operators, neighbour search and solvers.
+add_library(boilcht_fluid_internal INTERFACE)
+target_include_directories(boilcht_fluid_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(boilcht_fluid_internal INTERFACE boilcht_fluid Eigen3::Eigen OpenMP::OpenMP_CXX)

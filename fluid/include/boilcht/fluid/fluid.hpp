@@ -1,0 +1,173 @@
+// boilcht fluid: single-phase semi-implicit MPS (Koshizuka & Oka 1996) with the kernel and particle
+// interaction models of the MPS-MAFL seed (method.md §§2–3, 6–7): explicit viscosity and gravity,
+// implicit pressure Poisson equation with a compressibility term, pressure-gradient correction,
+// wall + dummy particle layers, free surface at P = 0, explicit liquid conduction with exact
+// pair-flux accounting of the heat that enters through the walls.
+// Knows nothing of the heater: a coupling layer drives it through set_wall_temperature() /
+// wall_heat_J_m() and the driver through max_dt() / step().
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "boilcht/fluid/particles.hpp"
+
+namespace boilcht::fluid {
+
+// A configuration the fluid solver cannot run (the scene loader should have caught it first).
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The run cannot continue: a non-finite value, a particle that left the domain, or a pressure
+// solve that did not converge. what() says what, where and when; the accessors repeat it.
+class FluidFailure : public std::runtime_error {
+ public:
+  FluidFailure(const std::string& what, std::ptrdiff_t particle, double x_m, double y_m,
+               double time_s);
+  std::ptrdiff_t particle() const { return particle_; }  // -1 when not tied to a particle
+  double x_m() const { return x_; }
+  double y_m() const { return y_; }
+  double time_s() const { return time_; }
+
+ private:
+  std::ptrdiff_t particle_;
+  double x_, y_, time_;
+};
+
+struct Rect {
+  double x_min = 0.0, y_min = 0.0, x_max = 0.0, y_max = 0.0;
+};
+
+// One side of the rectangular tank. Walls lie outside the domain rectangle: one wall layer
+// (in the pressure equation) plus dummy layers, enough to fill the largest kernel radius.
+struct WallSide {
+  bool present = false;
+  WallThermal thermal = WallThermal::adiabatic;
+  double temperature_K = 293.15;      // used when thermal == temperature
+  double tangential_velocity_m_s = 0.0;  // wall velocity along the side (bottom/top: x; left/right: y)
+};
+
+enum class WallKind { no_slip, free_slip };
+
+// Properties of one phase. Defaults: liquid water at 1 atm, 293.15 K, from
+// shared/reference/liquid_water_1atm.csv (IAPWS-95 based table); sound speed 1482 m/s (IAPWS-95,
+// 293.15 K, 0.1 MPa), the physical water compressibility that MPS-Basic also uses.
+struct PhaseProperties {
+  double density_kg_m3 = 998.2060924679477;
+  double viscosity_Pa_s = 1.00159685462303e-3;
+  double conductivity_W_mK = 0.5980109948505555;
+  double specific_heat_J_kgK = 4184.794094775543;
+  double sound_speed_m_s = 1482.0;
+};
+
+// A rectangle of fluid, filled on the lattice x = domain.x_min + (i + 1/2) Δr (same in y).
+struct FluidBlock {
+  Rect region;
+  double temperature_K = 293.15;
+  double velocity_x_m_s = 0.0, velocity_y_m_s = 0.0;
+};
+
+struct FluidConfig {
+  // Geometry. `domain` is the region the fluid may occupy; a particle outside it (by more than
+  // Δr/2) stops the run. Walls are built outside the domain on the sides marked present.
+  Rect domain;
+  WallSide bottom, top, left, right;
+  WallKind wall_kind = WallKind::no_slip;
+  bool periodic_x = false;            // left/right must then be absent; width a multiple of Δr
+  std::vector<FluidBlock> blocks;
+
+  // Discretisation.
+  double spacing_m = 1.0e-3;          // Δr
+  std::string kernel = "seed";        // "seed" (eq. 5, piecewise quadratic) | "standard" (r_e/r − 1)
+  double re_number_density = 2.1;     // r_e/Δr for n_i, surface detection, gradient, divergence
+  double re_laplacian = 3.1;          // r_e/Δr for the Laplacians (viscosity, PPE, conduction)
+  // Laplacian normalisation 2d/(λ n): "reference" uses the lattice n⁰, λ⁰ (scaled by Δr²; the
+  // standard MPS choice), "local" the per-particle n_i, λ_i of eq. 10 (the seed's choice).
+  std::string laplacian_normalisation = "reference";
+
+  // Physics.
+  PhaseProperties liquid;
+  double gravity_x_m_s2 = 0.0, gravity_y_m_s2 = -9.80665;
+
+  // Pressure equation (eq. 12 + compressibility of method.md §3):
+  //   Σ_j a_ij (P_j − P_i) − P_i/(ρc²Δt²) = ∇·u*/Δt − γ (n* − n⁰)/(n⁰ Δt²) − P_i^n/(ρc²Δt²)
+  double source_relaxation = 0.0;     // γ of the mixed (Tanaka & Masunaga 2010) source; 0 = eq. 12
+  // "cg_jacobi" | "cg_ic" | "bicgstab" | "cholmod"; default chosen by measurement (bench_fluid:
+  // CG-Jacobi 1.4e5 particle-steps/s at 20k particles, 1 thread, vs 0.99e5 BiCGSTAB, 0.90e5 CG-IC,
+  // 0.21e5 CHOLMOD).
+  std::string pressure_solver = "cg_jacobi";
+  double pressure_tolerance = 1.0e-8;  // relative residual |b − AP|/|b|
+  int pressure_max_iterations = 2000;
+  double surface_beta = 0.97;         // free surface where n_i < β n⁰ ...
+  double surface_asymmetry = 0.2;     // ... or |Σ (r_j − r_i) w_ij| / (n⁰ Δr_i) above this (fluid)
+
+  // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
+  double collision_distance_ratio = 0.5;
+  double collision_restitution = 0.2;
+
+  // Time step limits (method.md §7): Δt = min(C_u Δr/|u|max, C_u sqrt(Δr/|g|),
+  //   f λ/(2dν), f λ/(2dα), dt_max).
+  double courant = 0.2;
+  double diffusion_factor = 0.5;
+  double dt_max_s = 1.0e-2;
+
+  int threads = 0;                    // OpenMP threads for the fluid loops; 0 = leave as is
+};
+
+// Statistics of the last step.
+struct StepStats {
+  double dt_s = 0.0;
+  int pressure_iterations = 0;
+  double pressure_residual = 0.0;
+  std::size_t pressure_unknowns = 0;
+  std::size_t free_surface_particles = 0;
+  bool neighbours_refreshed = false;  // re-searched after the predictor (large displacement)
+  // Wall-clock seconds of the phases.
+  double t_neighbours = 0.0, t_operators = 0.0, t_assembly = 0.0, t_solve = 0.0;
+};
+
+class FluidSolver {
+ public:
+  explicit FluidSolver(const FluidConfig& config);
+  ~FluidSolver();
+  FluidSolver(const FluidSolver&) = delete;
+  FluidSolver& operator=(const FluidSolver&) = delete;
+  FluidSolver(FluidSolver&&) noexcept;
+  FluidSolver& operator=(FluidSolver&&) noexcept;
+
+  // Largest stable step from the current state (CFL, gravity, viscous and thermal limits).
+  double max_dt() const;
+  // Advance by dt (<= max_dt()): neighbours → conduction → predictor → pressure → correction.
+  // Throws FluidFailure; the state is then that of the failed step (for a post-mortem frame).
+  void step(double dt);
+
+  double time_s() const;
+  const ParticleSet& particles() const;
+  const StepStats& last_step() const;
+  std::size_t fluid_particle_count() const;
+  double kinetic_energy_J_m() const;     // Σ ½ ρ Δr² |u|² over fluid particles
+  double thermal_energy_J_m() const;     // Σ ρ c_p Δr² T over fluid particles
+  double reference_number_density() const;  // n⁰ (number-density radius)
+
+  // Wall heat accounting (coupling hooks). Indices are particle indices; only wall and dummy
+  // particles with WallThermal::temperature exchange heat.
+  void set_wall_temperature(std::size_t particle, double temperature_K);
+  // Heat that has entered the fluid from each solid particle since the last reset, J/m, the
+  // exact sum of the pair fluxes used in the conduction update (0 on fluid particles).
+  std::span<const double> wall_heat_J_m() const;
+  double total_wall_heat_J_m() const;
+  void reset_wall_heat();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace boilcht::fluid

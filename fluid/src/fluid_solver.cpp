@@ -1,0 +1,559 @@
+// FluidSolver: one Lagrangian MPS step as a flat list of named phases (method.md §3, step L).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Sparse>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "boilcht/fluid/fluid.hpp"
+#include "kernel.hpp"
+#include "neighbour_search.hpp"
+#include "operators.hpp"
+#include "pressure_poisson.hpp"
+#include "setup.hpp"
+
+namespace boilcht::fluid {
+
+namespace {
+std::string failure_message(const std::string& what, std::ptrdiff_t i, double x, double y, double t) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "fluid: " << what;
+  if (i >= 0) s << " at particle " << i << " (x, y) = (" << x << ", " << y << ") m";
+  s << ", t = " << t << " s";
+  return s.str();
+}
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+}  // namespace
+
+FluidFailure::FluidFailure(const std::string& what, std::ptrdiff_t particle, double x_m, double y_m,
+                           double time_s)
+    : std::runtime_error(failure_message(what, particle, x_m, y_m, time_s)),
+      particle_(particle), x_(x_m), y_(y_m), time_(time_s) {}
+
+struct FluidSolver::Impl {
+  FluidConfig cfg;
+  Kernel kernel;
+  ParticleSet ps;
+  Periodicity periodicity;
+  NeighbourList neighbours;
+  std::unique_ptr<PressureLinearSolver> linear_solver;
+  double k_nd, k_lap, skin_ratio = 0.5;
+  LatticeValues lat_nd, lat_lap;
+  double time = 0.0;
+  StepStats stats;
+
+  // Work arrays (length N).
+  std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
+  std::vector<double> x0, y0, u_star, v_star, div, asym;
+  std::vector<double> wall_heat, du, dv;
+  std::vector<std::int32_t> unknown;
+  Eigen::VectorXd rhs, sol;
+  SparseMatrixR matrix;
+
+  explicit Impl(const FluidConfig& c)
+      : cfg(c), kernel(make_kernel(c.kernel)), k_nd(c.re_number_density), k_lap(c.re_laplacian) {
+    validate(cfg);
+    if (cfg.threads > 0) {
+#ifdef _OPENMP
+      omp_set_num_threads(cfg.threads);
+#endif
+    }
+    ps = build_particles(cfg);
+    periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
+    if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly
+      periodicity.length = std::round(periodicity.length / cfg.spacing_m) * cfg.spacing_m;
+    linear_solver = make_pressure_solver(cfg.pressure_solver, cfg.pressure_tolerance,
+                                         cfg.pressure_max_iterations);
+    lat_nd = lattice_values(kernel, k_nd);
+    lat_lap = lattice_values(kernel, k_lap);
+    const std::size_t n = ps.size();
+    for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
+                    &div, &asym, &wall_heat, &du, &dv})
+      a->assign(n, 0.0);
+    unknown.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+      search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
+    search();
+    compute_number_density();
+    detect_free_surface();
+  }
+
+  Cloud cloud() const { return Cloud{ps.x, ps.y, ps.spacing, &neighbours, periodicity, kernel}; }
+  bool is_solid(std::size_t j) const { return ps.kind[j] != Kind::fluid; }
+  double gx() const { return cfg.gravity_x_m_s2; }
+  double gy() const { return cfg.gravity_y_m_s2; }
+
+  // ---- Phase: neighbour search (cell-linked list, rebuilt each step) -------------------------
+  void search() {
+    const double t0 = now();
+    neighbours.build(ps.x, ps.y, search_radius, periodicity);
+    stats.t_neighbours += now() - t0;
+  }
+
+  // ---- Phase: number density (eq. 7), λ (eq. 10), Laplacian normalisation 2d/(λ n) --------------
+  void compute_number_density() {
+    const double t0 = now();
+    const Cloud c = cloud();
+    const std::size_t n = ps.size();
+    const bool local = cfg.laplacian_normalisation == "local";
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      double nd = 0.0, ax = 0.0, ay = 0.0;
+      for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+        nd += p.w;
+        ax += p.dx * p.w;
+        ay += p.dy * p.w;
+      });
+      ps.number_density[i] = nd;
+      asym[i] = std::sqrt(ax * ax + ay * ay) / (lat_nd.n0 * ps.spacing[i]);
+      double nl = 0.0, num = 0.0;
+      for_each_pair(c, k_lap, i, all_neighbours, [&](const Pair& p) {
+        nl += p.w;
+        num += p.r2 * p.w;
+      });
+      n_lap[i] = nl;
+      lam[i] = nl > 0.0 ? num / nl : 0.0;
+      const double dr2 = ps.spacing[i] * ps.spacing[i];
+      if (local && ps.kind[i] != Kind::dummy && nl > 0.0 && lam[i] > 0.0)
+        norm[i] = 2.0 * kDim / (lam[i] * nl);
+      else
+        norm[i] = 2.0 * kDim / (lat_lap.lambda0 * dr2 * lat_lap.n0);
+      heat_norm[i] = norm[i] * dr2;  // volume-weighted: pair heat flows stay antisymmetric
+    }
+    stats.t_operators += now() - t0;
+  }
+
+  // ---- Phase: free surface (number density + neighbour distribution), P = 0 there ------------
+  void detect_free_surface() {
+    const std::size_t n = ps.size();
+    std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+    for (std::size_t i = 0; i < n; ++i) {
+      bool s = false;
+      if (ps.kind[i] != Kind::dummy) {
+        s = ps.number_density[i] < cfg.surface_beta * lat_nd.n0;
+        if (ps.kind[i] == Kind::fluid) s = s || asym[i] > cfg.surface_asymmetry;
+      }
+      ps.free_surface[i] = s ? 1 : 0;
+      count += s ? 1 : 0;
+    }
+    stats.free_surface_particles = count;
+  }
+
+  // ---- Phase: conduction, T^{n+1} = T^n + Δt/(ρ c_p V_i) Σ_j k_ij ½(V_i N_i + V_j N_j)(T_j − T_i) w_ij
+  // (harmonic-mean k_ij; solid particles at a prescribed temperature take part, adiabatic ones
+  // do not). The heat entering from each solid particle is the sum of the same pair terms.
+  // A solid particle shows the fluid particle the mirrored temperature T_w − m (T_i − T_w) (the
+  // same Morris mirror as the no-slip velocity), so the flux is that of a Dirichlet wall at the
+  // wall surface; the heat is booked with exactly these pair terms.
+  double pair_heat_rate(std::size_t i_fluid, std::size_t j, double w) const {
+    const double ti = ps.temperature[i_fluid];
+    double tj = ps.temperature[j];
+    if (ps.kind[j] != Kind::fluid) tj -= mirror_ratio(i_fluid, j) * (ti - tj);
+    return harmonic(ps.conductivity[i_fluid], ps.conductivity[j]) * 0.5 *
+           (heat_norm[i_fluid] + heat_norm[j]) * (tj - ti) * w;
+  }
+  bool conducts(std::size_t j) const {
+    return ps.kind[j] == Kind::fluid || ps.wall_thermal[j] == WallThermal::temperature;
+  }
+  void conduct_heat(double dt) {
+    const double t0 = now();
+    const Cloud c = cloud();
+    const std::size_t n = ps.size();
+    auto include = [&](std::size_t j) { return conducts(j); };
+    // du is scratch for the new temperature.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      double q = 0.0;
+      for_each_pair(c, k_lap, i, include, [&](const Pair& p) { q += pair_heat_rate(i, p.j, p.w); });
+      const double cap = ps.density[i] * ps.specific_heat[i] * ps.spacing[i] * ps.spacing[i];
+      du[i] = ps.temperature[i] + dt * q / cap;
+    }
+    // Solid side of the same pair flows (exact accounting, one writer per solid particle).
+    auto fluid_only = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };
+#pragma omp parallel for schedule(static)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (ps.kind[j] == Kind::fluid || ps.wall_thermal[j] != WallThermal::temperature) continue;
+      double q = 0.0;
+      for_each_pair(c, k_lap, j, fluid_only, [&](const Pair& p) { q += pair_heat_rate(p.j, j, p.w); });
+      wall_heat[j] += dt * q;
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (ps.kind[i] == Kind::fluid) ps.temperature[i] = du[i];
+    stats.t_operators += now() - t0;
+  }
+
+  // Velocity a solid particle j shows to fluid particle i in the viscous term: no-slip mirrors
+  // the fluid velocity about the wall surface (u_j = u_w − (d_j/d_i)(u_i − u_w), Morris et al.
+  // 1997, ratio capped), free-slip drops the wall from the viscous sum.
+  static constexpr double kMirrorCap = 4.0;
+  double mirror_ratio(std::size_t i, std::size_t j) const {
+    const double nxw = ps.wall_normal_x[j], nyw = ps.wall_normal_y[j];
+    if (nxw == 0.0 && nyw == 0.0) return 0.0;
+    const double di = periodicity.dx(ps.x[j], ps.x[i]) * nxw + (ps.y[i] - ps.y[j]) * nyw - ps.wall_depth[j];
+    const double floor_d = 0.25 * ps.spacing[i];
+    return std::min(ps.wall_depth[j] / std::max(di, floor_d), kMirrorCap);
+  }
+
+  // ---- Phase: explicit predictor u* = u + Δt[(1/ρ)⟨∇·(μ∇u)⟩ + g], r* = r + Δt u* -------------
+  void predict(double dt) {
+    const double t0 = now();
+    const Cloud c = cloud();
+    const std::size_t n = ps.size();
+    const bool no_slip = cfg.wall_kind == WallKind::no_slip;
+    auto include = [&](std::size_t j) { return no_slip || !is_solid(j); };
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      x0[i] = ps.x[i];
+      y0[i] = ps.y[i];
+      if (ps.kind[i] != Kind::fluid) {
+        u_star[i] = ps.u[i];
+        v_star[i] = ps.v[i];
+        continue;
+      }
+      const double ui = ps.u[i], vi = ps.v[i];
+      double lu = 0.0, lv = 0.0;
+      for_each_pair(c, k_lap, i, include, [&](const Pair& p) {
+        const std::size_t j = p.j;
+        double uj = ps.u[j], vj = ps.v[j];
+        if (is_solid(j)) {
+          const double m = mirror_ratio(i, j);
+          uj = ps.wall_u[j] - m * (ui - ps.wall_u[j]);
+          vj = ps.wall_v[j] - m * (vi - ps.wall_v[j]);
+        }
+        const double coef = harmonic(ps.viscosity[i], ps.viscosity[j]) * 0.5 * (norm[i] + norm[j]) * p.w;
+        lu += coef * (uj - ui);
+        lv += coef * (vj - vi);
+      });
+      u_star[i] = ui + dt * (lu / ps.density[i] + gx());
+      v_star[i] = vi + dt * (lv / ps.density[i] + gy());
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (ps.kind[i] == Kind::fluid) {
+        ps.x[i] = periodicity.wrap(x0[i] + dt * u_star[i]);
+        ps.y[i] = y0[i] + dt * v_star[i];
+      }
+    stats.t_operators += now() - t0;
+  }
+
+  // Re-search if the predictor moved particles by more than a quarter of the skin (pairs within
+  // r_e,ij at r* might otherwise be missing from the list built at r^n).
+  void refresh_neighbours_if_needed(double dt) {
+    double dmax = 0.0;
+    const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static) reduction(max : dmax)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      dmax = std::max(dmax, dt * std::hypot(u_star[i], v_star[i]) / ps.spacing[i]);
+    }
+    stats.neighbours_refreshed = 2.0 * dmax >= skin_ratio;
+    if (stats.neighbours_refreshed) search();
+  }
+
+  // Pressure that particle i sees on neighbour j in the gradient: a dummy carries i's pressure
+  // extrapolated hydrostatically, P_d = P_i + ρ_i g·(r_d − r_i) (the Neumann condition
+  // ∂P/∂n = ρ g·n of a fixed wall).
+  double pressure_seen_by(std::size_t i, std::size_t j) const {
+    if (ps.kind[j] != Kind::dummy) return ps.pressure[j];
+    const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+    return ps.pressure[i] + ps.density[i] * (gx() * dx + gy() * dy);
+  }
+
+  // ---- Phase: pressure Poisson equation (eq. 12 + compressibility, method.md §3) --------------
+  //   Σ_j a_ij (P_j − P_i) − P_i/(ρ_i c_i²Δt²) = ⟨∇·u*⟩_i/Δt − γ (n*_i − n⁰)/(n⁰Δt²) − P_i^n/(ρ_i c_i²Δt²),
+  //   a_ij = ½(N_i + N_j) · 2/(ρ_i + ρ_j) · w_ij over fluid and wall particles (dummies excluded:
+  //   the wall condition enters through the wall velocity in ⟨∇·u*⟩),
+  // written as the SPD system A P = b with A_ii = Σ_j a_ij + 1/(ρc²Δt²), A_ij = −a_ij.
+  void solve_pressure(double dt) {
+    double t0 = now();
+    const Cloud c = cloud();
+    const std::size_t n = ps.size();
+    // Unknowns: fluid and wall particles off the free surface, numbered in particle order.
+    std::int32_t m = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      unknown[i] = (ps.kind[i] != Kind::dummy && !ps.free_surface[i]) ? m++ : -1;
+    stats.pressure_unknowns = static_cast<std::size_t>(m);
+    // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
+    auto uu = [&](std::size_t j) { return u_star[j]; };
+    auto vv = [&](std::size_t j) { return v_star[j]; };
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      div[i] = unknown[i] >= 0 ? divergence_at(c, k_nd, i, u_star[i], v_star[i], ps.number_density[i],
+                                               all_neighbours, uu, vv)
+                               : 0.0;
+    auto in_ppe = [&](std::size_t j) { return ps.kind[j] != Kind::dummy; };
+    std::vector<std::int32_t> row_nnz(static_cast<std::size_t>(m), 0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (unknown[i] < 0) continue;
+      std::int32_t k = 1;
+      for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) { k += unknown[p.j] >= 0 ? 1 : 0; });
+      row_nnz[static_cast<std::size_t>(unknown[i])] = k;
+    }
+    matrix.resize(m, m);
+    std::vector<std::int64_t> start(static_cast<std::size_t>(m) + 1, 0);
+    for (std::int32_t r = 0; r < m; ++r) start[r + 1] = start[r] + row_nnz[r];
+    matrix.resizeNonZeros(static_cast<Eigen::Index>(start[m]));
+    int* outer = matrix.outerIndexPtr();
+    int* inner = matrix.innerIndexPtr();
+    double* val = matrix.valuePtr();
+    for (std::int32_t r = 0; r <= m; ++r) outer[r] = static_cast<int>(start[r]);
+    rhs.resize(m);
+    sol.resize(m);
+    const double gamma = cfg.source_relaxation, n0 = lat_nd.n0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int32_t r = unknown[i];
+      if (r < 0) continue;
+      const double comp = 1.0 / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
+      std::int64_t pos = start[r];
+      std::int64_t diag_pos = -1;
+      double diag = comp;
+      for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
+        const double a = 0.5 * (norm[i] + norm[p.j]) * 2.0 / (ps.density[i] + ps.density[p.j]) * p.w;
+        diag += a;
+        const std::int32_t col = unknown[p.j];
+        if (col < 0) return;
+        if (diag_pos < 0 && col > r) diag_pos = pos++;
+        inner[pos] = col;
+        val[pos] = -a;
+        ++pos;
+      });
+      if (diag_pos < 0) diag_pos = pos++;
+      inner[diag_pos] = r;
+      val[diag_pos] = diag;
+      rhs[r] = -div[i] / dt + gamma * (ps.number_density[i] - n0) / (n0 * dt * dt) +
+               comp * ps.pressure[i];
+      sol[r] = ps.pressure[i];  // warm start
+    }
+    stats.t_assembly += now() - t0;
+    t0 = now();
+    const LinearSolveResult res = linear_solver->solve(matrix, rhs, sol);
+    stats.t_solve += now() - t0;
+    stats.pressure_iterations = res.iterations;
+    stats.pressure_residual = res.relative_residual;
+    if (!res.converged || !sol.allFinite()) {
+      // Report the particle with the largest residual.
+      const Eigen::VectorXd rr = rhs - matrix * sol;
+      Eigen::Index worst = 0;
+      if (m > 0) rr.cwiseAbs().maxCoeff(&worst);
+      std::ptrdiff_t pi = -1;
+      for (std::size_t i = 0; i < n; ++i)
+        if (unknown[i] == worst) pi = static_cast<std::ptrdiff_t>(i);
+      std::ostringstream s;
+      s << "pressure solve (" << linear_solver->name() << ") did not converge: " << res.iterations
+        << " iterations, relative residual " << res.relative_residual;
+      throw FluidFailure(s.str(), pi, pi >= 0 ? ps.x[static_cast<std::size_t>(pi)] : 0.0,
+                         pi >= 0 ? ps.y[static_cast<std::size_t>(pi)] : 0.0, time);
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      ps.pressure[i] = unknown[i] >= 0 ? sol[unknown[i]] : 0.0;
+  }
+
+  // ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
+  //      r^{n+1} = r^n + Δt u^{n+1} -----------------------------------------------------------
+  void correct(double dt) {
+    const double t0 = now();
+    const Cloud c = cloud();
+    const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
+      double pmin = ps.pressure[i];
+      for_each_pair(c, k_nd, i, all_neighbours,
+                    [&](const Pair& p) { pmin = std::min(pmin, pressure_seen_by(i, p.j)); });
+      double gpx = 0.0, gpy = 0.0;
+      gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
+      du[i] = u_star[i] - dt / ps.density[i] * gpx;
+      dv[i] = v_star[i] - dt / ps.density[i] * gpy;
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      ps.u[i] = du[i];
+      ps.v[i] = dv[i];
+      ps.x[i] = periodicity.wrap(x0[i] + dt * du[i]);
+      ps.y[i] = y0[i] + dt * dv[i];
+    }
+    stats.t_operators += now() - t0;
+  }
+
+  // ---- Phase: collision (Koshizuka): approaching pairs closer than α Δr exchange the normal
+  //      relative velocity with restitution e (equal masses; walls are immovable). -------------
+  void collide(double dt) {
+    if (cfg.collision_distance_ratio <= 0.0) return;
+    const double t0 = now();
+    const std::size_t n = ps.size();
+    const double e = cfg.collision_restitution;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      du[i] = dv[i] = 0.0;
+      if (ps.kind[i] != Kind::fluid) continue;
+      const double lim = cfg.collision_distance_ratio * ps.spacing[i];
+      for (const auto jj : neighbours.of(i)) {
+        const auto j = static_cast<std::size_t>(jj);
+        const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+        const double r2 = dx * dx + dy * dy;
+        if (r2 >= lim * lim || r2 <= 0.0) continue;
+        const double r = std::sqrt(r2);
+        const double vn = ((ps.u[i] - ps.u[j]) * dx + (ps.v[i] - ps.v[j]) * dy) / r;  // > 0: approaching
+        if (vn <= 0.0) continue;
+        const double f = is_solid(j) ? (1.0 + e) : 0.5 * (1.0 + e);
+        du[i] -= f * vn * dx / r;
+        dv[i] -= f * vn * dy / r;
+      }
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      ps.u[i] += du[i];
+      ps.v[i] += dv[i];
+      ps.x[i] = periodicity.wrap(ps.x[i] + dt * du[i]);
+      ps.y[i] += dt * dv[i];
+    }
+    stats.t_operators += now() - t0;
+  }
+
+  // ---- Check: NaN, particle outside the domain --------------------------------------------
+  void check_state() const {
+    const std::size_t n = ps.size();
+    const Rect& d = cfg.domain;
+    std::ptrdiff_t bad = -1;
+    int reason = 0;
+#pragma omp parallel for schedule(static) reduction(max : bad)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(ps.u[i]) &&
+                          std::isfinite(ps.v[i]) && std::isfinite(ps.pressure[i]) &&
+                          std::isfinite(ps.temperature[i]);
+      if (!finite) bad = std::max(bad, static_cast<std::ptrdiff_t>(i));
+    }
+    if (bad >= 0) reason = 1;
+    if (reason == 0) {
+#pragma omp parallel for schedule(static) reduction(max : bad)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (ps.kind[i] != Kind::fluid) continue;
+        const double m = 0.5 * ps.spacing[i];
+        const bool out = ps.y[i] < d.y_min - m || ps.y[i] > d.y_max + m ||
+                         (!cfg.periodic_x && (ps.x[i] < d.x_min - m || ps.x[i] > d.x_max + m));
+        if (out) bad = std::max(bad, static_cast<std::ptrdiff_t>(i));
+      }
+      if (bad >= 0) reason = 2;
+    }
+    if (reason == 0) return;
+    const auto b = static_cast<std::size_t>(bad);
+    throw FluidFailure(reason == 1 ? "non-finite value" : "particle left the domain", bad, ps.x[b],
+                       ps.y[b], time);
+  }
+
+  void step(double dt) {
+    if (!(dt > 0.0) || !std::isfinite(dt))
+      throw FluidFailure("invalid time step " + std::to_string(dt), -1, 0.0, 0.0, time);
+    stats = StepStats{};
+    stats.dt_s = dt;
+    search();                         // neighbours at r^n
+    compute_number_density();         // n, λ, 2d/(λ n) at r^n
+    conduct_heat(dt);                 // T^{n+1}, wall heat
+    predict(dt);                      // u*, r*
+    refresh_neighbours_if_needed(dt);
+    compute_number_density();         // n* at r*
+    detect_free_surface();
+    solve_pressure(dt);               // P^{n+1}
+    correct(dt);                      // u^{n+1}, r^{n+1}
+    collide(dt);
+    time += dt;
+    check_state();
+  }
+
+  double max_dt() const {
+    const std::size_t n = ps.size();
+    double umax = 0.0, drmin = std::numeric_limits<double>::infinity(), nu = 0.0, alpha = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      umax = std::max(umax, std::hypot(ps.u[i], ps.v[i]));
+      drmin = std::min(drmin, ps.spacing[i]);
+      nu = std::max(nu, ps.viscosity[i] / ps.density[i]);
+      alpha = std::max(alpha, ps.conductivity[i] / (ps.density[i] * ps.specific_heat[i]));
+    }
+    if (!std::isfinite(drmin)) return cfg.dt_max_s;
+    double dt = cfg.dt_max_s;
+    if (umax > 0.0) dt = std::min(dt, cfg.courant * drmin / umax);
+    const double g = std::hypot(gx(), gy());
+    if (g > 0.0) dt = std::min(dt, cfg.courant * std::sqrt(drmin / g));
+    const double lam_min = lat_lap.lambda0 * drmin * drmin;
+    if (nu > 0.0) dt = std::min(dt, cfg.diffusion_factor * lam_min / (2.0 * kDim * nu));
+    if (alpha > 0.0) dt = std::min(dt, cfg.diffusion_factor * lam_min / (2.0 * kDim * alpha));
+    return dt;
+  }
+};
+
+FluidSolver::FluidSolver(const FluidConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+FluidSolver::~FluidSolver() = default;
+FluidSolver::FluidSolver(FluidSolver&&) noexcept = default;
+FluidSolver& FluidSolver::operator=(FluidSolver&&) noexcept = default;
+
+double FluidSolver::max_dt() const { return impl_->max_dt(); }
+void FluidSolver::step(double dt) { impl_->step(dt); }
+double FluidSolver::time_s() const { return impl_->time; }
+const ParticleSet& FluidSolver::particles() const { return impl_->ps; }
+const StepStats& FluidSolver::last_step() const { return impl_->stats; }
+double FluidSolver::reference_number_density() const { return impl_->lat_nd.n0; }
+
+std::size_t FluidSolver::fluid_particle_count() const {
+  const auto& k = impl_->ps.kind;
+  return static_cast<std::size_t>(std::count(k.begin(), k.end(), Kind::fluid));
+}
+
+double FluidSolver::kinetic_energy_J_m() const {
+  const ParticleSet& p = impl_->ps;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid)
+      e += 0.5 * p.density[i] * p.spacing[i] * p.spacing[i] * (p.u[i] * p.u[i] + p.v[i] * p.v[i]);
+  return e;
+}
+
+double FluidSolver::thermal_energy_J_m() const {
+  const ParticleSet& p = impl_->ps;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid)
+      e += p.density[i] * p.specific_heat[i] * p.spacing[i] * p.spacing[i] * p.temperature[i];
+  return e;
+}
+
+void FluidSolver::set_wall_temperature(std::size_t particle, double temperature_K) {
+  ParticleSet& p = impl_->ps;
+  if (particle >= p.size() || p.kind[particle] == Kind::fluid)
+    throw ConfigError("fluid: set_wall_temperature on a particle that is not a wall/dummy");
+  if (!(temperature_K > 0.0) || !std::isfinite(temperature_K))
+    throw ConfigError("fluid: wall temperature must be a finite value > 0 K");
+  p.temperature[particle] = temperature_K;
+}
+
+std::span<const double> FluidSolver::wall_heat_J_m() const { return impl_->wall_heat; }
+
+double FluidSolver::total_wall_heat_J_m() const {
+  double s = 0.0;
+  for (const double q : impl_->wall_heat) s += q;
+  return s;
+}
+
+void FluidSolver::reset_wall_heat() { std::fill(impl_->wall_heat.begin(), impl_->wall_heat.end(), 0.0); }
+
+}  // namespace boilcht::fluid

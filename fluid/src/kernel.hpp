@@ -1,0 +1,47 @@
+// MPS weight functions (method.md §2). Written once; selected by name through make_kernel().
+//   seed (eq. 5):  w = 2 − (2r/r_e)²        for 0 ≤ r < r_e/2
+//                  w = (2r/r_e − 2)²        for r_e/2 ≤ r < r_e,   0 beyond
+//                  (C¹, w(0) = 2, w(r_e/2) = 1, w'(r_e) = 0)
+//   standard (Koshizuka & Oka 1996): w = r_e/r − 1 for 0 < r < r_e, 0 beyond (singular at 0).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "boilcht/fluid/fluid.hpp"
+
+namespace boilcht::fluid {
+
+class Kernel {
+ public:
+  enum class Type { seed, standard };
+
+  explicit Kernel(Type type) : type_(type) {}
+  Type type() const { return type_; }
+
+  // w(r, r_e); r >= 0.
+  double operator()(double r, double re) const {
+    if (r >= re) return 0.0;
+    if (type_ == Type::seed) {
+      const double s = 2.0 * r / re;
+      if (s < 1.0) return 2.0 - s * s;
+      const double t = s - 2.0;
+      return t * t;
+    }
+    constexpr double r_min = 1.0e-12;  // coincident points: keep the weight finite
+    return re / (r > r_min * re ? r : r_min * re) - 1.0;
+  }
+
+ private:
+  Type type_;
+};
+
+// The one factory: "seed" | "standard" (throws ConfigError otherwise).
+inline Kernel make_kernel(std::string_view name) {
+  if (name == "seed") return Kernel(Kernel::Type::seed);
+  if (name == "standard") return Kernel(Kernel::Type::standard);
+  throw ConfigError("fluid: unknown kernel '" + std::string(name) +
+                    "' (expected \"seed\" or \"standard\")");
+}
+
+}  // namespace boilcht::fluid

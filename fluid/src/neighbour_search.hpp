@@ -1,0 +1,64 @@
+// Cell-linked-list (bucket sort) neighbour search, rebuilt each step, O(N).
+// j is a neighbour of i (j ≠ i) when |r_j − r_i| < (s_i + s_j)/2, s_i the particle's search radius
+// (r_e,i plus an optional skin). The cell size is max s_i, so the 3×3 surrounding cells hold every
+// candidate. Periodic in x on request (minimum-image displacement). Each list is sorted by index.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace boilcht::fluid {
+
+// Minimum-image displacement in x for a periodic strip [x_min, x_min + length).
+struct Periodicity {
+  bool periodic_x = false;
+  double x_min = 0.0;
+  double length = 0.0;
+
+  double dx(double xi, double xj) const {
+    double d = xj - xi;
+    if (periodic_x) {
+      if (d > 0.5 * length) d -= length;
+      else if (d < -0.5 * length) d += length;
+    }
+    return d;
+  }
+  double wrap(double x) const {
+    if (!periodic_x) return x;
+    while (x < x_min) x += length;
+    while (x >= x_min + length) x -= length;
+    return x;
+  }
+};
+
+class NeighbourList {
+ public:
+  std::span<const std::int32_t> of(std::size_t i) const {
+    return {index_.data() + offset_[i], offset_[i + 1] - offset_[i]};
+  }
+  std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
+  std::size_t pair_count() const { return index_.size(); }
+
+  // Rebuild from positions and per-particle search radii (all arrays of length n).
+  void build(std::span<const double> x, std::span<const double> y,
+             std::span<const double> search_radius, const Periodicity& periodicity);
+
+ private:
+  std::vector<std::size_t> offset_;
+  std::vector<std::int32_t> index_;
+  // Work arrays kept between builds.
+  std::vector<std::int64_t> cell_of_;
+  std::vector<std::size_t> cell_start_;
+  std::vector<std::int32_t> sorted_;
+  std::vector<std::size_t> count_;
+};
+
+// O(N²) oracle with the same criterion, for tests.
+std::vector<std::vector<std::int32_t>> brute_force_neighbours(std::span<const double> x,
+                                                              std::span<const double> y,
+                                                              std::span<const double> search_radius,
+                                                              const Periodicity& periodicity);
+
+}  // namespace boilcht::fluid

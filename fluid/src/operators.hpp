@@ -1,0 +1,135 @@
+// MPS particle-interaction models (method.md §2), d = 2, each written once:
+//   number density (eq. 7)  n_i = Σ_{j≠i} w(r_ij, r_e,ij),  r_e,ij = k (Δr_i + Δr_j)/2
+//   λ (eq. 10)              λ_i = Σ r_ij² w_ij / Σ w_ij
+//   gradient (eq. 6)        ⟨∇φ⟩_i = (d/n_i) Σ (φ_j − φ̂_i) r_ij/r_ij² w_ij, φ̂_i = φ_i, or
+//                           min_j φ_j for the stabilised pressure gradient (Koshizuka et al. 1998)
+//   divergence (eq. 8)      ⟨∇·u⟩_i = (d/n_i) Σ (u_j − u_i)·r_ij/r_ij² w_ij
+//   Laplacian (eq. 10)      ⟨∇·(κ∇φ)⟩_i = Σ κ_ij N_ij (φ_j − φ_i) w_ij, N_ij = ½(N_i + N_j),
+//                           N_i = 2d/(λ_i n_i) (the pair average keeps the pair flux antisymmetric)
+//   corrected gradient      (Khayyer & Gotoh 2011 corrective matrix) exact for linear fields on
+//                           any cloud: ⟨∇φ⟩_i = C_i (1/n_i) Σ (φ_j − φ_i) r_ij/r² w_ij,
+//                           C_i = [(1/n_i) Σ r_ij⊗r_ij/r² w_ij]⁻¹
+// The per-pair kernels (…_at) take an `include(j)` filter and a `value(j)` accessor, so the
+// solver can drop particle classes or substitute boundary values (mirrored wall velocity, dummy
+// pressure) without a second copy of the formula. The loops that own threading are in
+// operators.cpp and in the solver.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <span>
+
+#include "kernel.hpp"
+#include "neighbour_search.hpp"
+
+namespace boilcht::fluid {
+
+constexpr int kDim = 2;
+
+// What the operators read: positions, spacings, neighbour lists, kernel, periodicity.
+struct Cloud {
+  std::span<const double> x, y, spacing;
+  const NeighbourList* neighbours = nullptr;
+  Periodicity periodicity;
+  Kernel kernel{Kernel::Type::seed};
+};
+
+struct Pair {
+  std::size_t j;
+  double dx, dy, r2, w;
+};
+
+// Calls f(Pair) for each neighbour j of i with w(r_ij, ratio·(Δr_i+Δr_j)/2) > 0 and include(j).
+template <class Include, class F>
+inline void for_each_pair(const Cloud& c, double ratio, std::size_t i, Include&& include, F&& f) {
+  const double xi = c.x[i], yi = c.y[i], si = c.spacing[i];
+  for (const auto jj : c.neighbours->of(i)) {
+    const auto j = static_cast<std::size_t>(jj);
+    if (!include(j)) continue;
+    const double dx = c.periodicity.dx(xi, c.x[j]);
+    const double dy = c.y[j] - yi;
+    const double r2 = dx * dx + dy * dy;
+    const double re = ratio * 0.5 * (si + c.spacing[j]);
+    if (r2 >= re * re) continue;
+    const double w = c.kernel(std::sqrt(r2), re);
+    if (w <= 0.0) continue;
+    f(Pair{j, dx, dy, r2, w});
+  }
+}
+
+inline constexpr auto all_neighbours = [](std::size_t) { return true; };
+
+inline double number_density_at(const Cloud& c, double ratio, std::size_t i) {
+  double n = 0.0;
+  for_each_pair(c, ratio, i, all_neighbours, [&](const Pair& p) { n += p.w; });
+  return n;
+}
+
+// λ_i (eq. 10); 0 for an isolated particle.
+inline double lambda_at(const Cloud& c, double ratio, std::size_t i) {
+  double num = 0.0, den = 0.0;
+  for_each_pair(c, ratio, i, all_neighbours, [&](const Pair& p) {
+    num += p.r2 * p.w;
+    den += p.w;
+  });
+  return den > 0.0 ? num / den : 0.0;
+}
+
+template <class Include, class Value>
+inline void gradient_at(const Cloud& c, double ratio, std::size_t i, double phi_ref, double n_i,
+                        Include&& include, Value&& value, double& gx, double& gy) {
+  double sx = 0.0, sy = 0.0;
+  for_each_pair(c, ratio, i, include, [&](const Pair& p) {
+    const double f = (value(p.j) - phi_ref) * p.w / p.r2;
+    sx += f * p.dx;
+    sy += f * p.dy;
+  });
+  const double s = n_i > 0.0 ? kDim / n_i : 0.0;
+  gx = s * sx;
+  gy = s * sy;
+}
+
+template <class Include, class ValueU, class ValueV>
+inline double divergence_at(const Cloud& c, double ratio, std::size_t i, double ui, double vi,
+                            double n_i, Include&& include, ValueU&& u, ValueV&& v) {
+  double s = 0.0;
+  for_each_pair(c, ratio, i, include, [&](const Pair& p) {
+    s += ((u(p.j) - ui) * p.dx + (v(p.j) - vi) * p.dy) * p.w / p.r2;
+  });
+  return n_i > 0.0 ? kDim / n_i * s : 0.0;
+}
+
+// Σ κ_ij N_ij (φ_j − φ_i) w_ij with N_ij = ½(N_i + N_j); norm = N (2d/(λ n) per particle).
+template <class Include, class Value, class Coefficient>
+inline double laplacian_at(const Cloud& c, double ratio, std::size_t i, double phi_i,
+                           std::span<const double> norm, Include&& include, Value&& value,
+                           Coefficient&& kappa) {
+  double s = 0.0;
+  for_each_pair(c, ratio, i, include, [&](const Pair& p) {
+    s += kappa(p.j) * 0.5 * (norm[i] + norm[p.j]) * (value(p.j) - phi_i) * p.w;
+  });
+  return s;
+}
+
+// Whole-cloud versions (OpenMP loops), all neighbours included.
+void number_density(const Cloud& c, double ratio, std::span<double> n);
+void lambda(const Cloud& c, double ratio, std::span<double> lam);
+// N_i = 2d/(λ_i n_i) from local values (0 where undefined).
+void laplacian_norm_local(std::span<const double> lam, std::span<const double> n,
+                          std::span<double> norm);
+void gradient(const Cloud& c, double ratio, std::span<const double> phi, std::span<const double> n,
+              bool stabilised_min, std::span<double> gx, std::span<double> gy);
+void corrected_gradient(const Cloud& c, double ratio, std::span<const double> phi,
+                        std::span<double> gx, std::span<double> gy);
+void divergence(const Cloud& c, double ratio, std::span<const double> u, std::span<const double> v,
+                std::span<const double> n, std::span<double> out);
+void laplacian(const Cloud& c, double ratio, std::span<const double> phi,
+               std::span<const double> norm, std::span<double> out);
+
+// n⁰ and λ⁰ of the kernel on an infinite square lattice of unit spacing with r_e = ratio.
+struct LatticeValues {
+  double n0 = 0.0, lambda0 = 0.0;
+};
+LatticeValues lattice_values(const Kernel& kernel, double ratio);
+
+}  // namespace boilcht::fluid

@@ -1,0 +1,74 @@
+#include "fluid_frame.hpp"
+
+#include <boilcht/fluid/particles.hpp>
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include "vtk_xml_file.hpp"
+
+namespace boilcht::output {
+
+namespace {
+
+template <class Values>
+void add_scalar(vtkPolyData* poly, const char* name, const Values& values) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (std::size_t k = 0; k < values.size(); ++k) a->SetValue(static_cast<vtkIdType>(k), static_cast<double>(values[k]));
+  poly->GetPointData()->AddArray(a);
+}
+
+template <class Values>
+void add_integer(vtkPolyData* poly, const char* name, const Values& values) {
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (std::size_t k = 0; k < values.size(); ++k) a->SetValue(static_cast<vtkIdType>(k), static_cast<int>(values[k]));
+  poly->GetPointData()->AddArray(a);
+}
+
+}  // namespace
+
+void write_fluid_frame(const std::filesystem::path& file, const fluid::ParticleSet& p) {
+  const auto n = static_cast<vtkIdType>(p.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> vertices;
+  vertices->AllocateExact(n, n);
+  vtkNew<vtkDoubleArray> velocity;
+  velocity->SetName("velocity_m_s");
+  velocity->SetNumberOfComponents(3);
+  velocity->SetNumberOfTuples(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    points->SetPoint(k, p.x[i], p.y[i], 0.0);
+    vertices->InsertNextCell(1, &k);
+    velocity->SetTuple3(k, p.u[i], p.v[i], 0.0);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetVerts(vertices);
+  poly->GetPointData()->AddArray(velocity);
+  add_scalar(poly, "pressure_Pa", p.pressure);
+  add_scalar(poly, "temperature_K", p.temperature);
+  add_integer(poly, "kind", p.kind);
+  add_integer(poly, "phase", p.phase);
+  add_scalar(poly, "density_kg_m3", p.density);
+  add_scalar(poly, "spacing_m", p.spacing);
+  add_scalar(poly, "number_density", p.number_density);
+  add_integer(poly, "free_surface", p.free_surface);
+
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  write_vtk_xml(*writer, poly, file);
+}
+
+}  // namespace boilcht::output

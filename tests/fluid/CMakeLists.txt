@@ -1,0 +1,30 @@
+# fluid tests: unit (kernel, neighbour search, operators, solvers) and verification (hydrostatic,
+# conduction, Poiseuille, dam break). Benchmarks (label bench) are not run by default.
+function(boilcht_fluid_test name label)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE boilcht_fluid_internal GTest::gtest_main)
+  boilcht_warnings(${name})
+  gtest_discover_tests(${name} TEST_PREFIX "fluid." PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+boilcht_fluid_test(test_fluid_kernel unit)
+boilcht_fluid_test(test_fluid_neighbours unit)
+boilcht_fluid_test(test_fluid_operators unit)
+boilcht_fluid_test(test_fluid_solver unit)
+boilcht_fluid_test(test_fluid_verification verification)
+target_compile_definitions(test_fluid_verification PRIVATE
+  BOILCHT_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/reference")
+
+if(BOILCHT_BUILD_BENCH)
+  if(NOT TARGET benchmark::benchmark)
+    find_package(benchmark QUIET)
+  endif()
+  if(TARGET benchmark::benchmark)
+    add_executable(bench_fluid bench_fluid.cpp)
+    target_link_libraries(bench_fluid PRIVATE boilcht_fluid_internal benchmark::benchmark)
+    boilcht_warnings(bench_fluid)
+    # Named without "fluid" so that `ctest -R fluid` does not pick the benchmark up.
+    add_test(NAME bench_mps_dam_break COMMAND bench_fluid)
+    set_tests_properties(bench_mps_dam_break PROPERTIES LABELS bench)
+  endif()
+endif()

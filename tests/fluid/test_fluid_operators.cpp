@@ -1,0 +1,138 @@
+// MPS operators (method.md §2) alone, on clouds built here:
+//  - lattice: number density = n⁰, exact gradient of a linear field (eq. 6), exact divergence of a
+//    linear field (eq. 8), Laplacian of x² = 2 (eq. 10) — to round-off;
+//  - jittered clouds (±20 % Δr uniform jitter), refined 3 times: observed order of the error of
+//    the gradient and the Laplacian of a smooth field, and exactness of the corrected gradient
+//    for a linear field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "kernel.hpp"
+#include "neighbour_search.hpp"
+#include "operators.hpp"
+
+using namespace boilcht::fluid;
+
+namespace {
+struct TestCloud {
+  std::vector<double> x, y, s;
+  NeighbourList list;
+  Cloud cloud(const Kernel& k) const { return Cloud{x, y, s, &list, Periodicity{}, k}; }
+  std::vector<std::size_t> interior;  // at least max r_e from the edge of the cloud
+};
+
+TestCloud make(int n, double jitter, double kmax, unsigned seed = 7) {
+  TestCloud c;
+  const double dr = 1.0 / n;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      c.x.push_back((i + 0.5) * dr + jitter * dr * u(rng));
+      c.y.push_back((j + 0.5) * dr + jitter * dr * u(rng));
+      c.s.push_back(dr);
+    }
+  std::vector<double> radius(c.s.size(), kmax * dr);
+  c.list.build(c.x, c.y, radius, Periodicity{});
+  // Pair-averaged normalisations reach one more kernel radius: stay 2 r_e + Δr from the edge.
+  const double margin = (2.0 * kmax + 1.0) * dr;
+  for (std::size_t k = 0; k < c.x.size(); ++k)
+    if (c.x[k] > margin && c.x[k] < 1 - margin && c.y[k] > margin && c.y[k] < 1 - margin)
+      c.interior.push_back(k);
+  return c;
+}
+}  // namespace
+
+class FluidOperatorsLattice : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FluidOperatorsLattice, ExactOnLattice) {
+  const Kernel kernel = make_kernel(GetParam());
+  const double k_nd = 2.1, k_lap = 3.1;
+  TestCloud c = make(32, 0.0, k_lap);
+  const Cloud cl = c.cloud(kernel);
+  const std::size_t n = c.x.size();
+  std::vector<double> nd(n), nl(n), lam(n), norm(n), gx(n), gy(n), dv(n), lap(n), phi(n), psi(n), uu(n), vv(n);
+  number_density(cl, k_nd, nd);
+  number_density(cl, k_lap, nl);
+  lambda(cl, k_lap, lam);
+  laplacian_norm_local(lam, nl, norm);
+  const LatticeValues ref = lattice_values(kernel, k_nd);
+  const LatticeValues refl = lattice_values(kernel, k_lap);
+  for (std::size_t i = 0; i < n; ++i) {
+    phi[i] = 3.0 * c.x[i] - 2.0 * c.y[i] + 1.0;
+    psi[i] = c.x[i] * c.x[i];
+    uu[i] = 2.0 * c.x[i] + 0.5 * c.y[i];
+    vv[i] = -0.3 * c.x[i] + 4.0 * c.y[i];
+  }
+  gradient(cl, k_nd, phi, nd, false, gx, gy);
+  divergence(cl, k_nd, uu, vv, nd, dv);
+  laplacian(cl, k_lap, psi, norm, lap);
+  double e_n = 0, e_l = 0, e_g = 0, e_d = 0, e_lap = 0;
+  const double dr2 = c.s[0] * c.s[0];
+  for (const auto i : c.interior) {
+    e_n = std::max(e_n, std::abs(nd[i] - ref.n0));
+    e_l = std::max(e_l, std::abs(lam[i] / dr2 - refl.lambda0));
+    e_g = std::max({e_g, std::abs(gx[i] - 3.0), std::abs(gy[i] + 2.0)});
+    e_d = std::max(e_d, std::abs(dv[i] - 6.0));
+    e_lap = std::max(e_lap, std::abs(lap[i] - 2.0));
+  }
+  std::printf("%s lattice: |n - n0| %.2e, |lambda - lambda0| %.2e, grad %.2e, div %.2e, lap(x^2) - 2 %.2e\n",
+              GetParam(), e_n, e_l, e_g, e_d, e_lap);
+  EXPECT_LT(e_n, 1e-12);
+  EXPECT_LT(e_l, 1e-12);
+  EXPECT_LT(e_g, 1e-10);
+  EXPECT_LT(e_d, 1e-10);
+  EXPECT_LT(e_lap, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, FluidOperatorsLattice, ::testing::Values("seed", "standard"));
+
+TEST(FluidOperatorsJittered, ConvergenceRates) {
+  const Kernel kernel = make_kernel("seed");
+  const double k_nd = 2.1, k_lap = 3.1, jitter = 0.2;
+  auto f = [](double x, double y) { return std::sin(2.0 * x) * std::cos(1.5 * y); };
+  auto fx = [](double x, double y) { return 2.0 * std::cos(2.0 * x) * std::cos(1.5 * y); };
+  auto flap = [](double x, double y) { return -6.25 * std::sin(2.0 * x) * std::cos(1.5 * y); };
+  const int ns[] = {20, 40, 80};
+  double eg[3], ec[3], el[3], elin[3];
+  for (int r = 0; r < 3; ++r) {
+    TestCloud c = make(ns[r], jitter, k_lap, 11 + r);
+    const Cloud cl = c.cloud(kernel);
+    const std::size_t n = c.x.size();
+    std::vector<double> nd(n), nl(n), lam(n), norm(n), gx(n), gy(n), cx(n), cy(n), lap(n), phi(n), lin(n), lx(n), ly(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      phi[i] = f(c.x[i], c.y[i]);
+      lin[i] = 3.0 * c.x[i] - 2.0 * c.y[i];
+    }
+    number_density(cl, k_nd, nd);
+    number_density(cl, k_lap, nl);
+    lambda(cl, k_lap, lam);
+    laplacian_norm_local(lam, nl, norm);
+    gradient(cl, k_nd, phi, nd, false, gx, gy);
+    corrected_gradient(cl, k_nd, phi, cx, cy);
+    corrected_gradient(cl, k_nd, lin, lx, ly);
+    laplacian(cl, k_lap, phi, norm, lap);
+    double sg = 0, sc = 0, sl = 0, slin = 0;
+    for (const auto i : c.interior) {
+      sg += std::pow(gx[i] - fx(c.x[i], c.y[i]), 2);
+      sc += std::pow(cx[i] - fx(c.x[i], c.y[i]), 2);
+      sl += std::pow(lap[i] - flap(c.x[i], c.y[i]), 2);
+      slin = std::max({slin, std::abs(lx[i] - 3.0), std::abs(ly[i] + 2.0)});
+    }
+    const double m = static_cast<double>(c.interior.size());
+    eg[r] = std::sqrt(sg / m);
+    ec[r] = std::sqrt(sc / m);
+    el[r] = std::sqrt(sl / m);
+    elin[r] = slin;
+    std::printf("jittered N = %d^2: RMS error grad eq.6 %.3e, corrected grad %.3e, Laplacian eq.10 %.3e; "
+                "corrected grad of linear field max err %.2e\n", ns[r], eg[r], ec[r], el[r], elin[r]);
+  }
+  const double p_g = std::log2(eg[1] / eg[2]), p_c = std::log2(ec[1] / ec[2]), p_l = std::log2(el[1] / el[2]);
+  std::printf("observed orders (40 -> 80): grad eq.6 %.2f, corrected grad %.2f, Laplacian eq.10 %.2f\n",
+              p_g, p_c, p_l);
+  for (double e : elin) EXPECT_LT(e, 1e-10);  // corrective matrix: exact for linear fields
+  EXPECT_GT(p_c, 0.9);                        // first order or better on jittered clouds
+}

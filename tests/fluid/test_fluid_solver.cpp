@@ -1,0 +1,153 @@
+// FluidSolver behaviour: cloud construction, mass conservation, thread-count independence,
+// failure reporting, configuration checks, wall heat hooks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "boilcht/fluid/fluid.hpp"
+#include "setup.hpp"
+
+using namespace boilcht::fluid;
+
+namespace {
+FluidConfig shear_channel(int threads) {
+  FluidConfig c;
+  const double dr = 1.0e-3;
+  c.domain = {0.0, 0.0, 10 * dr, 16 * dr};
+  c.periodic_x = true;
+  c.bottom.present = c.top.present = true;
+  c.top.tangential_velocity_m_s = 0.01;  // Couette-type shear
+  c.blocks.push_back({c.domain, 293.15, 0.0, 0.0});
+  c.spacing_m = dr;
+  c.gravity_x_m_s2 = 0.05;
+  c.gravity_y_m_s2 = 0.0;
+  c.liquid.viscosity_Pa_s = 0.05;
+  c.bottom.thermal = WallThermal::temperature;
+  c.bottom.temperature_K = 303.15;
+  c.threads = threads;
+  return c;
+}
+}  // namespace
+
+TEST(FluidSolverUnit, BuildsTankWithWallAndDummyLayers) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 0.02, 0.03};
+  c.bottom.present = c.left.present = c.right.present = true;
+  c.blocks.push_back({{0.0, 0.0, 0.01, 0.02}, 300.0, 0.0, 0.0});
+  c.spacing_m = 1.0e-3;
+  const ParticleSet ps = build_particles(c);
+  std::size_t nf = 0, nw = 0, nd = 0;
+  for (auto k : ps.kind) (k == Kind::fluid ? nf : k == Kind::wall ? nw : nd)++;
+  // 10 × 20 fluid; r_e = 3.1 Δr → 3 layers (1 wall + 2 dummy) on each of three sides.
+  EXPECT_EQ(wall_layers(3.1), 3);
+  EXPECT_EQ(wall_layers(2.1), 2);
+  EXPECT_EQ(wall_layers(4.0), 4);
+  EXPECT_EQ(nf, 200u);
+  EXPECT_EQ(nw, 20u + 30u + 30u + 2u);           // bottom row + two side columns + 2 corners
+  EXPECT_EQ(nw + nd, 3u * 20u + 2u * 3u * 30u + 2u * 9u);  // bottom band + side bands + corners
+  std::printf("tank: %zu fluid, %zu wall, %zu dummy\n", nf, nw, nd);
+}
+
+TEST(FluidSolverUnit, MassConservedAndThreadCountIndependent) {
+  FluidSolver a(shear_channel(1));
+  const std::size_t n0 = a.fluid_particle_count();
+  for (int k = 0; k < 40; ++k) a.step(a.max_dt());
+  FluidSolver b(shear_channel(2));
+  for (int k = 0; k < 40; ++k) b.step(b.max_dt());
+  EXPECT_EQ(a.fluid_particle_count(), n0);
+  const ParticleSet &pa = a.particles(), &pb = b.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  double dx = 0, du = 0, dp = 0, dT = 0, umax = 0, pmax = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    dx = std::max({dx, std::abs(pa.x[i] - pb.x[i]), std::abs(pa.y[i] - pb.y[i])});
+    du = std::max({du, std::abs(pa.u[i] - pb.u[i]), std::abs(pa.v[i] - pb.v[i])});
+    dp = std::max(dp, std::abs(pa.pressure[i] - pb.pressure[i]));
+    dT = std::max(dT, std::abs(pa.temperature[i] - pb.temperature[i]));
+    umax = std::max(umax, std::hypot(pa.u[i], pa.v[i]));
+    pmax = std::max(pmax, std::abs(pa.pressure[i]));
+  }
+  std::printf("1 vs 2 threads after 40 steps: |dx| %.1e m, |du| %.1e m/s (|u|max %.1e), |dP| %.1e Pa "
+              "(|P|max %.1e), |dT| %.1e K\n", dx, du, umax, dp, pmax, dT);
+  EXPECT_LT(dx, 1e-12);
+  EXPECT_LT(du, 1e-9 * std::max(umax, 1e-3));
+  EXPECT_LT(dp, 1e-6 * std::max(pmax, 1.0));
+  EXPECT_LT(dT, 1e-10);
+  EXPECT_GT(a.total_wall_heat_J_m(), 0.0);
+}
+
+TEST(FluidSolverUnit, ParticleLeavingDomainThrowsWithWhereAndWhen) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 0.01, 0.02};
+  c.left.present = c.right.present = true;  // no bottom: the fluid falls out
+  c.blocks.push_back({{0.0, 0.0, 0.01, 0.005}, 293.15, 0.0, 0.0});
+  c.spacing_m = 1.0e-3;
+  FluidSolver s(c);
+  try {
+    for (int k = 0; k < 10000; ++k) s.step(s.max_dt());
+    FAIL() << "expected FluidFailure";
+  } catch (const FluidFailure& e) {
+    std::printf("FluidFailure: %s\n", e.what());
+    EXPECT_GE(e.particle(), 0);
+    EXPECT_LT(e.y_m(), 0.0);
+    EXPECT_GT(e.time_s(), 0.0);
+    EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos);
+  }
+}
+
+TEST(FluidSolverUnit, RejectsInvalidConfiguration) {
+  FluidConfig c = shear_channel(0);
+  c.kernel = "cubic";
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.pressure_solver = "gmres";
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.left.present = true;  // periodic with a side wall
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.domain.x_max = 10.5e-3;  // not a whole number of spacings
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.blocks.clear();
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+}
+
+TEST(FluidSolverUnit, PressureSolversAgree) {
+  double p_ref = 0.0;
+  for (const char* name : {"cholmod", "cg_ic", "cg_jacobi", "bicgstab"}) {
+    FluidConfig c = shear_channel(0);
+    c.gravity_y_m_s2 = -9.80665;
+    c.top.present = false;
+    c.domain.y_max = 24e-3;  // free surface at 16 Δr
+    c.blocks[0].region.y_max = 16e-3;
+    c.pressure_solver = name;
+    FluidSolver s(c);
+    s.step(1.0e-4);
+    double pb = 0.0;  // mean bottom-row fluid pressure
+    int m = 0;
+    for (std::size_t i = 0; i < s.particles().size(); ++i)
+      if (s.particles().kind[i] == Kind::fluid && s.particles().y[i] < 1e-3) {
+        pb += s.particles().pressure[i];
+        ++m;
+      }
+    pb /= m;
+    if (p_ref == 0.0) p_ref = pb;
+    std::printf("%-9s: bottom-row pressure %.6f Pa, %d iterations, residual %.1e\n", name, pb,
+                s.last_step().pressure_iterations, s.last_step().pressure_residual);
+    EXPECT_NEAR(pb, p_ref, 1e-5 * std::abs(p_ref));
+  }
+}
+
+TEST(FluidSolverUnit, WallTemperatureHookAndHeatReset) {
+  FluidSolver s(shear_channel(0));
+  std::size_t wall = 0;
+  while (s.particles().kind[wall] == Kind::fluid) ++wall;
+  s.set_wall_temperature(wall, 350.0);
+  EXPECT_DOUBLE_EQ(s.particles().temperature[wall], 350.0);
+  EXPECT_THROW(s.set_wall_temperature(0, 350.0), ConfigError);  // particle 0 is fluid
+  s.step(s.max_dt());
+  EXPECT_GT(s.total_wall_heat_J_m(), 0.0);
+  s.reset_wall_heat();
+  EXPECT_EQ(s.total_wall_heat_J_m(), 0.0);
+}
