@@ -2,6 +2,7 @@
 add_library(boilcht_app STATIC
   scene_reader.cpp
   scene.cpp
+  scene_fluid.cpp
   power_table_csv.cpp
   cost_estimate.cpp
   simulation.cpp
@@ -11,10 +12,12 @@ add_library(boilcht_app STATIC
   output/pvd_collection.cpp
   output/timeseries.cpp
   output/vtk_xml_file.cpp
-  output/heater_frame.cpp)
+  output/heater_frame.cpp
+  output/fluid_frame.cpp
+  output/summary.cpp)
 target_include_directories(boilcht_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(boilcht_app PUBLIC BOILCHT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(boilcht_app PUBLIC boilcht::heater tomlplusplus::tomlplusplus fmt::fmt
+target_link_libraries(boilcht_app PUBLIC boilcht::heater boilcht::fluid boilcht::coupling tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 boilcht_warnings(boilcht_app)
 

@@ -39,10 +39,27 @@ std::string cost_estimate(const Scene& scene) {
     for (const auto& layer : h.layers) rows += layer.cells;
     const long cells = rows * h.cells_x;
     out += fmt::format("#   heater cells: {} ({} x {})\n", cells, h.cells_x, rows);
-    out += fmt::format("#   heater unknowns: {} temperatures + {} energy integrals\n", cells, 3 + h.cells_x);
+    // The ODE state: one temperature per cell, the energy through each top and bottom face cell
+    // and the generated energy.
+    out += fmt::format("#   heater unknowns: {} temperatures + {} energy integrals\n", cells, 2 * h.cells_x + 1);
     out += fmt::format("#   CVODE steps (rough estimate): {:.0f}\n", estimated_cvode_steps(h, scene.run));
   }
-  out += "#   fluid particles: 0 (physics.fluid = \"none\")\n";
+  if (scene.fluid) {
+    const auto& f = *scene.fluid;
+    double area = 0.0;
+    for (const auto& b : f.blocks) area += (b.region.x_max - b.region.x_min) * (b.region.y_max - b.region.y_min);
+    const double particles = area / (f.spacing_m * f.spacing_m);
+    // Explicit conduction limit of method.md §7 with the lattice λ ≈ 0.3 Δr² (r_e = 3.1 Δr).
+    const double alpha = f.liquid.conductivity_W_mK / (f.liquid.density_kg_m3 * f.liquid.specific_heat_J_kgK);
+    const double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
+    const double dt = std::min(f.dt_max_s, f.diffusion_factor * 0.3 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
+    out += fmt::format("#   fluid particles: about {:.0f} (fluid only; walls and dummies add a layer of r_e around)\n",
+                       particles);
+    out += fmt::format("#   fluid time step: at most {:.3e} s from diffusion (the flow's CFL limit comes on top)\n", dt);
+    out += fmt::format("#   fluid steps: about {:.0f}\n", std::ceil(scene.run.end_time_s / dt));
+  } else {
+    out += "#   fluid particles: 0 (physics.fluid = \"none\")\n";
+  }
   return out;
 }
 

@@ -136,6 +136,27 @@ heater::HeaterConfig read_heater(const SceneTable& t, const RunConfig& run, bool
   return h;
 }
 
+// The heater's wetted face is y = 0, x in [0, width_m]; the fluid's bottom wall must lie on it.
+void check_heater_meets_fluid(const heater::HeaterConfig& h, const fluid::FluidConfig& f, const SceneTable& root,
+                              const SceneTable& fluid) {
+  const SceneTable domain = fluid.table("domain");
+  const double tol = 1e-9 * h.width_m;
+  if (std::abs(f.domain.y_min) > tol) {
+    domain.fail("y_min_m", "must be 0: the heater's wetted face is at y = 0");
+  }
+  if (std::abs(f.domain.x_min) > tol || std::abs(f.domain.x_max - h.width_m) > tol) {
+    domain.fail("x_max_m", fmt::format("the fluid must span the heater's wetted face exactly: x from 0 to "
+                                       "heater.width_m = {} m (got {} to {})",
+                                       h.width_m, f.domain.x_min, f.domain.x_max));
+  }
+  if (h.top.bc != FaceBc::coupled) {
+    root.table("heater").table("top").fail("bc", "with a fluid the wetted face must be \"coupled\"");
+  }
+  if (h.periodic_sides != f.periodic_x) {
+    fluid.fail("periodic_x", "must match heater.sides.bc (both periodic or neither)");
+  }
+}
+
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
@@ -154,15 +175,20 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   const SceneTable physics = root.table("physics");
   scene.physics.heater = physics.boolean("heater", true);
   scene.physics.fluid = physics.text("fluid", "none", {"none", "mps"});
-  if (scene.physics.fluid == "mps") {
-    physics.fail("fluid", "the MPS fluid is not yet available from scene files in this version "
-                          "(only physics.fluid = \"none\")");
-  }
   if (!scene.physics.heater && scene.physics.fluid == "none") {
     physics.fail("heater", "with heater = false and fluid = \"none\" there is nothing to simulate");
   }
   if (scene.physics.heater) {
     scene.heater = read_heater(root.table("heater"), scene.run, scene.physics.fluid != "none");
+  }
+  if (scene.physics.fluid == "mps") {
+    bool bottom_coupled = false;
+    const SceneTable fluid = root.table("fluid");
+    scene.fluid = read_fluid(fluid, scene.physics.heater, bottom_coupled);
+    if (scene.heater) {
+      check_heater_meets_fluid(*scene.heater, *scene.fluid, root, fluid);
+      scene.coupling = read_coupling(root.table("coupling"));
+    }
   }
 
   reader.reject_unknown_keys();

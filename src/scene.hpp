@@ -1,6 +1,8 @@
 // A scene file turned into typed, validated configurations for each module (interface.md).
 #pragma once
 
+#include <boilcht/coupling/coupling_scheme.hpp>
+#include <boilcht/fluid/fluid.hpp>
 #include <boilcht/heater/heater.hpp>
 
 #include <filesystem>
@@ -22,16 +24,26 @@ struct PhysicsConfig {
   std::string fluid = "none";
 };
 
+using coupling::CouplingConfig;
+
 struct Scene {
   std::filesystem::path file;
   RunConfig run;
   PhysicsConfig physics;
   std::optional<heater::HeaterConfig> heater;
+  std::optional<fluid::FluidConfig> fluid;
+  CouplingConfig coupling;          // used when both a heater and a fluid are present
   toml::table resolved;   // every key as run, defaults included
 };
 
 // Loads, validates and resolves a scene. Throws InputError (file, line, key, reason).
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+class SceneTable;
+// [fluid] and [coupling] (scene_fluid.cpp). bottom_coupled: the fluid's bottom wall is the
+// heater's wetted face.
+fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bottom_coupled);
+CouplingConfig read_coupling(const SceneTable& t);
 
 // Reads a power table CSV (columns time_s,power_density_W_m3). Throws InputError.
 void read_power_table(const std::filesystem::path& file, std::vector<double>& time_s,

@@ -1,18 +1,29 @@
+// The run driver: builds only the modules the scene switches on, advances them window by window
+// to each output time and writes the outputs. One window (coupled scenes):
+//   dt = min(fluid.max_dt(), next output − t)  →  scheme.advance(t + dt)  →  audit, onset
 #include "simulation.hpp"
 
+#include <boilcht/coupling/boiling_onset.hpp>
+#include <boilcht/coupling/coupling_scheme.hpp>
+#include <boilcht/coupling/wall_exchanger.hpp>
+#include <boilcht/fluid/fluid.hpp>
 #include <boilcht/heater/heater.hpp>
 
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
+#include "output/fluid_frame.hpp"
 #include "output/heater_frame.hpp"
 #include "output/pvd_collection.hpp"
+#include "output/summary.hpp"
 #include "output/timeseries.hpp"
 #include "progress.hpp"
 #include "run_log.hpp"
@@ -20,6 +31,8 @@
 namespace boilcht {
 
 namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // Output times: 0, Δ, 2Δ, ... and end_time_s itself when it is not a multiple of Δ.
 std::vector<double> output_times(const RunConfig& run) {
@@ -30,111 +43,284 @@ std::vector<double> output_times(const RunConfig& run) {
   return times;
 }
 
-const std::vector<std::string> heater_columns = {
-    "time_s",           "power_density_W_m3",  "heater_T_max_K",    "heater_T_mean_K",
-    "wall_T_mean_K",    "wall_T_max_K",        "wall_heat_flux_W_m2", "energy_generated_J_m",
-    "energy_stored_J_m", "energy_out_J_m",     "energy_balance_rel", "heater_cvode_steps"};
-
-std::vector<double> heater_row(const heater::HeaterSolver& h) {
-  const double t = h.time();
-  const std::vector<double> wall = h.top_face_temperature();
-  double wall_mean = 0.0, wall_max = wall.front();
-  const auto& xf = h.mesh().x_faces_m;
-  for (std::size_t i = 0; i < wall.size(); ++i) {
-    wall_mean += wall[i] * (xf[i + 1] - xf[i]);
-    wall_max = std::max(wall_max, wall[i]);
+std::vector<std::string> columns(bool heater, bool fluid) {
+  std::vector<std::string> c = {"time_s",         "power_density_W_m3", "heater_T_max_K",       "heater_T_mean_K",
+                                "wall_T_mean_K",  "wall_T_max_K",       "wall_heat_flux_W_m2",  "energy_generated_J_m",
+                                "energy_stored_J_m", "energy_out_J_m",  "energy_balance_rel",   "heater_cvode_steps"};
+  if (fluid) {
+    for (const char* name : {"fluid_particles", "dt_s", "pressure_iterations", "fluid_kinetic_energy_J_m",
+                             "fluid_energy_J_m", "fluid_energy_balance_rel"}) {
+      c.emplace_back(name);
+    }
   }
-  wall_mean /= xf.back() - xf.front();
-  const heater::EnergyLedger e = h.energy();
-  return {t,
-          h.power_density(t),
-          h.max_temperature(),
-          h.mean_temperature(),
-          wall_mean,
-          wall_max,
-          h.wall_heat_flux_W_m2(),
-          e.generated_J_m,
-          e.stored_J_m,
-          e.out_J_m(),
-          e.balance_rel(),
-          static_cast<double>(h.statistics().steps)};
+  if (heater && fluid) {
+    for (const char* name : {"fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
+                             "wall_superheat_K", "thermal_layer_thickness_m", "onset_superheat_hsu_K",
+                             "onset_superheat_davis_anderson_K"}) {
+      c.emplace_back(name);
+    }
+  }
+  return c;
+}
+
+double area_mean(const std::vector<double>& values, const std::vector<double>& faces) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) s += values[i] * (faces[i + 1] - faces[i]);
+  return s / (faces.back() - faces.front());
 }
 
 std::string resolved_text(const Scene& scene) {
   std::ostringstream out;
-  out << "# boilcht " << BOILCHT_VERSION << ": " << scene.file.string()
-      << " as run, every default filled in\n"
+  out << "# boilcht " << BOILCHT_VERSION << ": " << scene.file.string() << " as run, every default filled in\n"
       << scene.resolved << "\n";
   return out.str();
 }
 
+// Everything one run holds: the modules the scene asked for and the running audit.
+class Run {
+ public:
+  Run(const Scene& scene, const RunOptions& options)
+      : scene_(scene), options_(options), log_(options.out_dir / "run.log") {
+    try {
+      if (scene.heater) heater_.emplace(*scene.heater);
+      if (scene.fluid) {
+        fluid::FluidConfig config = *scene.fluid;
+        config.threads = options.threads;
+        fluid_.emplace(config);
+        fluid_energy0_ = fluid_->thermal_energy_J_m();
+        bulk_temperature_K_ = config.blocks.front().temperature_K;
+      }
+      if (heater_ && fluid_) {
+        exchanger_.emplace(*heater_, *fluid_);
+        scheme_ = coupling::make_coupling_scheme(scene.coupling, *heater_, *fluid_, *exchanger_);
+      }
+    } catch (const heater::ConfigError& e) {
+      throw InputError(fmt::format("{}: heater: {}", scene.file.string(), e.what()));
+    } catch (const fluid::ConfigError& e) {
+      throw InputError(fmt::format("{}: fluid: {}", scene.file.string(), e.what()));
+    } catch (const coupling::MappingError& e) {
+      throw InputError(fmt::format("{}: coupling: {}", scene.file.string(), e.what()));
+    }
+  }
+
+  void execute() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    std::error_code ec;
+    std::filesystem::create_directories(options_.out_dir, ec);
+    if (heater_) std::filesystem::create_directories(options_.out_dir / "heater", ec);
+    if (fluid_) std::filesystem::create_directories(options_.out_dir / "fluid", ec);
+    if (ec) throw InputError(fmt::format("{}: cannot create the output folder ({})", options_.out_dir.string(), ec.message()));
+    output::write_file_atomically(options_.out_dir / "scene.resolved.toml", resolved_text(scene_));
+    log_.line(fmt::format("boilcht {}", BOILCHT_VERSION));
+    log_.line(fmt::format("command: {}", options_.command_line));
+    log_.line(fmt::format("scene: {}", scene_.file.string()));
+    log_.line(fmt::format("threads: {}", options_.threads));
+    log_.line(fmt::format("physics: heater = {}, fluid = \"{}\"{}", scene_.physics.heater, scene_.physics.fluid,
+                          scheme_ ? ", coupling = \"" + scene_.coupling.scheme + "\"" : ""));
+    if (fluid_) log_.line(fmt::format("fluid particles: {} (all kinds), {} fluid", fluid_->particles().size(),
+                                      fluid_->fluid_particle_count()));
+
+    output::Timeseries series(options_.out_dir / "timeseries.csv", columns(heater_.has_value(), fluid_.has_value()));
+    output::PvdCollection heater_pvd(options_.out_dir / "heater.pvd");
+    output::PvdCollection fluid_pvd(options_.out_dir / "fluid.pvd");
+    Progress progress(scene_.run.end_time_s, options_.quiet);
+
+    const std::vector<double> times = output_times(scene_.run);
+    double t = 0.0;
+    for (std::size_t frame = 0; frame < times.size(); ++frame) {
+      try {
+        while (t < times[frame]) {
+          t = advance_window(t, times[frame]);
+          progress.update(t, windows_, last_dt_);
+        }
+      } catch (const std::exception& e) {
+        progress.finish();
+        fail(e, frame);
+      }
+      write_frame(frame, times[frame], series, heater_pvd, fluid_pvd);
+    }
+    progress.finish();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    finish_log(wall_s, times.size());
+    write_summary();
+  }
+
+ private:
+  // One window ending at min(t + max dt, t_out); returns the new time (exactly t_out at the end).
+  double advance_window(double t, double t_out) {
+    if (!fluid_) {
+      heater_->advance_to(t_out);
+      last_dt_ = t_out - t;
+      ++windows_;
+      return t_out;
+    }
+    const double dt_max = fluid_->max_dt();
+    const double t_end = t + dt_max >= t_out ? t_out : t + dt_max;
+    last_dt_ = t_end - t;
+    if (scheme_) {
+      const coupling::WindowReport r = scheme_->advance(t_end);
+      fluid_wall_heat_J_m_ += r.fluid_heat_J_m;
+      heater_wall_heat_J_m_ += r.heater_heat_J_m;
+      last_window_ = r;
+      max_iterations_ = std::max(max_iterations_, r.iterations);
+      total_iterations_ += r.iterations;
+    } else {
+      fluid_->reset_wall_heat();
+      fluid_->step(last_dt_);
+    }
+    fluid_heat_in_J_m_ += fluid_->total_wall_heat_J_m();
+    ++windows_;
+    if (scheme_) track_onset(t_end);
+    return t_end;
+  }
+
+  coupling::OnsetIndicators onset() const {
+    const double wall_T = area_mean(heater_->top_face_temperature(), heater_->mesh().x_faces_m);
+    return coupling::boiling_onset(wall_T, bulk_temperature_K_, window_flux(), scene_.fluid->liquid.conductivity_W_mK,
+                                   saturation_);
+  }
+
+  double window_flux() const {
+    const double width = heater_->mesh().x_faces_m.back() - heater_->mesh().x_faces_m.front();
+    return last_dt_ > 0.0 ? last_window_.fluid_heat_J_m / (width * last_dt_) : 0.0;
+  }
+
+  void track_onset(double t) {
+    const coupling::OnsetIndicators o = onset();
+    summary_.note_wall(t, o.wall_superheat_K + saturation_.saturation_temperature_K, heater_->max_temperature(),
+                       saturation_.saturation_temperature_K, o.hsu_met, o.davis_anderson_met);
+  }
+
+  void write_frame(std::size_t frame, double t, output::Timeseries& series, output::PvdCollection& heater_pvd,
+                   output::PvdCollection& fluid_pvd) {
+    std::vector<double> row;
+    if (heater_) {
+      const std::vector<double> wall = heater_->top_face_temperature();
+      const heater::EnergyLedger e = heater_->energy();
+      row = {t,
+             heater_->power_density(t),
+             heater_->max_temperature(),
+             heater_->mean_temperature(),
+             area_mean(wall, heater_->mesh().x_faces_m),
+             *std::max_element(wall.begin(), wall.end()),
+             heater_->wall_heat_flux_W_m2(),
+             e.generated_J_m,
+             e.stored_J_m,
+             e.out_J_m(),
+             e.balance_rel(),
+             static_cast<double>(heater_->statistics().steps)};
+      summary_.note_heater(heater_->max_temperature());
+    } else {
+      row = {t, 0.0, nan, nan, nan, nan, nan, 0.0, 0.0, 0.0, 0.0, 0.0};
+    }
+    if (fluid_) {
+      const double stored = fluid_->thermal_energy_J_m() - fluid_energy0_;
+      const double balance = std::abs(stored - fluid_heat_in_J_m_) /
+                             std::max({std::abs(fluid_heat_in_J_m_), std::abs(stored), 1e-300});
+      row.insert(row.end(), {static_cast<double>(fluid_->fluid_particle_count()), frame > 0 ? last_dt_ : 0.0,
+                             static_cast<double>(fluid_->last_step().pressure_iterations),
+                             fluid_->kinetic_energy_J_m(), stored, frame > 0 ? balance : 0.0});
+    }
+    if (heater_ && fluid_) {
+      const coupling::OnsetIndicators o = onset();
+      row.insert(row.end(), {frame > 0 ? window_flux() : 0.0, heater_wall_heat_J_m_ - fluid_wall_heat_J_m_,
+                             static_cast<double>(last_window_.iterations), o.wall_superheat_K, o.thermal_layer_m,
+                             o.hsu_superheat_K, o.davis_anderson_superheat_K});
+    }
+    series.append(row);
+    if (heater_) {
+      const std::string name = fmt::format("heater/heater_{:06d}.vtr", frame);
+      output::write_heater_frame(options_.out_dir / name, *heater_);
+      heater_pvd.add_frame(t, name);
+    }
+    if (fluid_) {
+      const std::string name = fmt::format("fluid/fluid_{:06d}.vtp", frame);
+      output::write_fluid_frame(options_.out_dir / name, fluid_->particles());
+      fluid_pvd.add_frame(t, name);
+    }
+  }
+
+  [[noreturn]] void fail(const std::exception& e, std::size_t frame) {
+    std::string what;
+    if (const auto* h = dynamic_cast<const heater::SolverFailure*>(&e)) {
+      what = fmt::format("heater: {} (at t = {:.9g} s)", h->what(), h->time_s());
+    } else if (const auto* f = dynamic_cast<const fluid::FluidFailure*>(&e)) {
+      what = fmt::format("fluid: {}", f->what());
+    } else if (const auto* c = dynamic_cast<const coupling::CouplingFailure*>(&e)) {
+      what = fmt::format("coupling: {}", c->what());
+    } else {
+      throw;
+    }
+    what += fmt::format("; between output frames {} and {}", frame - 1, frame);
+    log_.line("FAILED: " + what);
+    if (heater_) log_.statistics(heater_->statistics());
+    log_.flush();
+    write_summary();
+    throw RunFailure(what);
+  }
+
+  void finish_log(double wall_s, std::size_t frames) {
+    if (heater_) {
+      log_.statistics(heater_->statistics());
+      const heater::EnergyLedger e = heater_->energy();
+      log_.line(fmt::format("heater energy: generated {:.9e} J/m, stored {:.9e} J/m, out {:.9e} J/m (top {:.9e}, "
+                            "bottom {:.9e}), balance_rel {:.3e}",
+                            e.generated_J_m, e.stored_J_m, e.out_J_m(), e.out_top_J_m, e.out_bottom_J_m,
+                            e.balance_rel()));
+    }
+    if (fluid_) log_.line(fmt::format("fluid: {} steps", windows_));
+    if (scheme_) {
+      log_.line(fmt::format("coupling: {} windows, iterations mean {:.3f} max {}, heat across the wall {:.9e} J/m, "
+                            "mismatch {:.3e} J/m",
+                            windows_, static_cast<double>(total_iterations_) / std::max<long>(1, windows_),
+                            max_iterations_, fluid_wall_heat_J_m_, heater_wall_heat_J_m_ - fluid_wall_heat_J_m_));
+    }
+    log_.line(fmt::format("frames: {}", frames));
+    log_.line(fmt::format("wall time: {:.3f} s", wall_s));
+    log_.flush();
+  }
+
+  void write_summary() {
+    if (!scheme_) return;
+    const heater::EnergyLedger e = heater_->energy();
+    summary_.set("energy_generated_J_m", e.generated_J_m);
+    summary_.set("energy_stored_J_m", e.stored_J_m);
+    summary_.set("energy_out_J_m", e.out_J_m());
+    summary_.set("energy_balance_rel", e.balance_rel());
+    summary_.set("interface_heat_J_m", fluid_wall_heat_J_m_);
+    summary_.set("interface_energy_mismatch_J_m", heater_wall_heat_J_m_ - fluid_wall_heat_J_m_);
+    summary_.set("coupling_windows", static_cast<double>(windows_));
+    summary_.set("coupling_iterations_max", static_cast<double>(max_iterations_));
+    summary_.set("end_time_s", heater_->time());
+    output::write_file_atomically(options_.out_dir / "summary.json", summary_.json());
+  }
+
+  const Scene& scene_;
+  const RunOptions& options_;
+  RunLog log_;
+  std::optional<heater::HeaterSolver> heater_;
+  std::optional<fluid::FluidSolver> fluid_;
+  std::optional<coupling::WallExchanger> exchanger_;
+  std::unique_ptr<coupling::CouplingScheme> scheme_;
+  coupling::SaturationProperties saturation_;
+  coupling::WindowReport last_window_;
+  output::Summary summary_;
+  double fluid_energy0_ = 0.0;
+  double bulk_temperature_K_ = 0.0;
+  double fluid_heat_in_J_m_ = 0.0;    // every solid particle, cumulative (the fluid's own balance)
+  double fluid_wall_heat_J_m_ = 0.0;  // coupled wall, fluid side, cumulative
+  double heater_wall_heat_J_m_ = 0.0; // coupled wall, heater side, cumulative
+  double last_dt_ = 0.0;
+  long windows_ = 0;
+  long total_iterations_ = 0;
+  int max_iterations_ = 0;
+};
+
 }  // namespace
 
 void run_simulation(const Scene& scene, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  std::optional<heater::HeaterSolver> heater;
-  if (scene.heater) {
-    try {
-      heater.emplace(*scene.heater);
-    } catch (const heater::ConfigError& e) {
-      throw InputError(fmt::format("{}: heater: {}", scene.file.string(), e.what()));
-    }
-  }
-
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir / "heater", ec);
-  if (ec) throw InputError(fmt::format("{}: cannot create the output folder ({})", options.out_dir.string(), ec.message()));
-  output::write_file_atomically(options.out_dir / "scene.resolved.toml", resolved_text(scene));
-
-  RunLog log(options.out_dir / "run.log");
-  log.line(fmt::format("boilcht {}", BOILCHT_VERSION));
-  log.line(fmt::format("command: {}", options.command_line));
-  log.line(fmt::format("scene: {}", scene.file.string()));
-  log.line(fmt::format("threads: {}", options.threads));
-  log.line(fmt::format("physics: heater = {}, fluid = \"{}\"", scene.physics.heater, scene.physics.fluid));
-
-  output::Timeseries series(options.out_dir / "timeseries.csv", heater_columns);
-  output::PvdCollection heater_pvd(options.out_dir / "heater.pvd");
-  Progress progress(scene.run.end_time_s, options.quiet);
-
-  const std::vector<double> times = output_times(scene.run);
-  for (std::size_t frame = 0; frame < times.size(); ++frame) {
-    const double t = times[frame];
-    if (heater) {
-      try {
-        if (frame > 0) heater->advance_to(t);
-      } catch (const heater::SolverFailure& e) {
-        progress.finish();
-        const std::string what = fmt::format("heater: {} (at t = {:.9g} s, between output frames {} and {})",
-                                             e.what(), e.time_s(), frame - 1, frame);
-        log.line("FAILED: " + what);
-        log.statistics(heater->statistics());
-        log.flush();
-        throw RunFailure(what);
-      }
-      series.append(heater_row(*heater));
-      const std::string name = fmt::format("heater/heater_{:06d}.vtr", frame);
-      output::write_heater_frame(options.out_dir / name, *heater);
-      heater_pvd.add_frame(t, name);
-    }
-    if (heater) {
-      const heater::SolverStatistics stats = heater->statistics();
-      progress.update(t, stats.steps, stats.last_step_s);
-    }
-  }
-  progress.finish();
-
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (heater) {
-    log.statistics(heater->statistics());
-    const heater::EnergyLedger e = heater->energy();
-    log.line(fmt::format("energy: generated {:.9e} J/m, stored {:.9e} J/m, out {:.9e} J/m (top {:.9e}, bottom {:.9e}), "
-                         "balance_rel {:.3e}",
-                         e.generated_J_m, e.stored_J_m, e.out_J_m(), e.out_top_J_m, e.out_bottom_J_m, e.balance_rel()));
-  }
-  log.line(fmt::format("frames: {}", times.size()));
-  log.line(fmt::format("wall time: {:.3f} s", wall_s));
-  log.flush();
+  Run run(scene, options);
+  run.execute();
 }
 
 }  // namespace boilcht

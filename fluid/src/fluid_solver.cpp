@@ -51,6 +51,7 @@ struct FluidSolver::Impl {
   LatticeValues lat_nd, lat_lap;
   double time = 0.0;
   StepStats stats;
+  bool neumann_walls = false;  // cfg.wall_pressure == "neumann"
 
   // Work arrays (length N).
   std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
@@ -63,6 +64,7 @@ struct FluidSolver::Impl {
   explicit Impl(const FluidConfig& c)
       : cfg(c), kernel(make_kernel(c.kernel)), k_nd(c.re_number_density), k_lap(c.re_laplacian) {
     validate(cfg);
+    neumann_walls = cfg.wall_pressure == "neumann";
     if (cfg.threads > 0) {
 #ifdef _OPENMP
       omp_set_num_threads(cfg.threads);
@@ -137,12 +139,21 @@ struct FluidSolver::Impl {
   void detect_free_surface() {
     const std::size_t n = ps.size();
     std::size_t count = 0;
+    const Cloud c = cloud();
 #pragma omp parallel for schedule(static) reduction(+ : count)
     for (std::size_t i = 0; i < n; ++i) {
       bool s = false;
-      if (ps.kind[i] != Kind::dummy) {
-        s = ps.number_density[i] < cfg.surface_beta * lat_nd.n0;
-        if (ps.kind[i] == Kind::fluid) s = s || asym[i] > cfg.surface_asymmetry;
+      if (ps.kind[i] == Kind::fluid) {
+        s = ps.number_density[i] < cfg.surface_beta * lat_nd.n0 || asym[i] > cfg.surface_asymmetry;
+      } else if (ps.kind[i] == Kind::wall) {
+        if (neumann_walls) {  // P = 0 only on a dry wall particle
+          bool wet = false;
+          for_each_pair(c, k_nd, i, all_neighbours,
+                        [&](const Pair& p) { wet = wet || ps.kind[p.j] == Kind::fluid; });
+          s = !wet;
+        } else {
+          s = ps.number_density[i] < cfg.surface_beta * lat_nd.n0;
+        }
       }
       ps.free_surface[i] = s ? 1 : 0;
       count += s ? 1 : 0;
@@ -289,12 +300,15 @@ struct FluidSolver::Impl {
     // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
     auto uu = [&](std::size_t j) { return u_star[j]; };
     auto vv = [&](std::size_t j) { return v_star[j]; };
+    const bool neu = neumann_walls;
+    auto div_from = [&](std::size_t j) { return !neu || ps.kind[j] == Kind::fluid; };
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-      div[i] = unknown[i] >= 0 ? divergence_at(c, k_nd, i, u_star[i], v_star[i], ps.number_density[i],
-                                               all_neighbours, uu, vv)
-                               : 0.0;
-    auto in_ppe = [&](std::size_t j) { return ps.kind[j] != Kind::dummy; };
+      div[i] = unknown[i] >= 0 && !(neu && ps.kind[i] == Kind::wall)
+                   ? divergence_at(c, k_nd, i, u_star[i], v_star[i], ps.number_density[i], div_from,
+                                   uu, vv)
+                   : 0.0;
+    auto in_ppe = [&](std::size_t j) { return neu || ps.kind[j] != Kind::dummy; };
     std::vector<std::int32_t> row_nnz(static_cast<std::size_t>(m), 0);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -314,6 +328,7 @@ struct FluidSolver::Impl {
     rhs.resize(m);
     sol.resize(m);
     const double gamma = cfg.source_relaxation, n0 = lat_nd.n0;
+    const bool nd_source = cfg.pressure_source == "number_density";
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::int32_t r = unknown[i];
@@ -321,9 +336,13 @@ struct FluidSolver::Impl {
       const double comp = 1.0 / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
       std::int64_t pos = start[r];
       std::int64_t diag_pos = -1;
-      double diag = comp;
+      double diag = comp, ghost = 0.0;
       for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
         const double a = 0.5 * (norm[i] + norm[p.j]) * 2.0 / (ps.density[i] + ps.density[p.j]) * p.w;
+        if (ps.kind[p.j] == Kind::dummy) {  // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i)
+          ghost += a * ps.density[i] * (gx() * p.dx + gy() * p.dy);
+          return;
+        }
         diag += a;
         const std::int32_t col = unknown[p.j];
         if (col < 0) return;
@@ -335,7 +354,7 @@ struct FluidSolver::Impl {
       if (diag_pos < 0) diag_pos = pos++;
       inner[diag_pos] = r;
       val[diag_pos] = diag;
-      rhs[r] = -div[i] / dt + gamma * (ps.number_density[i] - n0) / (n0 * dt * dt) +
+      rhs[r] = ghost - (nd_source ? 0.0 : div[i] / dt) + gamma * (ps.number_density[i] - n0) / (n0 * dt * dt) +
                comp * ps.pressure[i];
       sol[r] = ps.pressure[i];  // warm start
     }
@@ -359,9 +378,10 @@ struct FluidSolver::Impl {
       throw FluidFailure(s.str(), pi, pi >= 0 ? ps.x[static_cast<std::size_t>(pi)] : 0.0,
                          pi >= 0 ? ps.y[static_cast<std::size_t>(pi)] : 0.0, time);
     }
+    const bool clamp = cfg.clamp_negative_pressure;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-      ps.pressure[i] = unknown[i] >= 0 ? sol[unknown[i]] : 0.0;
+      ps.pressure[i] = unknown[i] >= 0 ? (clamp ? std::max(sol[unknown[i]], 0.0) : sol[unknown[i]]) : 0.0;
   }
 
   // ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
@@ -375,8 +395,10 @@ struct FluidSolver::Impl {
       if (ps.kind[i] != Kind::fluid) continue;
       auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
       double pmin = ps.pressure[i];
-      for_each_pair(c, k_nd, i, all_neighbours,
-                    [&](const Pair& p) { pmin = std::min(pmin, pressure_seen_by(i, p.j)); });
+      for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+        if (neumann_walls && ps.kind[p.j] == Kind::dummy) return;
+        pmin = std::min(pmin, pressure_seen_by(i, p.j));
+      });
       double gpx = 0.0, gpy = 0.0;
       gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
       du[i] = u_star[i] - dt / ps.density[i] * gpx;
@@ -535,6 +557,27 @@ double FluidSolver::thermal_energy_J_m() const {
     if (p.kind[i] == Kind::fluid)
       e += p.density[i] * p.specific_heat[i] * p.spacing[i] * p.spacing[i] * p.temperature[i];
   return e;
+}
+
+FluidCheckpoint FluidSolver::checkpoint() const {
+  return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats};
+}
+
+void FluidSolver::restore(const FluidCheckpoint& cp) {
+  Impl& m = *impl_;
+  const std::size_t n = m.ps.size();
+  if (cp.particles.size() != n || cp.wall_heat_J_m.size() != n)
+    throw ConfigError("fluid: restore() from a checkpoint of a different particle set");
+  m.ps = cp.particles;
+  m.time = cp.time_s;
+  m.wall_heat = cp.wall_heat_J_m;
+  m.stats = cp.last_step;
+  // Leave the solver as the constructor / a completed step does: neighbours, n_i and the free
+  // surface of the restored positions (step() recomputes them anyway before reading them).
+  m.search();
+  m.compute_number_density();
+  m.detect_free_surface();
+  m.stats = cp.last_step;
 }
 
 void FluidSolver::set_wall_temperature(std::size_t particle, double temperature_K) {

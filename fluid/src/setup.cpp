@@ -39,6 +39,10 @@ void validate(const FluidConfig& c) {
   (void)make_kernel(c.kernel);
   require(c.laplacian_normalisation == "reference" || c.laplacian_normalisation == "local",
           "laplacian_normalisation must be \"reference\" or \"local\"");
+  require(c.pressure_source == "mixed" || c.pressure_source == "number_density",
+          "pressure_source must be \"mixed\" or \"number_density\"");
+  require(c.wall_pressure == "truncated" || c.wall_pressure == "neumann",
+          "wall_pressure must be \"truncated\" or \"neumann\"");
   const PhaseProperties& p = c.liquid;
   require(positive_finite(p.density_kg_m3) && positive_finite(p.viscosity_Pa_s) &&
               positive_finite(p.conductivity_W_mK) && positive_finite(p.specific_heat_J_kgK) &&

@@ -1,4 +1,11 @@
-add_executable(test_coupling_unit test_interface_mapping.cpp)
+add_executable(test_coupling_unit test_interface_mapping.cpp test_boiling_onset.cpp)
 target_link_libraries(test_coupling_unit PRIVATE boilcht::coupling GTest::gtest_main)
 boilcht_warnings(test_coupling_unit)
 gtest_discover_tests(test_coupling_unit TEST_PREFIX "coupling." PROPERTIES LABELS unit)
+
+add_executable(test_coupling_verification test_conjugate_contact.cpp)
+target_include_directories(test_coupling_verification PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(test_coupling_verification PRIVATE boilcht_app GTest::gtest_main fmt::fmt)
+target_compile_definitions(test_coupling_verification PRIVATE CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(test_coupling_verification)
+gtest_discover_tests(test_coupling_verification TEST_PREFIX "coupling." PROPERTIES LABELS verification)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "setup.hpp"
@@ -150,4 +152,75 @@ TEST(FluidSolverUnit, WallTemperatureHookAndHeatReset) {
   EXPECT_GT(s.total_wall_heat_J_m(), 0.0);
   s.reset_wall_heat();
   EXPECT_EQ(s.total_wall_heat_J_m(), 0.0);
+}
+
+namespace {
+struct Snapshot {
+  std::vector<double> x, y, u, v, p, t, heat;
+  double time = 0.0;
+  int iterations = 0;
+  explicit Snapshot(const FluidSolver& s)
+      : x(s.particles().x), y(s.particles().y), u(s.particles().u), v(s.particles().v),
+        p(s.particles().pressure), t(s.particles().temperature),
+        heat(s.wall_heat_J_m().begin(), s.wall_heat_J_m().end()), time(s.time_s()),
+        iterations(s.last_step().pressure_iterations) {}
+  bool operator==(const Snapshot&) const = default;  // exact, bit for bit (no NaNs here)
+};
+}  // namespace
+
+// Implicit coupling needs checkpoint → step → restore → step to repeat the step exactly.
+TEST(FluidSolverUnit, RestoredStepRepeatsBitForBit) {
+  FluidSolver s(shear_channel(2));
+  for (int k = 0; k < 10; ++k) s.step(s.max_dt());
+  const FluidCheckpoint cp = s.checkpoint();
+  const double dt = s.max_dt();
+  s.step(dt);
+  s.step(dt);
+  const Snapshot first(s);
+  s.restore(cp);
+  EXPECT_EQ(s.time_s(), cp.time_s);
+  s.step(dt);
+  s.step(dt);
+  EXPECT_TRUE(Snapshot(s) == first);
+  // Into another solver built from the same configuration (e.g. a coupling predictor copy).
+  FluidSolver other(shear_channel(2));
+  other.restore(cp);
+  other.step(dt);
+  other.step(dt);
+  EXPECT_TRUE(Snapshot(other) == first);
+  EXPECT_GT(first.heat.size(), 0u);
+  // A checkpoint of a different cloud is refused.
+  FluidConfig c = shear_channel(2);
+  c.domain.y_max = 12e-3;
+  c.blocks[0].region.y_max = 12e-3;
+  FluidSolver smaller(c);
+  EXPECT_THROW(smaller.restore(cp), ConfigError);
+}
+
+// wall_pressure = "neumann" reduces the corner pressure deficit of the truncated wall rows: one
+// step from rest in a tank, the spurious speed next to the bottom corners drops by > 2.5x
+// (measured 1.39e-2 -> 4.40e-3 m/s; g dt = 4.4e-2 m/s).
+TEST(FluidSolverUnit, NeumannWallsKeepTankCornersAtRestAfterOneStep) {
+  auto corner_speed = [](const std::string& model) {
+    FluidConfig c;
+    const double dr = 5.0e-3;
+    c.domain = {0.0, 0.0, 0.1, 0.3};
+    c.bottom.present = c.left.present = c.right.present = true;
+    c.blocks.push_back({{0.0, 0.0, 0.1, 0.2}, 293.15, 0.0, 0.0});
+    c.spacing_m = dr;
+    c.wall_pressure = model;
+    FluidSolver s(c);
+    s.step(s.max_dt());
+    double umax = 0.0;
+    const ParticleSet& p = s.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::fluid && p.y[i] < 3 * dr && (p.x[i] < 3 * dr || p.x[i] > 0.1 - 3 * dr))
+        umax = std::max(umax, std::hypot(p.u[i], p.v[i]));
+    return umax;
+  };
+  const double trunc = corner_speed("truncated"), neu = corner_speed("neumann");
+  std::printf("|u| max in the bottom corners after one step (g dt = 4.4e-2 m/s): truncated %.2e, "
+              "neumann %.2e m/s\n", trunc, neu);
+  EXPECT_LT(neu, 5e-3);
+  EXPECT_LT(neu, 0.4 * trunc);
 }

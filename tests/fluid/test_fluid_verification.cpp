@@ -115,7 +115,9 @@ TEST(FluidVerification, PoiseuilleStartUpMatchesSeries) {
 // settling, no particle drifting more than 0.1 Δr over 1 s). NOT YET PASSING: with side walls
 // and a free surface the present wall/pressure treatment lets particles drift into the walls
 // (see the report); kept disabled so that the suite stays green, run it with
-// --gtest_also_run_disabled_tests.
+// --gtest_also_run_disabled_tests. Measured since: the same growth (drift e-folds in ~0.04 s
+// of physical time, independent of Δt) appears in a closed box with no free surface and in a
+// periodic layer, with either wall_pressure model, so the root cause is not the walls alone.
 TEST(FluidVerification, DISABLED_HydrostaticColumn) {
   const double dr = 5.0e-3, w = 0.1, h = 0.2;
   FluidConfig c;

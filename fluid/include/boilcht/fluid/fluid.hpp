@@ -99,6 +99,11 @@ struct FluidConfig {
   // Pressure equation (eq. 12 + compressibility of method.md §3):
   //   Σ_j a_ij (P_j − P_i) − P_i/(ρc²Δt²) = ∇·u*/Δt − γ (n* − n⁰)/(n⁰ Δt²) − P_i^n/(ρc²Δt²)
   double source_relaxation = 0.0;     // γ of the mixed (Tanaka & Masunaga 2010) source; 0 = eq. 12
+  // Source of the pressure equation:
+  //  "mixed": −⟨∇·u*⟩/Δt + γ (n* − n⁰)/(n⁰Δt²) as above (γ = source_relaxation);
+  //  "number_density": γ (n* − n⁰)/(n⁰Δt²) alone (Koshizuka & Oka 1996; MPS-Basic, γ ≈ 0.2).
+  std::string pressure_source = "mixed";
+  bool clamp_negative_pressure = false;  // P = max(P, 0) after the solve (MPS-Basic)
   // "cg_jacobi" | "cg_ic" | "bicgstab" | "cholmod"; default chosen by measurement (bench_fluid:
   // CG-Jacobi 1.4e5 particle-steps/s at 20k particles, 1 thread, vs 0.99e5 BiCGSTAB, 0.90e5 CG-IC,
   // 0.21e5 CHOLMOD).
@@ -107,6 +112,18 @@ struct FluidConfig {
   int pressure_max_iterations = 2000;
   double surface_beta = 0.97;         // free surface where n_i < β n⁰ ...
   double surface_asymmetry = 0.2;     // ... or |Σ (r_j − r_i) w_ij| / (n⁰ Δr_i) above this (fluid)
+  // Wall treatment in the pressure equation:
+  //  "truncated" (default): wall rows see fluid + wall neighbours only (dummies left out), the
+  //     wall condition enters through the wall velocity in ⟨∇·u*⟩; a wall particle with
+  //     n_i < β n⁰ is a free-surface (P = 0) particle.
+  //  "neumann": every PPE row sees the dummies as hydrostatic ghosts, P_d − P_i = ρ g·(r_d − r_i)
+  //     (the Neumann condition ∂P/∂n = ρ g·n, moved to the right-hand side: A stays symmetric);
+  //     the divergence is taken over fluid neighbours only and wall rows have no velocity source;
+  //     P̂_i of the stabilised gradient is taken over fluid + wall neighbours (never dummies); a
+  //     wall particle is P = 0 only when it has no fluid neighbour (dry). Removes the corner and
+  //     lower-side-wall pressure deficit of "truncated" (see the fluid report), but on its own it
+  //     does not stabilise the hydrostatic column.
+  std::string wall_pressure = "truncated";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
   double collision_distance_ratio = 0.5;
@@ -133,6 +150,18 @@ struct StepStats {
   double t_neighbours = 0.0, t_operators = 0.0, t_assembly = 0.0, t_solve = 0.0;
 };
 
+// Everything FluidSolver::step() reads: the whole particle set (positions, velocities, the
+// pressure that warm-starts the solve and enters the compressibility term, temperatures, wall
+// temperatures, ...), the time, the wall heat accumulators and the last step's statistics.
+// Neighbour lists, number densities and the matrix are rebuilt from it by every step, so a
+// restored solver repeats a step bit for bit (same thread count). Plain value: copy freely.
+struct FluidCheckpoint {
+  ParticleSet particles;
+  double time_s = 0.0;
+  std::vector<double> wall_heat_J_m;
+  StepStats last_step;
+};
+
 class FluidSolver {
  public:
   explicit FluidSolver(const FluidConfig& config);
@@ -155,6 +184,12 @@ class FluidSolver {
   double kinetic_energy_J_m() const;     // Σ ½ ρ Δr² |u|² over fluid particles
   double thermal_energy_J_m() const;     // Σ ρ c_p Δr² T over fluid particles
   double reference_number_density() const;  // n⁰ (number-density radius)
+
+  // Save / roll back the state (implicit coupling iterations: checkpoint, step, compare, restore,
+  // step again). restore() accepts a checkpoint of any solver built from the same configuration
+  // (same particle count); throws ConfigError otherwise.
+  FluidCheckpoint checkpoint() const;
+  void restore(const FluidCheckpoint& checkpoint);
 
   // Wall heat accounting (coupling hooks). Indices are particle indices; only wall and dummy
   // particles with WallThermal::temperature exchange heat.

@@ -129,7 +129,7 @@ struct EnergyLedger {
   double out_top_J_m = 0.0;        // positive: heater -> outside
   double out_bottom_J_m = 0.0;
   double out_J_m() const { return out_top_J_m + out_bottom_J_m; }
-  double balance_rel() const;      // |generated − stored − out| / max(generated, tiny)
+  double balance_rel() const;      // |generated − stored − out| / max(generated, |stored|, |out|, tiny)
 };
 
 // A saved heater state, for coupling iterations that repeat a window.

@@ -1,0 +1,35 @@
+// Boiling-onset indicators for nucleate-boiling-onset analysis (verification.md §6), from the
+// wall temperature and the heat flux the liquid takes through the wall:
+//   thermal layer   δ_t = k_l (T_w − T_∞) / q                     (linear near-wall profile)
+//   Hsu (1962)      onset when (θ_w − θ_s)² ≥ A θ_w,  A = 12.8 σ T_sat / (ρ_v h_fg δ_t),
+//                   θ = T − T_∞, θ_s = T_sat − T_∞; the onset wall superheat is
+//                   ΔT_Hsu = [A + sqrt(A² + 4 A θ_s)] / 2   (= A for saturated liquid)
+//   Davis & Anderson (1966) tangency  q = k_l ρ_v h_fg ΔT² / (8 σ T_sat)
+//                   ⇒ ΔT_DA = sqrt(8 σ T_sat q / (k_l ρ_v h_fg))
+// These are lower bounds on the incipient superheat (they assume every cavity size is there).
+#pragma once
+
+namespace boilcht::coupling {
+
+// Saturated water at 101325 Pa, IAPWS-95 row of shared/reference/sat_water_1atm.csv.
+struct SaturationProperties {
+  double pressure_Pa = 101325.0;
+  double saturation_temperature_K = 373.12429603877786;
+  double surface_tension_N_m = 0.05891682234780747;
+  double vapour_density_kg_m3 = 0.5976567734628981;
+  double latent_heat_J_kg = 2256471.591902442;
+};
+
+struct OnsetIndicators {
+  double wall_superheat_K = 0.0;           // T_w − T_sat
+  double thermal_layer_m = 0.0;            // δ_t; +inf while no heat flows into the liquid
+  double hsu_superheat_K = 0.0;            // onset superheat by Hsu; +inf when δ_t is infinite
+  double davis_anderson_superheat_K = 0.0; // onset superheat by Davis–Anderson
+  bool hsu_met = false;
+  bool davis_anderson_met = false;
+};
+
+OnsetIndicators boiling_onset(double wall_temperature_K, double bulk_temperature_K, double heat_flux_W_m2,
+                              double liquid_conductivity_W_mK, const SaturationProperties& sat);
+
+}  // namespace boilcht::coupling

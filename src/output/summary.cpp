@@ -1,0 +1,38 @@
+#include "summary.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace boilcht::output {
+
+namespace {
+std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.12g}", v) : "null"; }
+std::string maybe(const std::optional<double>& v) { return v ? number(*v) : "null"; }
+}  // namespace
+
+void Summary::note_heater(double heater_T_max_K) { heater_T_max_K_ = std::max(heater_T_max_K_, heater_T_max_K); }
+
+void Summary::note_wall(double t_s, double wall_T_mean_K, double heater_T_max_K, double saturation_K, bool hsu_met,
+                        bool davis_anderson_met) {
+  note_heater(heater_T_max_K);
+  wall_T_max_K_ = std::max(wall_T_max_K_, wall_T_mean_K);
+  if (!saturation_time_s_ && wall_T_mean_K >= saturation_K) saturation_time_s_ = t_s;
+  if (!hsu_time_s_ && hsu_met) hsu_time_s_ = t_s;
+  if (!davis_anderson_time_s_ && davis_anderson_met) davis_anderson_time_s_ = t_s;
+}
+
+std::string Summary::json() const {
+  std::string s = "{\n";
+  s += fmt::format("  \"heater_T_max_K\": {},\n", number(heater_T_max_K_));
+  s += fmt::format("  \"wall_T_mean_max_K\": {},\n", number(wall_T_max_K_));
+  s += fmt::format("  \"wall_saturation_time_s\": {},\n", maybe(saturation_time_s_));
+  s += fmt::format("  \"onset_hsu_time_s\": {},\n", maybe(hsu_time_s_));
+  s += fmt::format("  \"onset_davis_anderson_time_s\": {}", maybe(davis_anderson_time_s_));
+  for (const auto& [k, v] : values_) s += fmt::format(",\n  \"{}\": {}", k, number(v));
+  s += "\n}\n";
+  return s;
+}
+
+}  // namespace boilcht::output

@@ -1,0 +1,28 @@
+// summary.json: the run's key results for scripts and sweeps (interface.md): peak temperatures,
+// the first time the wall reaches saturation and each onset criterion is met (null when never),
+// energy totals.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace boilcht::output {
+
+class Summary {
+ public:
+  void note_heater(double heater_T_max_K);
+  // Called every coupling window with the wall's state at its end.
+  void note_wall(double t_s, double wall_T_mean_K, double heater_T_max_K, double saturation_K, bool hsu_met,
+                 bool davis_anderson_met);
+  void set(const std::string& key, double value) { values_[key] = value; }
+  std::string json() const;
+
+ private:
+  std::map<std::string, double> values_;
+  double heater_T_max_K_ = 0.0;
+  double wall_T_max_K_ = 0.0;
+  std::optional<double> saturation_time_s_, hsu_time_s_, davis_anderson_time_s_;
+};
+
+}  // namespace boilcht::output

@@ -1,0 +1,143 @@
+// Scene loading for [fluid] (physics.fluid = "mps") and [coupling]: keys documented in
+// cases/README.md, defaults from boilcht::fluid::FluidConfig (liquid water at 293.15 K, 1 atm,
+// shared/reference/liquid_water_1atm.csv).
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "errors.hpp"
+#include "scene.hpp"
+#include "scene_reader.hpp"
+
+namespace boilcht {
+
+namespace {
+
+fluid::Rect read_rect(const SceneTable& t) {
+  fluid::Rect r;
+  r.x_min = t.real("x_min_m", Range{});
+  r.x_max = t.real("x_max_m", Range{});
+  r.y_min = t.real("y_min_m", Range{});
+  r.y_max = t.real("y_max_m", Range{});
+  if (!(r.x_max > r.x_min)) t.fail("x_max_m", fmt::format("must exceed x_min_m = {}", r.x_min));
+  if (!(r.y_max > r.y_min)) t.fail("y_max_m", fmt::format("must exceed y_min_m = {}", r.y_min));
+  return r;
+}
+
+// One side of the tank. Returns true when the side is coupled to the heater.
+bool read_side(const SceneTable& t, fluid::WallSide& side, const std::string& fallback, bool may_couple) {
+  std::vector<std::string> choices = {"none", "adiabatic", "temperature"};
+  if (may_couple) choices.push_back("coupled");
+  const std::string bc = t.text("bc", fallback, choices);
+  side.present = bc != "none";
+  if (!side.present) return false;
+  side.tangential_velocity_m_s = t.real("tangential_velocity_m_s", 0.0, Range{});
+  if (bc == "temperature") {
+    side.thermal = fluid::WallThermal::temperature;
+    side.temperature_K = t.real("temperature_K", Range::positive());
+  } else if (bc == "coupled") {
+    // The exchanger sets these particles' temperatures every window.
+    side.thermal = fluid::WallThermal::temperature;
+  } else {
+    side.thermal = fluid::WallThermal::adiabatic;
+  }
+  return bc == "coupled";
+}
+
+}  // namespace
+
+fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bottom_coupled) {
+  fluid::FluidConfig f;
+  const fluid::FluidConfig defaults;
+  f.spacing_m = t.real("spacing_m", Range::positive());
+  f.kernel = t.text("kernel", defaults.kernel, {"seed", "standard"});
+  f.re_number_density = t.real("re_number_density_ratio", defaults.re_number_density, Range::between(1.5, 5.0));
+  f.re_laplacian = t.real("re_laplacian_ratio", defaults.re_laplacian, Range::between(1.5, 5.0));
+  f.laplacian_normalisation =
+      t.text("laplacian_normalisation", defaults.laplacian_normalisation, {"reference", "local"});
+  f.wall_kind = t.text("walls", "no_slip", {"no_slip", "free_slip"}) == "no_slip" ? fluid::WallKind::no_slip
+                                                                                  : fluid::WallKind::free_slip;
+  f.periodic_x = t.boolean("periodic_x", false);
+  f.gravity_x_m_s2 = t.real("gravity_x_m_s2", defaults.gravity_x_m_s2, Range{});
+  f.gravity_y_m_s2 = t.real("gravity_y_m_s2", defaults.gravity_y_m_s2, Range{});
+
+  const SceneTable domain = t.table("domain");
+  f.domain = read_rect(domain);
+  if (f.periodic_x) {
+    const double cells = (f.domain.x_max - f.domain.x_min) / f.spacing_m;
+    if (std::abs(cells - std::round(cells)) > 1e-9 * cells) {
+      t.fail("periodic_x", fmt::format("the domain width must be a whole number of spacing_m (it is {:.6g})", cells));
+    }
+  }
+  bottom_coupled = read_side(t.table("bottom"), f.bottom, heater_present ? "coupled" : "adiabatic", heater_present);
+  read_side(t.table("top"), f.top, "none", false);
+  read_side(t.table("left"), f.left, f.periodic_x ? "none" : "adiabatic", false);
+  read_side(t.table("right"), f.right, f.periodic_x ? "none" : "adiabatic", false);
+  if (f.periodic_x && (f.left.present || f.right.present)) {
+    t.table("left").fail("bc", "a periodic fluid (periodic_x = true) has no left or right wall: use \"none\"");
+  }
+  if (heater_present && !bottom_coupled) {
+    t.table("bottom").fail("bc", "with a heater the bottom wall must be \"coupled\" (the heater's wetted face)");
+  }
+
+  const auto blocks = t.array_of_tables("blocks");
+  if (blocks.empty()) t.fail("blocks", "at least one [[fluid.blocks]] of liquid is required");
+  for (const SceneTable& b : blocks) {
+    fluid::FluidBlock block;
+    block.region = read_rect(b);
+    const fluid::Rect& d = f.domain;
+    if (block.region.x_min < d.x_min || block.region.x_max > d.x_max || block.region.y_min < d.y_min ||
+        block.region.y_max > d.y_max) {
+      b.fail("x_min_m", "the block must lie inside [fluid.domain]");
+    }
+    block.temperature_K = b.real("temperature_K", fluid::FluidBlock{}.temperature_K,
+                                 Range::positive());
+    block.velocity_x_m_s = b.real("velocity_x_m_s", 0.0, Range{});
+    block.velocity_y_m_s = b.real("velocity_y_m_s", 0.0, Range{});
+    f.blocks.push_back(block);
+  }
+
+  const SceneTable liquid = t.table("liquid");
+  f.liquid.density_kg_m3 = liquid.real("density_kg_m3", defaults.liquid.density_kg_m3, Range::positive());
+  f.liquid.viscosity_Pa_s = liquid.real("viscosity_Pa_s", defaults.liquid.viscosity_Pa_s, Range::positive());
+  f.liquid.conductivity_W_mK = liquid.real("conductivity_W_mK", defaults.liquid.conductivity_W_mK, Range::positive());
+  f.liquid.specific_heat_J_kgK =
+      liquid.real("specific_heat_J_kgK", defaults.liquid.specific_heat_J_kgK, Range::positive());
+  f.liquid.sound_speed_m_s = liquid.real("sound_speed_m_s", defaults.liquid.sound_speed_m_s, Range::positive());
+
+  const SceneTable pressure = t.table("pressure");
+  f.pressure_solver =
+      pressure.text("solver", defaults.pressure_solver, {"cg_jacobi", "cg_ic", "bicgstab", "cholmod"});
+  f.pressure_tolerance = pressure.real("tolerance", defaults.pressure_tolerance, Range{1e-14, 1e-2, false, false});
+  f.pressure_max_iterations =
+      static_cast<int>(pressure.integer("max_iterations", defaults.pressure_max_iterations, Range::between(1, 1e7)));
+  f.source_relaxation = pressure.real("source_relaxation", defaults.source_relaxation, Range::between(0.0, 1.0));
+
+  const SceneTable surface = t.table("free_surface");
+  f.surface_beta = surface.real("beta", defaults.surface_beta, Range{0.5, 1.0, false, true});
+  f.surface_asymmetry = surface.real("asymmetry", defaults.surface_asymmetry, Range::non_negative());
+
+  const SceneTable collision = t.table("collision");
+  f.collision_distance_ratio =
+      collision.real("distance_ratio", defaults.collision_distance_ratio, Range{0.0, 1.0, false, true});
+  f.collision_restitution = collision.real("restitution", defaults.collision_restitution, Range::between(0.0, 1.0));
+
+  const SceneTable step = t.table("time_step");
+  f.courant = step.real("courant", defaults.courant, Range{0.0, 1.0, true, false});
+  f.diffusion_factor = step.real("diffusion_factor", defaults.diffusion_factor, Range{0.0, 1.0, true, false});
+  f.dt_max_s = step.real("max_s", defaults.dt_max_s, Range::positive());
+  return f;
+}
+
+CouplingConfig read_coupling(const SceneTable& t) {
+  CouplingConfig c;
+  c.scheme = t.text("scheme", "serial-explicit", {"serial-explicit", "serial-implicit"});
+  if (c.scheme == "serial-implicit") {
+    c.tolerance_K = t.real("tolerance_K", 1e-6, Range::positive());
+    c.max_iterations = static_cast<int>(t.integer("max_iterations", 50, Range::between(1, 10000)));
+    c.initial_relaxation = t.real("initial_relaxation", 0.5, Range{0.0, 1.0, true, false});
+  }
+  return c;
+}
+
+}  // namespace boilcht
