@@ -46,7 +46,7 @@ heater::FaceConfig read_face(const SceneTable& t, bool allow_coupled, const std:
   return face;
 }
 
-heater::Layer read_layer(const SceneTable& t, std::size_t index) {
+heater::Layer read_layer(const SceneTable& t, std::size_t index, double heater_initial_K) {
   heater::Layer layer;
   layer.name = t.text("name", fmt::format("layer{}", index), {});
   layer.thickness_m = t.real("thickness_m", Range::positive());
@@ -56,6 +56,7 @@ heater::Layer read_layer(const SceneTable& t, std::size_t index) {
   layer.conductivity_W_mK = t.real("conductivity_W_mK", Range::positive());
   layer.heated = t.boolean("heated", false);
   layer.grading_ratio = t.real("grading_ratio", 1.0, Range::between(0.1, 10.0));
+  layer.initial_temperature_K = t.real("initial_temperature_K", heater_initial_K, Range::positive());
   return layer;
 }
 
@@ -109,7 +110,7 @@ heater::HeaterConfig read_heater(const SceneTable& t, const RunConfig& run, bool
   h.initial_temperature_K = t.real("initial_temperature_K", 300.0, Range::positive());
   const auto layers = t.array_of_tables("layers");
   if (layers.empty()) t.fail("layers", "at least one [[heater.layers]] is required");
-  for (std::size_t i = 0; i < layers.size(); ++i) h.layers.push_back(read_layer(layers[i], i));
+  for (std::size_t i = 0; i < layers.size(); ++i) h.layers.push_back(read_layer(layers[i], i, h.initial_temperature_K));
   h.power = read_power(t.table("power"), run);
   const bool any_heated = std::any_of(h.layers.begin(), h.layers.end(), [](const auto& l) { return l.heated; });
   const bool any_power = h.power.shape != PowerShape::constant || h.power.power_density_W_m3 > 0.0;

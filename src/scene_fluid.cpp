@@ -113,6 +113,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       static_cast<int>(pressure.integer("max_iterations", defaults.pressure_max_iterations, Range::between(1, 1e7)));
   f.source_relaxation = pressure.real("source_relaxation", defaults.source_relaxation, Range::between(0.0, 1.0));
 
+  f.wall_pressure = pressure.text("wall_pressure", defaults.wall_pressure, {"truncated", "neumann"});
+
   const SceneTable surface = t.table("free_surface");
   f.surface_beta = surface.real("beta", defaults.surface_beta, Range{0.5, 1.0, false, true});
   f.surface_asymmetry = surface.real("asymmetry", defaults.surface_asymmetry, Range::non_negative());
@@ -133,9 +135,10 @@ CouplingConfig read_coupling(const SceneTable& t) {
   CouplingConfig c;
   c.scheme = t.text("scheme", "serial-explicit", {"serial-explicit", "serial-implicit"});
   if (c.scheme == "serial-implicit") {
-    c.tolerance_K = t.real("tolerance_K", 1e-6, Range::positive());
-    c.max_iterations = static_cast<int>(t.integer("max_iterations", 50, Range::between(1, 10000)));
-    c.initial_relaxation = t.real("initial_relaxation", 0.5, Range{0.0, 1.0, true, false});
+    c.tolerance_K = t.real("tolerance_K", CouplingConfig{}.tolerance_K, Range::positive());
+    c.max_iterations =
+        static_cast<int>(t.integer("max_iterations", CouplingConfig{}.max_iterations, Range::between(1, 10000)));
+    c.initial_relaxation = t.real("initial_relaxation", CouplingConfig{}.initial_relaxation, Range{0.0, 1.0, true, false});
   }
   return c;
 }

@@ -97,7 +97,7 @@ class Run {
     } catch (const heater::ConfigError& e) {
       throw InputError(fmt::format("{}: heater: {}", scene.file.string(), e.what()));
     } catch (const fluid::ConfigError& e) {
-      throw InputError(fmt::format("{}: fluid: {}", scene.file.string(), e.what()));
+      throw InputError(fmt::format("{}: {}", scene.file.string(), e.what()));
     } catch (const coupling::MappingError& e) {
       throw InputError(fmt::format("{}: coupling: {}", scene.file.string(), e.what()));
     }

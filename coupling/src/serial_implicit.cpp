@@ -21,6 +21,7 @@ WindowReport SerialImplicit::advance(double t_end_s) {
   std::vector<double> guess = heater_.top_face_temperature();
   std::vector<double> residual(guess.size()), previous(guess.size());
   double omega = config_.initial_relaxation;
+  double norm = 0.0;
   for (int k = 1; k <= config_.max_iterations; ++k) {
     if (k > 1) {
       heater_.restore(heater_saved);
@@ -28,7 +29,7 @@ WindowReport SerialImplicit::advance(double t_end_s) {
     }
     WindowReport r = fluid_then_heater(guess, t_end_s, heater_, fluid_, exchanger_);
     const std::vector<double> result = heater_.top_face_temperature();
-    double norm = 0.0;
+    norm = 0.0;
     for (std::size_t i = 0; i < guess.size(); ++i) {
       residual[i] = result[i] - guess[i];
       norm = std::max(norm, std::abs(residual[i]));
@@ -49,8 +50,8 @@ WindowReport SerialImplicit::advance(double t_end_s) {
     previous = residual;
   }
   throw CouplingFailure(fmt::format("serial-implicit coupling did not converge in {} iterations over the window "
-                                    "[{:.9g}, {:.9g}] s (last wall-temperature change above tolerance_K = {:g} K)",
-                                    config_.max_iterations, t0, t_end_s, config_.tolerance_K),
+                                    "[{:.9g}, {:.9g}] s (last wall-temperature change {:.3g} K > tolerance_K = {:g} K)",
+                                    config_.max_iterations, t0, t_end_s, norm, config_.tolerance_K),
                         t0);
 }
 

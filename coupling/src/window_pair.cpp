@@ -3,6 +3,9 @@
 #include <boilcht/fluid/fluid.hpp>
 #include <boilcht/heater/heater.hpp>
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <numeric>
 
 #include "boilcht/coupling/wall_exchanger.hpp"
@@ -13,6 +16,16 @@ WindowReport fluid_then_heater(const std::vector<double>& wall_temperature_K, do
                                heater::HeaterSolver& heater, fluid::FluidSolver& fluid,
                                const WallExchanger& exchanger) {
   const double dt = t_end_s - heater.time();
+  for (const double T : wall_temperature_K) {
+    // A wall at or below 0 K (or not a number) is the signature of an unstable coupling.
+    if (!(T > 0.0) || !std::isfinite(T)) {
+      throw CouplingFailure(fmt::format("the wall temperature handed to the fluid is {} K at t = {:.9g} s: the "
+                                        "coupling is unstable (serial-explicit with a heater of small heat capacity "
+                                        "against the fluid's step: use scheme = \"serial-implicit\")",
+                                        T, heater.time()),
+                            heater.time());
+    }
+  }
   exchanger.send_wall_temperature(wall_temperature_K, fluid);
   fluid.reset_wall_heat();
   fluid.step(dt);

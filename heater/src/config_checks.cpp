@@ -64,6 +64,7 @@ void check_heater_config(const HeaterConfig& c) {
     positive(layer.specific_heat_J_kgK, key + ".specific_heat_J_kgK");
     positive(layer.conductivity_W_mK, key + ".conductivity_W_mK");
     positive(layer.grading_ratio, key + ".grading_ratio");
+    if (!std::isnan(layer.initial_temperature_K)) positive(layer.initial_temperature_K, key + ".initial_temperature_K");
   }
   check_face(c.top, "heater.top", true);
   check_face(c.bottom, "heater.bottom", false);

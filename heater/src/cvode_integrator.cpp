@@ -71,7 +71,8 @@ T* CvodeIntegrator::check_ptr(T* p, const char* call) const {
 }
 
 CvodeIntegrator::CvodeIntegrator(const ConductionOperator& op, const PowerRamp& ramp,
-                                 const SolverConfig& solver, double t_min, double t_max)
+                                 const SolverConfig& solver, double t_min, double t_max,
+                                 const std::vector<double>& theta0)
     : op_(&op), ramp_(&ramp), kind_(solver.linear_solver), t_min_(t_min), t_max_(t_max) {
   SUNContext ctx = nullptr;
   check_ls(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
@@ -81,7 +82,8 @@ CvodeIntegrator::CvodeIntegrator(const ConductionOperator& op, const PowerRamp& 
   const sunindextype n = L.size();
   y_.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
   atol_.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
-  N_VConst(0.0, y_.get());  // theta = 0 and no energy at t = 0
+  N_VConst(0.0, y_.get());  // no energy crossed or generated at t = 0
+  for (int c = 0; c < L.cells; ++c) N_VGetArrayPointer(y_.get())[L.theta(c)] = theta0[static_cast<std::size_t>(c)];
 
   // Absolute tolerances: atol_K on every temperature rise; on the energy components the
   // energy that would raise the mean temperature of their share of the heater by atol_K.

@@ -21,8 +21,9 @@ namespace boilcht::heater {
 class CvodeIntegrator {
  public:
   // t_min/t_max: the times at which the power may be evaluated (table range; +-inf otherwise).
+  // theta0: initial temperature rise per cell (energy integrals start at zero).
   CvodeIntegrator(const ConductionOperator& op, const PowerRamp& ramp, const SolverConfig& solver,
-                  double t_min, double t_max);
+                  double t_min, double t_max, const std::vector<double>& theta0);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;

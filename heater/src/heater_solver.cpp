@@ -27,6 +27,16 @@ double table_end(const PowerConfig& p) {
                                       : std::numeric_limits<double>::infinity();
 }
 
+std::vector<double> initial_rise(const HeaterConfig& c, const HeaterMesh& mesh) {
+  std::vector<double> theta(static_cast<std::size_t>(mesh.cells()), 0.0);
+  for (int j = 0; j < mesh.ny; ++j) {
+    const double start = c.layers[static_cast<std::size_t>(mesh.layer_of_row[j])].initial_temperature_K;
+    if (std::isnan(start)) continue;
+    for (int i = 0; i < mesh.nx; ++i) theta[static_cast<std::size_t>(mesh.cell(i, j))] = start - c.initial_temperature_K;
+  }
+  return theta;
+}
+
 }  // namespace
 
 struct HeaterSolver::Impl {
@@ -35,11 +45,13 @@ struct HeaterSolver::Impl {
         ramp(config.power),
         mesh(build_heater_mesh(config)),
         op(config, mesh),
-        integrator(op, ramp, config.solver, table_start(config.power), table_end(config.power)),
+        theta0(initial_rise(config, mesh)),
+        integrator(op, ramp, config.solver, table_start(config.power), table_end(config.power), theta0),
         temperature(static_cast<std::size_t>(mesh.cells()), config.initial_temperature_K),
         top_flux(static_cast<std::size_t>(mesh.nx), 0.0),
         top_energy_last(static_cast<std::size_t>(mesh.nx), 0.0) {
     ramp.power_density(0.0);  // a table must cover t = 0 (checked too: clear message there)
+    refresh_temperature();
   }
 
   void refresh_temperature() {
@@ -52,6 +64,7 @@ struct HeaterSolver::Impl {
   PowerRamp ramp;
   HeaterMesh mesh;
   ConductionOperator op;
+  std::vector<double> theta0;         // initial rise per cell (layers with their own start)
   CvodeIntegrator integrator;
   std::vector<double> temperature;
   std::vector<double> top_flux;       // coupled top face, W/m^2
@@ -212,7 +225,7 @@ EnergyLedger HeaterSolver::energy() const {
   EnergyLedger e;
   e.generated_J_m = y[L.generated()];
   const auto& cap = m.op.capacity();
-  for (int c = 0; c < L.cells; ++c) e.stored_J_m += cap[c] * y[L.theta(c)];
+  for (int c = 0; c < L.cells; ++c) e.stored_J_m += cap[c] * (y[L.theta(c)] - m.theta0[c]);
   for (int i = 0; i < L.nx; ++i) {
     e.out_top_J_m += y[L.top_energy(i)];
     e.out_bottom_J_m += y[L.bottom_energy(i)];

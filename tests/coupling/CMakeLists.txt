@@ -9,3 +9,5 @@ target_link_libraries(test_coupling_verification PRIVATE boilcht_app GTest::gtes
 target_compile_definitions(test_coupling_verification PRIVATE CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 boilcht_warnings(test_coupling_verification)
 gtest_discover_tests(test_coupling_verification TEST_PREFIX "coupling." PROPERTIES LABELS verification)
+target_sources(test_coupling_verification PRIVATE test_subcooled_ramp.cpp test_coupling_stability.cpp
+               test_partitioned_monolithic.cpp)

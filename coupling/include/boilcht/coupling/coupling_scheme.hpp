@@ -25,7 +25,9 @@ class WallExchanger;
 
 struct CouplingConfig {
   std::string scheme = "serial-explicit";  // "serial-explicit" | "serial-implicit"
-  double tolerance_K = 1e-6;               // implicit: max |ΔT_wall| between iterations
+  // implicit: max |ΔT_wall| between iterations. It must sit above the heater's own solver noise
+  // (about heater.solver.rtol × the temperature rise), or no iteration can meet it.
+  double tolerance_K = 1e-4;
   int max_iterations = 50;                 // implicit: per window
   double initial_relaxation = 0.5;         // implicit: Aitken's first ω
 };

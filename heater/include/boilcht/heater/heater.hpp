@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -40,6 +41,9 @@ struct Layer {
   // Ratio of successive cell thicknesses walking away from the wetted face (1 = uniform;
   // > 1 concentrates cells toward the wetted side of the layer).
   double grading_ratio = 1.0;
+  // Initial temperature of this layer (K); NaN: the heater's initial_temperature_K. Lets a
+  // stack start out of equilibrium (a monolithic reference for conjugate problems).
+  double initial_temperature_K = std::numeric_limits<double>::quiet_NaN();
 };
 
 enum class PowerShape { constant, linear, exponential, table };
