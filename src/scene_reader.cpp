@@ -327,6 +327,11 @@ std::string SceneTable::text(const std::string& key, const std::string& fallback
         best = c;
       }
     }
+    if (best.empty() && !v.empty()) {
+      for (const auto& c : choices) {
+        if (c.find(v) != std::string::npos) best = c;  // a shortened name ("implicit")
+      }
+    }
     if (!best.empty()) reason += fmt::format(" (did you mean \"{}\"?)", best);
     reader_->fail(key_path(key), n, reason);
   }

@@ -160,3 +160,42 @@ TEST(CommandLine, CheckPrintsResolvedSceneAndCost) {
 }
 
 }  // namespace
+
+namespace {
+
+struct BadSet {
+  std::string name;
+  std::string set;
+  std::vector<std::string> expected;
+};
+
+class BadFluidOrCoupling : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadFluidOrCoupling, ExitsTwoNamingTheKey) {
+  const BadSet& c = GetParam();
+  const auto out = scratch_dir("badset_" + c.name) / "out";
+  for (const std::string verb : {"check", "run"}) {
+    const auto r = run_boilcht(fmt::format("{} '{}/conjugate_contact.toml' --set '{}'{}", verb, CASES_DIR, c.set,
+                                           verb == std::string("run") ? " --out '" + out.string() + "'" : ""));
+    EXPECT_EQ(r.status, 2) << verb << ": " << r.output;
+    for (const auto& fragment : c.expected) {
+      EXPECT_NE(r.output.find(fragment), std::string::npos) << verb << ": lacks '" << fragment << "':\n" << r.output;
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(out)) << "the run started";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadFluidOrCoupling,
+    ::testing::Values(BadSet{"negative_spacing", "fluid.spacing_m=-1e-6", {"fluid.spacing_m", "> 0"}},
+                      BadSet{"misspelt_kernel", "fluid.kernal=\"seed\"", {"fluid.kernal", "did you mean kernel"}},
+                      BadSet{"domain_off_heater", "fluid.domain.x_max_m=1e-3", {"fluid.domain.x_max_m", "span"}},
+                      BadSet{"wetted_face_not_coupled", "heater.top.bc=\"adiabatic\"", {"heater.top.bc", "coupled"}},
+                      BadSet{"unknown_scheme", "coupling.scheme=\"implicit\"",
+                             {"coupling.scheme", "did you mean \"serial-implicit\""}},
+                      BadSet{"implicit_key_with_explicit", "coupling.tolerance_K=1e-3", {"coupling.tolerance_K", "not used"}},
+                      BadSet{"block_outside_domain", "fluid.blocks[0].y_max_m=1.0", {"fluid.blocks[0]", "inside"}},
+                      BadSet{"unknown_pressure_solver", "fluid.pressure.solver=\"amg\"", {"fluid.pressure.solver"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
+}  // namespace
