@@ -8,8 +8,14 @@
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkRectilinearGrid.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLRectilinearGridReader.h>
 
+#include <boilcht/fluid/fluid.hpp>
+
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -114,6 +120,46 @@ INSTANTIATE_TEST_SUITE_P(Cases, OutputsOf,
                            std::string n = p.param;
                            return n.substr(0, n.find('.'));
                          });
+
+TEST(Outputs, CoupledSceneWritesFluidFramesAndSummary) {
+  const auto out = scratch_dir("outputs_coupled");
+  const std::string scene_file = std::string(CASES_DIR) + "/conjugate_contact.toml";
+  const auto r = run_boilcht(fmt::format("run '{}' --quiet --out '{}' --set run.end_time_s=1e-3 "
+                                         "--set run.output_interval_s=2.5e-4", scene_file, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto csv = read_csv(out / "timeseries.csv");
+  const auto fluid_frames = read_pvd(out / "fluid.pvd");
+  ASSERT_EQ(fluid_frames.size(), csv.size() - 1);
+  EXPECT_EQ(read_pvd(out / "heater.pvd").size(), fluid_frames.size());
+  for (const char* column : {"fluid_particles", "dt_s", "pressure_iterations", "fluid_kinetic_energy_J_m",
+                             "fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
+                             "fluid_energy_J_m", "fluid_energy_balance_rel", "wall_superheat_K"}) {
+    EXPECT_NE(std::find(csv[0].begin(), csv[0].end(), column), csv[0].end()) << column;
+  }
+  // The first frame is the initial particle set, exactly.
+  const boilcht::Scene scene = boilcht::load_scene(scene_file, {});
+  const boilcht::fluid::FluidSolver fluid(*scene.fluid);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((out / fluid_frames.front().second).c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  const auto& p = fluid.particles();
+  ASSERT_EQ(poly->GetNumberOfPoints(), static_cast<vtkIdType>(p.size()));
+  for (const char* name : {"velocity_m_s", "pressure_Pa", "temperature_K", "kind", "phase", "density_kg_m3",
+                           "spacing_m", "number_density"}) {
+    ASSERT_NE(poly->GetPointData()->GetArray(name), nullptr) << name;
+  }
+  EXPECT_EQ(poly->GetPointData()->GetArray("velocity_m_s")->GetNumberOfComponents(), 3);
+  for (vtkIdType k = 0; k < poly->GetNumberOfPoints(); ++k) {
+    double xyz[3];
+    poly->GetPoint(k, xyz);
+    ASSERT_EQ(xyz[0], p.x[static_cast<std::size_t>(k)]);
+    ASSERT_EQ(xyz[1], p.y[static_cast<std::size_t>(k)]);
+    ASSERT_EQ(xyz[2], 0.0);
+    ASSERT_EQ(poly->GetPointData()->GetArray("kind")->GetTuple1(k), static_cast<double>(p.kind[static_cast<std::size_t>(k)]));
+  }
+  EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
+}
 
 TEST(Outputs, DivergingRunExitsThreeAndKeepsCompleteFrames) {
   const auto out = scratch_dir("outputs_diverge");

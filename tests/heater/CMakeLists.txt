@@ -6,7 +6,7 @@ function(boilcht_heater_test name label)
   # Unit tests also check internal pieces (mesh grading, conductances, Jacobian).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/heater/src ${CMAKE_CURRENT_SOURCE_DIR})
   boilcht_warnings(${name})
-  gtest_discover_tests(${name} TEST_PREFIX "heater." PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} TEST_PREFIX "heater." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS ${label} DISCOVERY_TIMEOUT 30)
 endfunction()
 
 boilcht_heater_test(test_heater_unit unit

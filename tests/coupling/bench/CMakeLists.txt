@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_coupling bench_coupling.cpp)
+target_link_libraries(bench_coupling PRIVATE boilcht_app benchmark::benchmark fmt::fmt)
+target_compile_definitions(bench_coupling PRIVATE CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(bench_coupling)
+add_test(NAME coupling.bench COMMAND bench_coupling --benchmark_counters_tabular=true)
+set_tests_properties(coupling.bench PROPERTIES LABELS bench)
