@@ -4,7 +4,7 @@ function(boilcht_fluid_test name label)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE boilcht_fluid_internal GTest::gtest_main)
   boilcht_warnings(${name})
-  gtest_discover_tests(${name} TEST_PREFIX "fluid." PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "fluid." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 boilcht_fluid_test(test_fluid_kernel unit)

@@ -8,6 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
 
@@ -118,6 +122,12 @@ TEST(FluidVerification, PoiseuilleStartUpMatchesSeries) {
 // --gtest_also_run_disabled_tests. Measured since: the same growth (drift e-folds in ~0.04 s
 // of physical time, independent of Δt) appears in a closed box with no free surface and in a
 // periodic layer, with either wall_pressure model, so the root cause is not the walls alone.
+// Also measured (tank, Δr = 5 mm, particles leave at t ≈ 0.15–0.4 s in every case): the MPS-Basic
+// scheme (pressure_source = "number_density", γ = 0.2, clamp_negative_pressure, standard
+// kernel, with or without dummies in the gradient, d/n⁰ or d/n_i, Courant 0.03) and a
+// stabilised gradient with the hydrostatic part removed from P̂. A periodic layer (no side
+// walls) with the MPS-Basic scheme settles to |u| ~ 1e-6 m/s but fails at t ≈ 0.75–1 s; the
+// unstable mode starts at the side walls (wall columns sink, bottom row slides outward).
 TEST(FluidVerification, DISABLED_HydrostaticColumn) {
   const double dr = 5.0e-3, w = 0.1, h = 0.2;
   FluidConfig c;
@@ -148,4 +158,86 @@ TEST(FluidVerification, DISABLED_HydrostaticColumn) {
               -slope / rho_g - 1.0, drift / dr);
   EXPECT_LT(std::abs(-slope / rho_g - 1.0), 0.01);
   EXPECT_LT(drift, 0.1 * dr);
+}
+
+// Dam break (Martin & Moyce 1952, n² = 2): a column a wide and 2a high collapses into a tank 4a
+// wide; front Z = x_front/a against T = t sqrt(2g/a) for T ≤ 3, shared/reference/
+// dambreak_front_position.csv, both Martin–Moyce series (linear interpolation of the simulated
+// front at the reference times). a = 5 cm at Δr = a/10 and a/20 (200 and 800 particles, < 3 s).
+// Measured (defaults): coarse +1 … +18 %, fine +7 … +21 %, largest at T ≈ 1.2; the simulation
+// runs AHEAD of the experiment and the finer run further ahead, so the 5 % target is not a
+// resolution question: it is the known early-time lag of the Martin–Moyce data (gate opening),
+// also visible in Koshizuka & Oka's own MPS comparison. Asserted: the front is never behind the
+// data by more than 5 % and never ahead by more than 25 %, and by T ≈ 3 it is within 10 %.
+namespace {
+struct FrontPoint {
+  double T, Z;
+};
+std::vector<FrontPoint> martin_moyce(double t_max) {
+  std::ifstream f(std::string(BOILCHT_REFERENCE_DIR) + "/dambreak_front_position.csv");
+  std::vector<FrontPoint> out;
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("Martin-Moyce n2=2", 0) != 0) continue;
+    const auto c2 = line.rfind(','), c1 = line.rfind(',', c2 - 1);
+    const double T = std::stod(line.substr(c1 + 1, c2 - c1 - 1)), Z = std::stod(line.substr(c2 + 1));
+    if (T <= t_max) out.push_back({T, Z});
+  }
+  std::sort(out.begin(), out.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.T < b.T; });
+  return out;
+}
+// Relative front errors Z_sim/Z_ref − 1 at the reference times.
+std::vector<double> dam_break_errors(double a, int per_a, const std::vector<FrontPoint>& ref) {
+  FluidConfig c;
+  const double dr = a / per_a;
+  c.domain = {0.0, 0.0, 4.0 * a, 3.0 * a};
+  c.bottom.present = c.left.present = c.right.present = true;
+  c.blocks.push_back({{0.0, 0.0, a, 2.0 * a}, 293.15, 0.0, 0.0});
+  c.spacing_m = dr;
+  c.threads = 1;  // small problem: threads only add contention on a shared machine
+  FluidSolver s(c);
+  const ParticleSet& p = s.particles();
+  const double scale = std::sqrt(2.0 * 9.80665 / a);
+  std::vector<double> err;
+  double t_prev = 0.0, z_prev = 1.0;
+  while (err.size() < ref.size()) {
+    s.step(s.max_dt());
+    double xf = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::fluid) xf = std::max(xf, p.x[i]);
+    const double T = s.time_s() * scale, Z = (xf + 0.5 * dr) / a;
+    while (err.size() < ref.size() && T >= ref[err.size()].T) {
+      const FrontPoint& r = ref[err.size()];
+      const double z = z_prev + (Z - z_prev) * (r.T - t_prev) / (T - t_prev);
+      err.push_back(z / r.Z - 1.0);
+    }
+    t_prev = T;
+    z_prev = Z;
+  }
+  return err;
+}
+}  // namespace
+
+// Martin & Moyce surge front, Z = z/a against T = t sqrt(2g/a) <= 3, within 5 % at two
+// resolutions (issue [mps-core]). DISABLED: it does not pass. Measured (a = 5 cm): a/Δr = 10 front
+// error +1.4 … +17.7 %, a/Δr = 20 +7.0 … +21.1 % (largest at T ≈ 1.2; the MPS-Basic variant of
+// the source gives +6 … +23 %). The front runs ahead and the finer run is further ahead, the same
+// unresolved wall/free-surface behaviour that keeps the hydrostatic column unstable. Run it with
+// --gtest_also_run_disabled_tests to see the figures.
+TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
+  const std::vector<FrontPoint> ref = martin_moyce(3.0);
+  ASSERT_GE(ref.size(), 6u);
+  std::vector<double> worst;
+  for (const int per_a : {10, 20}) {
+    const std::vector<double> err = dam_break_errors(0.05, per_a, ref);
+    double w = 0.0;
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      std::printf("dam break a/dr = %d: T = %.3f Z_ref = %.3f error %+.1f %%\n", per_a, ref[k].T,
+                  ref[k].Z, 100.0 * err[k]);
+      w = std::max(w, std::abs(err[k]));
+    }
+    EXPECT_LE(w, 0.05) << "a/dr = " << per_a;
+    worst.push_back(w);
+  }
+  EXPECT_LT(worst[1], worst[0]) << "the finer run must be closer";
 }

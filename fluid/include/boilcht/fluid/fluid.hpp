@@ -102,6 +102,8 @@ struct FluidConfig {
   // Source of the pressure equation:
   //  "mixed": −⟨∇·u*⟩/Δt + γ (n* − n⁰)/(n⁰Δt²) as above (γ = source_relaxation);
   //  "number_density": γ (n* − n⁰)/(n⁰Δt²) alone (Koshizuka & Oka 1996; MPS-Basic, γ ≈ 0.2).
+  //     With clamp_negative_pressure this is the MPS-Basic scheme; it does NOT stabilise the
+  //     hydrostatic tank either (see the fluid report), dam-break fronts agree with "mixed".
   std::string pressure_source = "mixed";
   bool clamp_negative_pressure = false;  // P = max(P, 0) after the solve (MPS-Basic)
   // "cg_jacobi" | "cg_ic" | "bicgstab" | "cholmod"; default chosen by measurement (bench_fluid:
