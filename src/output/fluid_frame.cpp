@@ -17,21 +17,15 @@ namespace boilcht::output {
 
 namespace {
 
-template <class Values>
-void add_scalar(vtkPolyData* poly, const char* name, const Values& values) {
-  vtkNew<vtkDoubleArray> a;
+// One point-data array of VTK type Array (vtkDoubleArray, vtkIntArray) from any numeric vector.
+template <class Array, class Values>
+void add_array(vtkPolyData* poly, const char* name, const Values& values) {
+  vtkNew<Array> a;
   a->SetName(name);
   a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (std::size_t k = 0; k < values.size(); ++k) a->SetValue(static_cast<vtkIdType>(k), static_cast<double>(values[k]));
-  poly->GetPointData()->AddArray(a);
-}
-
-template <class Values>
-void add_integer(vtkPolyData* poly, const char* name, const Values& values) {
-  vtkNew<vtkIntArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (std::size_t k = 0; k < values.size(); ++k) a->SetValue(static_cast<vtkIdType>(k), static_cast<int>(values[k]));
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    a->SetValue(static_cast<vtkIdType>(k), static_cast<typename Array::ValueType>(values[k]));
+  }
   poly->GetPointData()->AddArray(a);
 }
 
@@ -58,14 +52,14 @@ void write_fluid_frame(const std::filesystem::path& file, const fluid::ParticleS
   poly->SetPoints(points);
   poly->SetVerts(vertices);
   poly->GetPointData()->AddArray(velocity);
-  add_scalar(poly, "pressure_Pa", p.pressure);
-  add_scalar(poly, "temperature_K", p.temperature);
-  add_integer(poly, "kind", p.kind);
-  add_integer(poly, "phase", p.phase);
-  add_scalar(poly, "density_kg_m3", p.density);
-  add_scalar(poly, "spacing_m", p.spacing);
-  add_scalar(poly, "number_density", p.number_density);
-  add_integer(poly, "free_surface", p.free_surface);
+  add_array<vtkDoubleArray>(poly, "pressure_Pa", p.pressure);
+  add_array<vtkDoubleArray>(poly, "temperature_K", p.temperature);
+  add_array<vtkIntArray>(poly, "kind", p.kind);
+  add_array<vtkIntArray>(poly, "phase", p.phase);
+  add_array<vtkDoubleArray>(poly, "density_kg_m3", p.density);
+  add_array<vtkDoubleArray>(poly, "spacing_m", p.spacing);
+  add_array<vtkDoubleArray>(poly, "number_density", p.number_density);
+  add_array<vtkIntArray>(poly, "free_surface", p.free_surface);
 
   vtkNew<vtkXMLPolyDataWriter> writer;
   write_vtk_xml(*writer, poly, file);

@@ -8,16 +8,12 @@
 // Either way the heat that leaves the heater equals the heat that enters the fluid to round-off.
 #pragma once
 
+#include <boilcht/coupling/solvers_fwd.hpp>
+
 #include <memory>
 #include <stdexcept>
 #include <string>
 
-namespace boilcht::heater {
-class HeaterSolver;
-}
-namespace boilcht::fluid {
-class FluidSolver;
-}
 
 namespace boilcht::coupling {
 

@@ -7,17 +7,13 @@
 // Corner particles beyond the heater's ends belong to the end cells.
 #pragma once
 
+#include <boilcht/coupling/solvers_fwd.hpp>
+
 #include <boilcht/coupling/interface_mapping.hpp>
 
 #include <cstddef>
 #include <vector>
 
-namespace boilcht::heater {
-class HeaterSolver;
-}
-namespace boilcht::fluid {
-class FluidSolver;
-}
 
 namespace boilcht::coupling {
 
