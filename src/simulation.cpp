@@ -55,6 +55,7 @@ std::vector<std::string> columns(bool heater, bool fluid) {
   }
   if (heater && fluid) {
     for (const char* name : {"fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
+                             "system_energy_balance_rel",
                              "wall_superheat_K", "thermal_layer_thickness_m", "onset_superheat_hsu_K",
                              "onset_superheat_davis_anderson_K"}) {
       c.emplace_back(name);
@@ -180,6 +181,18 @@ class Run {
                                    saturation_);
   }
 
+  // Whole system: generated + heat in through the fluid's other walls − heat out of the heater's
+  // bottom = heater stored + fluid stored; relative to the largest of those terms.
+  double system_balance() const {
+    const heater::EnergyLedger e = heater_->energy();
+    const double fluid_stored = fluid_->thermal_energy_J_m() - fluid_energy0_;
+    const double other_walls = fluid_heat_in_J_m_ - fluid_wall_heat_J_m_;
+    const double residual = e.generated_J_m + other_walls - e.out_bottom_J_m - e.stored_J_m - fluid_stored;
+    const double scale = std::max({e.generated_J_m, std::abs(other_walls), std::abs(e.out_bottom_J_m),
+                                   std::abs(e.stored_J_m), std::abs(fluid_stored), 1e-300});
+    return std::abs(residual) / scale;
+  }
+
   double window_flux() const {
     const double width = heater_->mesh().x_faces_m.back() - heater_->mesh().x_faces_m.front();
     return last_dt_ > 0.0 ? last_window_.fluid_heat_J_m / (width * last_dt_) : 0.0;
@@ -224,7 +237,8 @@ class Run {
     if (heater_ && fluid_) {
       const coupling::OnsetIndicators o = onset();
       row.insert(row.end(), {frame > 0 ? window_flux() : 0.0, heater_wall_heat_J_m_ - fluid_wall_heat_J_m_,
-                             static_cast<double>(last_window_.iterations), o.wall_superheat_K, o.thermal_layer_m,
+                             static_cast<double>(last_window_.iterations), system_balance(), o.wall_superheat_K,
+                             o.thermal_layer_m,
                              o.hsu_superheat_K, o.davis_anderson_superheat_K});
     }
     series.append(row);
@@ -287,6 +301,7 @@ class Run {
     summary_.set("energy_stored_J_m", e.stored_J_m);
     summary_.set("energy_out_J_m", e.out_J_m());
     summary_.set("energy_balance_rel", e.balance_rel());
+    summary_.set("system_energy_balance_rel", system_balance());
     summary_.set("interface_heat_J_m", fluid_wall_heat_J_m_);
     summary_.set("interface_energy_mismatch_J_m", heater_wall_heat_J_m_ - fluid_wall_heat_J_m_);
     summary_.set("coupling_windows", static_cast<double>(windows_));

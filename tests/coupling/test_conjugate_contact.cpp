@@ -29,10 +29,12 @@ TEST(ConjugateContact, WallTemperatureAndFluxFollowTheSemiInfiniteSolution) {
   const auto flux = ts.column("wall_heat_flux_W_m2");
   const auto mismatch = ts.column("interface_energy_mismatch_J_m");
   const auto balance = ts.column("energy_balance_rel");
+  const auto system = ts.column("system_energy_balance_rel");
   const double end = time.back();
   int checked = 0;
   for (std::size_t k = 1; k < time.size(); ++k) {
     EXPECT_LE(balance[k], 1e-6);
+    EXPECT_LE(system[k], 1e-6) << "heater + fluid energy at t = " << time[k];
     EXPECT_LE(std::abs(mismatch[k]), 1e-12);
     if (time[k] < 0.1 * end) continue;
     const double exact_flux = 100.0 * eh * ew / ((eh + ew) * std::sqrt(std::numbers::pi * time[k]));
