@@ -19,3 +19,6 @@ boilcht_warnings(boilcht_fluid)
 add_library(boilcht_fluid_internal INTERFACE)
 target_include_directories(boilcht_fluid_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(boilcht_fluid_internal INTERFACE boilcht_fluid Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# MPS-MAFL convection phase (issue 5): stand-alone operator, called by the solver in ALE mode.
+target_sources(boilcht_fluid PRIVATE src/mafl_convection.cpp)

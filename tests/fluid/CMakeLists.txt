@@ -28,3 +28,10 @@ if(BOILCHT_BUILD_BENCH)
     set_tests_properties(bench_mps_dam_break PROPERTIES LABELS bench)
   endif()
 endif()
+
+# MPS-MAFL convection phase (issue 5): pure advection on fixed points.
+add_executable(test_mafl_advection test_mafl_advection.cpp)
+target_link_libraries(test_mafl_advection PRIVATE boilcht_fluid_internal GTest::gtest_main)
+boilcht_warnings(test_mafl_advection)
+gtest_discover_tests(test_mafl_advection TEST_PREFIX "fluid." PROPERTIES
+  ENVIRONMENT OMP_NUM_THREADS=1 LABELS verification DISCOVERY_TIMEOUT 60)
