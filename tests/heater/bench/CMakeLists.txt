@@ -7,3 +7,10 @@ if(benchmark_FOUND)
   add_test(NAME heater.bench COMMAND bench_heater --benchmark_counters_tabular=true)
   set_tests_properties(heater.bench PROPERTIES LABELS bench)
 endif()
+
+# Accuracy against cost (cells × rtol) on the verification slab: a table, label "bench".
+add_executable(bench_heater_tradeoff bench_heater_tradeoff.cpp)
+target_link_libraries(bench_heater_tradeoff PRIVATE boilcht::heater GTest::gtest)
+boilcht_warnings(bench_heater_tradeoff)
+add_test(NAME heater.bench_tradeoff COMMAND bench_heater_tradeoff)
+set_tests_properties(heater.bench_tradeoff PROPERTIES LABELS bench)
