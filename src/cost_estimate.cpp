@@ -42,7 +42,9 @@ std::string cost_estimate(const Scene& scene) {
     // The ODE state: one temperature per cell, the energy through each top and bottom face cell
     // and the generated energy.
     out += fmt::format("#   heater unknowns: {} temperatures + {} energy integrals\n", cells, 2 * h.cells_x + 1);
-    out += fmt::format("#   CVODE steps (rough estimate): {:.0f}\n", estimated_cvode_steps(h, scene.run));
+    if (!scene.fluid) {
+      out += fmt::format("#   CVODE steps (rough estimate): {:.0f}\n", estimated_cvode_steps(h, scene.run));
+    }
   }
   if (scene.fluid) {
     const auto& f = *scene.fluid;
@@ -56,7 +58,16 @@ std::string cost_estimate(const Scene& scene) {
     out += fmt::format("#   fluid particles: about {:.0f} (fluid only; walls and dummies add a layer of r_e around)\n",
                        particles);
     out += fmt::format("#   fluid time step: at most {:.3e} s from diffusion (the flow's CFL limit comes on top)\n", dt);
-    out += fmt::format("#   fluid steps: about {:.0f}\n", std::ceil(scene.run.end_time_s / dt));
+    const double steps = std::ceil(scene.run.end_time_s / dt);
+    out += fmt::format("#   fluid steps: about {:.0f}\n", steps);
+    if (scene.heater) {
+      // Each coupling window restarts BDF (the wall flux jumps): measured ~9 CVODE steps per window
+      // on the standard coupled scenes.
+      const bool implicit = scene.coupling.scheme == "serial-implicit";
+      const double passes = implicit ? 2.5 : 1.0;  // implicit: iterations per window, measured 2-4
+      out += fmt::format("#   coupling windows: about {:.0f}; heater CVODE steps about {:.0f}{}\n", steps,
+                         9.0 * steps * passes, implicit ? " (at ~2.5 coupling iterations per window)" : "");
+    }
   } else {
     out += "#   fluid particles: 0 (physics.fluid = \"none\")\n";
   }
