@@ -15,3 +15,12 @@ target_compile_definitions(test_cli_outputs PRIVATE BOILCHT_EXE="$<TARGET_FILE:b
 boilcht_warnings(test_cli_outputs)
 add_dependencies(test_cli_outputs boilcht)
 gtest_discover_tests(test_cli_outputs TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+
+# Every scene in cases/ runs as shipped (here cut short): architecture.md, example 11.
+foreach(_scene heater_exponential_ramp heater_step_power heater_pulse_table conjugate_contact subcooled_ramp dam_break)
+  add_test(NAME cli.scene_smoke.${_scene}
+           COMMAND boilcht run ${PROJECT_SOURCE_DIR}/cases/${_scene}.toml --quiet
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${_scene}
+                   --set run.end_time_s=2e-3 --set run.output_interval_s=1e-3)
+  set_tests_properties(cli.scene_smoke.${_scene} PROPERTIES LABELS cli ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT})
+endforeach()
