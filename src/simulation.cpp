@@ -106,11 +106,12 @@ class Run {
 
   void execute() {
     const auto wall_start = std::chrono::steady_clock::now();
-    std::error_code ec;
-    std::filesystem::create_directories(options_.out_dir, ec);
-    if (heater_) std::filesystem::create_directories(options_.out_dir / "heater", ec);
-    if (fluid_) std::filesystem::create_directories(options_.out_dir / "fluid", ec);
-    if (ec) throw InputError(fmt::format("{}: cannot create the output folder ({})", options_.out_dir.string(), ec.message()));
+    for (const auto& dir : {options_.out_dir, options_.out_dir / "heater", options_.out_dir / "fluid"}) {
+      if ((dir.filename() == "heater" && !heater_) || (dir.filename() == "fluid" && !fluid_)) continue;
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (ec) throw InputError(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
+    }
     output::write_file_atomically(options_.out_dir / "scene.resolved.toml", resolved_text(scene_));
     log_.line(fmt::format("boilcht {}", BOILCHT_VERSION));
     log_.line(fmt::format("command: {}", options_.command_line));
@@ -155,8 +156,10 @@ class Run {
       ++windows_;
       return t_out;
     }
+    // Land on t_out exactly without a sliver of a step: the last two windows share what remains.
     const double dt_max = fluid_->max_dt();
-    const double t_end = t + dt_max >= t_out ? t_out : t + dt_max;
+    const double remaining = t_out - t;
+    const double t_end = remaining <= dt_max ? t_out : remaining < 2.0 * dt_max ? t + 0.5 * remaining : t + dt_max;
     last_dt_ = t_end - t;
     if (scheme_) {
       const coupling::WindowReport r = scheme_->advance(t_end);
