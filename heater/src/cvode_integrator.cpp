@@ -272,17 +272,15 @@ void CvodeIntegrator::fill_matrix(SUNMatrix M) const {
       break;
     }
     case LinearSolver::band:
+    case LinearSolver::dense: {
+      // Scatter the CSC entries into the band or dense storage.
       SUNMatZero(M);
+      const bool band = kind_ == LinearSolver::band;
       for (std::int64_t c = 0; c < J.n; ++c)
         for (std::int64_t k = J.col_ptr[c]; k < J.col_ptr[c + 1]; ++k)
-          SM_ELEMENT_B(M, J.row_idx[k], c) = J.values[k];
+          (band ? SM_ELEMENT_B(M, J.row_idx[k], c) : SM_ELEMENT_D(M, J.row_idx[k], c)) = J.values[k];
       break;
-    case LinearSolver::dense:
-      SUNMatZero(M);
-      for (std::int64_t c = 0; c < J.n; ++c)
-        for (std::int64_t k = J.col_ptr[c]; k < J.col_ptr[c + 1]; ++k)
-          SM_ELEMENT_D(M, J.row_idx[k], c) = J.values[k];
-      break;
+    }
     case LinearSolver::spgmr:
       break;
   }
