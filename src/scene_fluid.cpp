@@ -114,10 +114,18 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.source_relaxation = pressure.real("source_relaxation", defaults.source_relaxation, Range::between(0.0, 1.0));
 
   f.wall_pressure = pressure.text("wall_pressure", defaults.wall_pressure, {"truncated", "neumann"});
+  f.pressure_source = pressure.text("source", defaults.pressure_source, {"mixed", "number_density"});
+  f.clamp_negative_pressure = pressure.boolean("clamp_negative", defaults.clamp_negative_pressure);
+  f.pressure_gradient = pressure.text("gradient", defaults.pressure_gradient, {"stabilised", "corrected"});
 
   const SceneTable surface = t.table("free_surface");
   f.surface_beta = surface.real("beta", defaults.surface_beta, Range{0.5, 1.0, false, true});
   f.surface_asymmetry = surface.real("asymmetry", defaults.surface_asymmetry, Range::non_negative());
+  f.surface_rule = surface.text("rule", defaults.surface_rule, {"either", "both"});
+  if (f.surface_rule == "both") {
+    f.surface_asymmetry_min = surface.real("asymmetry_min", defaults.surface_asymmetry_min, Range::non_negative());
+    f.surface_beta_isolated = surface.real("beta_isolated", defaults.surface_beta_isolated, Range{0.0, 1.0, true, true});
+  }
 
   const SceneTable collision = t.table("collision");
   f.collision_distance_ratio =

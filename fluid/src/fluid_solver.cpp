@@ -52,6 +52,8 @@ struct FluidSolver::Impl {
   double time = 0.0;
   StepStats stats;
   bool neumann_walls = false;  // cfg.wall_pressure == "neumann"
+  bool corrected_gradient = false;  // cfg.pressure_gradient == "corrected"
+  bool surface_both = false;  // cfg.surface_rule == "both"
 
   // Work arrays (length N).
   std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
@@ -65,6 +67,8 @@ struct FluidSolver::Impl {
       : cfg(c), kernel(make_kernel(c.kernel)), k_nd(c.re_number_density), k_lap(c.re_laplacian) {
     validate(cfg);
     neumann_walls = cfg.wall_pressure == "neumann";
+    corrected_gradient = cfg.pressure_gradient == "corrected";
+    surface_both = cfg.surface_rule == "both";
     if (cfg.threads > 0) {
 #ifdef _OPENMP
       omp_set_num_threads(cfg.threads);
@@ -144,13 +148,18 @@ struct FluidSolver::Impl {
     for (std::size_t i = 0; i < n; ++i) {
       bool s = false;
       if (ps.kind[i] == Kind::fluid) {
-        s = ps.number_density[i] < cfg.surface_beta * lat_nd.n0 || asym[i] > cfg.surface_asymmetry;
+        const double nd = ps.number_density[i], n0 = lat_nd.n0;
+        if (surface_both)  // deficient AND one-sided, or nearly isolated, or strongly one-sided
+          s = (nd < cfg.surface_beta * n0 && asym[i] > cfg.surface_asymmetry_min) ||
+              nd < cfg.surface_beta_isolated * n0 || asym[i] > cfg.surface_asymmetry;
+        else
+          s = nd < cfg.surface_beta * n0 || asym[i] > cfg.surface_asymmetry;
       } else if (ps.kind[i] == Kind::wall) {
-        if (neumann_walls) {  // P = 0 only on a dry wall particle
+        if (neumann_walls) {  // P = 0 on a dry wall particle and on one above the liquid
           bool wet = false;
           for_each_pair(c, k_nd, i, all_neighbours,
                         [&](const Pair& p) { wet = wet || ps.kind[p.j] == Kind::fluid; });
-          s = !wet;
+          s = !wet || ps.number_density[i] < cfg.surface_beta * lat_nd.n0;
         } else {
           s = ps.number_density[i] < cfg.surface_beta * lat_nd.n0;
         }
@@ -384,6 +393,44 @@ struct FluidSolver::Impl {
       ps.pressure[i] = unknown[i] >= 0 ? (clamp ? std::max(sol[unknown[i]], 0.0) : sol[unknown[i]]) : 0.0;
   }
 
+  // "corrected" pressure gradient at fluid particle i (neighbours as in the stabilised form,
+  // dummies carrying the hydrostatic extrapolation of pressure_seen_by):
+  //   ⟨∇P⟩_i = C_i Σ (P_j − P_i) r_ij/r_ij² w_ij + (d/n⁰)(P_i − P̌_i) Σ r_ij/r_ij² w_ij,
+  //   C_i = [Σ r_ij⊗r_ij/r_ij² w_ij]⁻¹ (Khayyer & Gotoh 2011),  P̌_i = min(P_i, min_j [P_j − ρ_i g·(r_j − r_i)]).
+  // The first term is exact for a linear field on any arrangement, so a hydrostatic pressure
+  // balances gravity exactly; the second is the repulsion of the stabilised form built from the
+  // deviation from hydrostatic only: it vanishes at hydrostatic rest, where the full P_i − min_j P_j
+  // (≈ 2ρ|g|Δr) gives the square lattice a negative shear stiffness (adjacent columns slide
+  // vertically against each other, growth rate ≈ 0.7 sqrt(|g|/Δr), measured), and keeps particles
+  // apart in flow.
+  // Falls back to the stabilised form where C_i is singular.
+  void corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin, double& gpx,
+                                   double& gpy) const {
+    const double pi = ps.pressure[i];
+    double axx = 0.0, axy = 0.0, ayy = 0.0, bx = 0.0, by = 0.0, sx = 0.0, sy = 0.0, pdev = pi;
+    for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+      const double pj = pressure_seen_by(i, p.j);
+      pdev = std::min(pdev, pj - ps.density[i] * (gx() * p.dx + gy() * p.dy));
+      const double f = p.w / p.r2;
+      axx += f * p.dx * p.dx;
+      axy += f * p.dx * p.dy;
+      ayy += f * p.dy * p.dy;
+      bx += (pj - pi) * f * p.dx;
+      by += (pj - pi) * f * p.dy;
+      sx += f * p.dx;
+      sy += f * p.dy;
+    });
+    const double det = axx * ayy - axy * axy;
+    if (!(det > 1e-12 * axx * ayy)) {
+      auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
+      gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
+      return;
+    }
+    const double rep = kDim / lat_nd.n0 * (pi - pdev);
+    gpx = (ayy * bx - axy * by) / det + rep * sx;
+    gpy = (axx * by - axy * bx) / det + rep * sy;
+  }
+
   // ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
   //      r^{n+1} = r^n + Δt u^{n+1} -----------------------------------------------------------
   void correct(double dt) {
@@ -400,7 +447,11 @@ struct FluidSolver::Impl {
         pmin = std::min(pmin, pressure_seen_by(i, p.j));
       });
       double gpx = 0.0, gpy = 0.0;
-      gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
+      if (corrected_gradient) {
+        corrected_pressure_gradient(c, i, pmin, gpx, gpy);
+      } else {
+        gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
+      }
       du[i] = u_star[i] - dt / ps.density[i] * gpx;
       dv[i] = v_star[i] - dt / ps.density[i] * gpy;
     }

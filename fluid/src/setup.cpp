@@ -43,6 +43,13 @@ void validate(const FluidConfig& c) {
           "pressure_source must be \"mixed\" or \"number_density\"");
   require(c.wall_pressure == "truncated" || c.wall_pressure == "neumann",
           "wall_pressure must be \"truncated\" or \"neumann\"");
+  require(c.pressure_gradient == "stabilised" || c.pressure_gradient == "corrected",
+          "pressure_gradient must be \"stabilised\" or \"corrected\"");
+  require(c.surface_rule == "either" || c.surface_rule == "both",
+          "surface_rule must be \"either\" or \"both\"");
+  require(c.surface_asymmetry_min >= 0.0 && c.surface_beta_isolated >= 0.0 &&
+              c.surface_beta_isolated <= c.surface_beta,
+          "surface_asymmetry_min must be >= 0 and surface_beta_isolated lie in [0, surface_beta]");
   const PhaseProperties& p = c.liquid;
   require(positive_finite(p.density_kg_m3) && positive_finite(p.viscosity_Pa_s) &&
               positive_finite(p.conductivity_W_mK) && positive_finite(p.specific_heat_J_kgK) &&

@@ -113,6 +113,20 @@ TEST(FluidSolverUnit, RejectsInvalidConfiguration) {
   c = shear_channel(0);
   c.blocks.clear();
   EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.pressure_gradient = "plain";
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.surface_rule = "any";
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.surface_rule = "both";
+  c.surface_beta_isolated = 0.99;  // above surface_beta
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
+  c.pressure_gradient = "corrected";
+  c.surface_rule = "both";
+  EXPECT_NO_THROW(FluidSolver{c});
 }
 
 TEST(FluidSolverUnit, PressureSolversAgree) {

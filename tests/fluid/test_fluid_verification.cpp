@@ -115,49 +115,125 @@ TEST(FluidVerification, PoiseuilleStartUpMatchesSeries) {
   EXPECT_LT(worst, 0.02);
 }
 
-// Hydrostatic column in a tank (issue 3: dp/dy within 1 % of ρg away from the surface after
-// settling, no particle drifting more than 0.1 Δr over 1 s). NOT YET PASSING: with side walls
-// and a free surface the present wall/pressure treatment lets particles drift into the walls
-// (see the report); kept disabled so that the suite stays green, run it with
-// --gtest_also_run_disabled_tests. Measured since: the same growth (drift e-folds in ~0.04 s
-// of physical time, independent of Δt) appears in a closed box with no free surface and in a
-// periodic layer, with either wall_pressure model, so the root cause is not the walls alone.
-// Also measured (tank, Δr = 5 mm, particles leave at t ≈ 0.15–0.4 s in every case): the MPS-Basic
-// scheme (pressure_source = "number_density", γ = 0.2, clamp_negative_pressure, standard
-// kernel, with or without dummies in the gradient, d/n⁰ or d/n_i, Courant 0.03) and a
-// stabilised gradient with the hydrostatic part removed from P̂. A periodic layer (no side
-// walls) with the MPS-Basic scheme settles to |u| ~ 1e-6 m/s but fails at t ≈ 0.75–1 s; the
-// unstable mode starts at the side walls (wall columns sink, bottom row slides outward).
-TEST(FluidVerification, DISABLED_HydrostaticColumn) {
-  const double dr = 5.0e-3, w = 0.1, h = 0.2;
-  FluidConfig c;
-  c.domain = {0.0, 0.0, w, 0.3};
-  c.bottom.present = c.left.present = c.right.present = true;
-  c.blocks.push_back({{0.0, 0.0, w, h}, 293.15, 0.0, 0.0});
-  c.spacing_m = dr;
-  FluidSolver s(c);
+// Hydrostatic test helpers: a 0.1 m wide, 0.2 m deep layer at Δr = 5 mm, run with a constant Δt
+// (a shortened last step would multiply the γ (n* − n⁰)/(n⁰Δt²) source and spoil the final
+// pressure: measured +14 % on dp/dy for a half-length final step).
+namespace {
+constexpr double kHydroDr = 5.0e-3, kHydroW = 0.1, kHydroH = 0.2;
+
+// The scheme that keeps a resting column at rest (see FluidConfig::pressure_gradient): corrected
+// gradient with the hydrostatic-deviation repulsion, hydrostatic-ghost walls, the mixed source
+// with γ = 0.2, and the "both" free-surface rule.
+void use_resting_scheme(FluidConfig& c) {
+  c.pressure_gradient = "corrected";
+  c.wall_pressure = "neumann";
+  c.source_relaxation = 0.2;
+  c.surface_rule = "both";
+}
+
+void run_for(FluidSolver& s, double dt, double duration) {
+  const auto steps = static_cast<long>(std::ceil(duration / dt - 1e-9));
+  for (long k = 0; k < steps; ++k) s.step(dt);
+}
+
+struct HydroResult {
+  double slope_rel, drift_dr;
+};
+// dp/dy against ρg (least squares over fluid particles at least 4 Δr below the surface and 3 Δr
+// from the walls) and the largest displacement of any fluid particle since `ref`.
+HydroResult hydro_measure(const FluidSolver& s, const FluidConfig& c, const std::vector<double>& x_ref,
+                          const std::vector<double>& y_ref) {
   const ParticleSet& p = s.particles();
-  const std::vector<double> x0 = p.x, y0 = p.y;
-  double t = 0.0;
-  while (t < 1.0 - 1e-12) {
-    const double dt = std::min(s.max_dt(), 1.0 - t);
-    s.step(dt);
-    t += dt;
-  }
+  const double w = c.domain.x_max - c.domain.x_min, dr = c.spacing_m;
   double sy = 0, sp = 0, syy = 0, syp = 0, drift = 0;
   int m = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
-    drift = std::max(drift, std::hypot(p.x[i] - x0[i], p.y[i] - y0[i]));
-    if (p.y[i] > h - 4 * dr || p.y[i] < 3 * dr || p.x[i] < 3 * dr || p.x[i] > w - 3 * dr) continue;
+    double dx = p.x[i] - x_ref[i];
+    if (c.periodic_x) dx -= w * std::round(dx / w);
+    drift = std::max(drift, std::hypot(dx, p.y[i] - y_ref[i]));
+    if (p.y[i] > kHydroH - 4 * dr || p.y[i] < 3 * dr) continue;
+    if (!c.periodic_x && (p.x[i] < 3 * dr || p.x[i] > w - 3 * dr)) continue;
     sy += p.y[i]; sp += p.pressure[i]; syy += p.y[i] * p.y[i]; syp += p.y[i] * p.pressure[i]; ++m;
   }
   const double slope = (m * syp - sy * sp) / (m * syy - sy * sy);
-  const double rho_g = c.liquid.density_kg_m3 * 9.80665;
-  std::printf("hydrostatic: dp/dy = %.2f Pa/m vs rho g = %.2f (rel %.4f), max drift %.3f dr\n", -slope, rho_g,
-              -slope / rho_g - 1.0, drift / dr);
-  EXPECT_LT(std::abs(-slope / rho_g - 1.0), 0.01);
-  EXPECT_LT(drift, 0.1 * dr);
+  return {-slope / (c.liquid.density_kg_m3 * 9.80665) - 1.0, drift / dr};
+}
+}  // namespace
+
+// Resting layer, periodic in x over a bottom wall, the resting scheme. The square start is not
+// the discrete equilibrium: in the first ~0.1 s the surface row rises by up to 0.12–0.16 Δr and
+// the body by < 0.05 Δr (the truncated Laplacian under the surface puts P 25 % high in the first
+// step), so the drift is measured from the settled state at t = 0.3 s over the following 1 s.
+// Measured: dp/dy / (ρg) − 1 = −3e-5, drift 0.007 Δr, |u|max 1.7e-4 m/s (0.7 s wall time).
+// With pressure_gradient = "stabilised" and everything else the same, the layer settles to
+// |u| = 4e-8 m/s at t = 0.35 s, then the column-sliding mode (adjacent columns moving vertically
+// in opposite senses, peak at mid-depth) grows from 4e-8 to 1.2e-4 m/s by t = 0.6 s (rate
+// 32 /s ≈ 0.7 sqrt(|g|/Δr)) and a particle leaves the domain at t ≈ 0.95 s.
+TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, kHydroW, 0.3};
+  c.periodic_x = true;
+  c.bottom.present = true;
+  c.blocks.push_back({{0.0, 0.0, kHydroW, kHydroH}, 293.15, 0.0, 0.0});
+  c.spacing_m = kHydroDr;
+  c.threads = 1;
+  use_resting_scheme(c);
+  FluidSolver s(c);
+  const double dt = s.max_dt();
+  run_for(s, dt, 0.3);
+  const std::vector<double> x_set = s.particles().x, y_set = s.particles().y;
+  run_for(s, dt, 1.0);
+  const HydroResult r = hydro_measure(s, c, x_set, y_set);
+  double umax = 0.0;
+  for (std::size_t i = 0; i < s.particles().size(); ++i)
+    umax = std::max(umax, std::hypot(s.particles().u[i], s.particles().v[i]));
+  std::printf("hydrostatic periodic layer: dp/dy / (rho g) - 1 = %+.5f (tol 0.01), drift over 1 s from the "
+              "settled state (t = 0.3 s) %.3f dr (tol 0.1), |u|max %.2e m/s\n", r.slope_rel, r.drift_dr, umax);
+  EXPECT_LT(std::abs(r.slope_rel), 0.01);
+  EXPECT_LT(r.drift_dr, 0.1);
+}
+
+// Hydrostatic column in a tank (issue 3: dp/dy within 1 % of ρg away from the surface after
+// settling, no particle drifting more than 0.1 Δr over 1 s). NOT YET PASSING, kept disabled; run
+// it with --gtest_also_run_disabled_tests. It runs the resting scheme (the default stabilised
+// gradient fails at t ≈ 0.3 s: particles leave through the bottom wall).
+// Diagnosis (Δr = 5 mm, measured): the exponential growth is the column-sliding mode of the
+// square lattice driven by the stabilised gradient's repulsion (see
+// FluidConfig::pressure_gradient and HydrostaticPeriodicLayerStaysAtRest); in the tank two more
+// defects added to it and are fixed: wall particles above the liquid took P < 0 under "neumann"
+// (contact-line particle pulled into the wall), and the row under the surface flickered in and
+// out of P = 0 (surface_rule "both"). With these the tank no longer blows up (run to 2 s,
+// KE ≈ 2e-4 J/m steady, dp/dy within 0.2 % of ρg at every 0.1 s sample) but it does not come
+// to rest: the start transient (P 25 % high in the first step, column lifted at ~0.01 m/s)
+// disorders the two surface rows at the side walls, the free-surface flags of that disordered
+// layer keep switching, and the pressure pulses sustain |u| ≈ 0.01–0.05 m/s there; drift over
+// 1 s ≈ 1.1 Δr (surface), 0.7 Δr (body). 1000× the water viscosity does not damp it (|u| 0.02
+// m/s at the contact line), so it is forced, not a free slosh. Also measured and rejected: a
+// pairwise wall-penetration guard (fluid–wall/dummy pairs closer than 0.8–0.95 Δr lose
+// approach velocity and are put back) piles particles into the corners (n → 5 n⁰, NaN by
+// 0.2 s); a planar guard at 0.4 Δr from the wall surface, same; the Koshizuka collision
+// already acts on fluid–wall and fluid–dummy pairs (walls immovable), after the position update
+// and with a position correction, but only below 0.5 Δr, which the failing particles pass
+// through in a step or two.
+TEST(FluidVerification, DISABLED_HydrostaticColumn) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, kHydroW, 0.3};
+  c.bottom.present = c.left.present = c.right.present = true;
+  c.blocks.push_back({{0.0, 0.0, kHydroW, kHydroH}, 293.15, 0.0, 0.0});
+  c.spacing_m = kHydroDr;
+  c.threads = 1;
+  use_resting_scheme(c);
+  FluidSolver s(c);
+  const double dt = s.max_dt();
+  run_for(s, dt, 0.3);
+  const std::vector<double> x_set = s.particles().x, y_set = s.particles().y;
+  run_for(s, dt, 1.0);
+  const HydroResult r = hydro_measure(s, c, x_set, y_set);
+  std::printf("hydrostatic tank: dp/dy / (rho g) - 1 = %+.5f (tol 0.01), drift over 1 s from t = 0.3 s "
+              "%.3f dr (tol 0.1)\n", r.slope_rel, r.drift_dr);
+  EXPECT_LT(std::abs(r.slope_rel), 0.01);
+  EXPECT_LT(r.drift_dr, 0.1);
 }
 
 // Dam break (Martin & Moyce 1952, n² = 2): a column a wide and 2a high collapses into a tank 4a
@@ -223,7 +299,9 @@ std::vector<double> dam_break_errors(double a, int per_a, const std::vector<Fron
 // error +1.4 … +17.7 %, a/Δr = 20 +7.0 … +21.1 % (largest at T ≈ 1.2; the MPS-Basic variant of
 // the source gives +6 … +23 %). The front runs ahead and the finer run is further ahead, the same
 // unresolved wall/free-surface behaviour that keeps the hydrostatic column unstable. Run it with
-// --gtest_also_run_disabled_tests to see the figures.
+// --gtest_also_run_disabled_tests to see the figures. Rerun with the resting scheme of the
+// hydrostatic tests (corrected gradient, neumann walls, γ = 0.2, surface_rule "both"): a/Δr = 10
+// +4.8 … +20.7 %, a/Δr = 20 +7.1 … +20.4 % (largest at T ≈ 1.2 again), so it stays disabled.
 TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
   const std::vector<FrontPoint> ref = martin_moyce(3.0);
   ASSERT_GE(ref.size(), 6u);
