@@ -22,3 +22,6 @@ target_link_libraries(boilcht_fluid_internal INTERFACE boilcht_fluid Eigen3::Eig
 
 # MPS-MAFL convection phase (issue 5): stand-alone operator, called by the solver in ALE mode.
 target_sources(boilcht_fluid PRIVATE src/mafl_convection.cpp)
+
+# Variable particle size (issue 5 item 3): graded target spacing and initial layout.
+target_sources(boilcht_fluid PRIVATE src/spacing_field.cpp)

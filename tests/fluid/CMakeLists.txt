@@ -35,3 +35,10 @@ target_link_libraries(test_mafl_advection PRIVATE boilcht_fluid_internal GTest::
 boilcht_warnings(test_mafl_advection)
 gtest_discover_tests(test_mafl_advection TEST_PREFIX "fluid." PROPERTIES
   ENVIRONMENT OMP_NUM_THREADS=1 LABELS verification DISCOVERY_TIMEOUT 60)
+
+# Variable particle size (issue 5 item 3): graded spacing field and layout.
+add_executable(test_spacing_field test_spacing_field.cpp)
+target_link_libraries(test_spacing_field PRIVATE boilcht_fluid_internal GTest::gtest_main)
+boilcht_warnings(test_spacing_field)
+gtest_discover_tests(test_spacing_field TEST_PREFIX "fluid." PROPERTIES
+  ENVIRONMENT OMP_NUM_THREADS=1 LABELS unit DISCOVERY_TIMEOUT 60)
