@@ -170,11 +170,14 @@ HydroResult hydro_measure(const FluidSolver& s, const FluidConfig& c, const std:
 // |u| = 4e-8 m/s at t = 0.35 s, then the column-sliding mode (adjacent columns moving vertically
 // in opposite senses, peak at mid-depth) grows from 4e-8 to 1.2e-4 m/s by t = 0.6 s (rate
 // 32 /s ≈ 0.7 sqrt(|g|/Δr)) and a particle leaves the domain at t ≈ 0.95 s.
-TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
+// The resting column of width kHydroW and height kHydroH, settled for 0.3 s, then measured over
+// 1 s from the settled positions (constant Δt: a shortened last step biases dp/dy).
+static HydroResult settle_and_measure(bool side_walls, double& umax) {
   FluidConfig c;
   c.domain = {0.0, 0.0, kHydroW, 0.3};
-  c.periodic_x = true;
+  c.periodic_x = !side_walls;
   c.bottom.present = true;
+  c.left.present = c.right.present = side_walls;
   c.blocks.push_back({{0.0, 0.0, kHydroW, kHydroH}, 293.15, 0.0, 0.0});
   c.spacing_m = kHydroDr;
   c.threads = 1;
@@ -184,10 +187,15 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
   run_for(s, dt, 0.3);
   const std::vector<double> x_set = s.particles().x, y_set = s.particles().y;
   run_for(s, dt, 1.0);
-  const HydroResult r = hydro_measure(s, c, x_set, y_set);
-  double umax = 0.0;
+  umax = 0.0;
   for (std::size_t i = 0; i < s.particles().size(); ++i)
     umax = std::max(umax, std::hypot(s.particles().u[i], s.particles().v[i]));
+  return hydro_measure(s, c, x_set, y_set);
+}
+
+TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
+  double umax = 0.0;
+  const HydroResult r = settle_and_measure(false, umax);
   std::printf("hydrostatic periodic layer: dp/dy / (rho g) - 1 = %+.5f (tol 0.01), drift over 1 s from the "
               "settled state (t = 0.3 s) %.3f dr (tol 0.1), |u|max %.2e m/s\n", r.slope_rel, r.drift_dr, umax);
   EXPECT_LT(std::abs(r.slope_rel), 0.01);
@@ -217,19 +225,8 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
 // and with a position correction, but only below 0.5 Δr, which the failing particles pass
 // through in a step or two.
 TEST(FluidVerification, DISABLED_HydrostaticColumn) {
-  FluidConfig c;
-  c.domain = {0.0, 0.0, kHydroW, 0.3};
-  c.bottom.present = c.left.present = c.right.present = true;
-  c.blocks.push_back({{0.0, 0.0, kHydroW, kHydroH}, 293.15, 0.0, 0.0});
-  c.spacing_m = kHydroDr;
-  c.threads = 1;
-  use_resting_scheme(c);
-  FluidSolver s(c);
-  const double dt = s.max_dt();
-  run_for(s, dt, 0.3);
-  const std::vector<double> x_set = s.particles().x, y_set = s.particles().y;
-  run_for(s, dt, 1.0);
-  const HydroResult r = hydro_measure(s, c, x_set, y_set);
+  double umax = 0.0;
+  const HydroResult r = settle_and_measure(true, umax);
   std::printf("hydrostatic tank: dp/dy / (rho g) - 1 = %+.5f (tol 0.01), drift over 1 s from t = 0.3 s "
               "%.3f dr (tol 0.1)\n", r.slope_rel, r.drift_dr);
   EXPECT_LT(std::abs(r.slope_rel), 0.01);
