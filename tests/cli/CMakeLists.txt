@@ -24,3 +24,9 @@ foreach(_scene heater_exponential_ramp heater_step_power heater_pulse_table conj
                    --set run.end_time_s=2e-3 --set run.output_interval_s=1e-3)
   set_tests_properties(cli.scene_smoke.${_scene} PROPERTIES LABELS cli ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT})
 endforeach()
+
+add_executable(test_scene_mapping test_scene_mapping.cpp)
+target_link_libraries(test_scene_mapping PRIVATE boilcht_app GTest::gtest_main)
+target_compile_definitions(test_scene_mapping PRIVATE CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(test_scene_mapping)
+gtest_discover_tests(test_scene_mapping TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)

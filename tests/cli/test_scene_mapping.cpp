@@ -1,0 +1,128 @@
+// Every scene key lands in the field it names: each key is set through --set to a value unlike
+// its default, and the typed configuration is checked. A mis-wired key would otherwise be read,
+// validated, echoed in scene.resolved.toml and silently not used.
+#include <gtest/gtest.h>
+
+#include "scene.hpp"
+
+namespace {
+
+boilcht::Scene load(const std::string& name, const std::vector<std::string>& sets) {
+  return boilcht::load_scene(std::filesystem::path(CASES_DIR) / name, sets);
+}
+
+TEST(SceneMapping, FluidKeysReachFluidConfig) {
+  const boilcht::Scene s = load(
+      "conjugate_contact.toml",
+      {"fluid.kernel=\"standard\"", "fluid.re_number_density_ratio=2.3", "fluid.re_laplacian_ratio=3.3",
+       "fluid.laplacian_normalisation=\"local\"", "fluid.walls=\"free_slip\"", "fluid.gravity_x_m_s2=0.5",
+       "fluid.gravity_y_m_s2=-1.5", "fluid.bottom.tangential_velocity_m_s=0.25", "fluid.top.bc=\"temperature\"",
+       "fluid.top.temperature_K=310.0", "fluid.liquid.sound_speed_m_s=1200.0", "fluid.pressure.solver=\"cholmod\"",
+       "fluid.pressure.tolerance=1e-9", "fluid.pressure.max_iterations=77", "fluid.pressure.source_relaxation=0.2",
+       "fluid.pressure.wall_pressure=\"neumann\"", "fluid.pressure.source=\"number_density\"",
+       "fluid.pressure.clamp_negative=true", "fluid.pressure.gradient=\"corrected\"", "fluid.free_surface.beta=0.95",
+       "fluid.free_surface.asymmetry=0.3", "fluid.free_surface.rule=\"both\"", "fluid.free_surface.asymmetry_min=0.07",
+       "fluid.free_surface.beta_isolated=0.7", "fluid.collision.distance_ratio=0.4", "fluid.collision.restitution=0.3",
+       "fluid.time_step.courant=0.1", "fluid.time_step.diffusion_factor=0.4", "fluid.time_step.max_s=1e-3",
+       "fluid.blocks[0].velocity_x_m_s=0.01", "fluid.blocks[0].velocity_y_m_s=-0.02"});
+  ASSERT_TRUE(s.fluid.has_value());
+  const boilcht::fluid::FluidConfig& f = *s.fluid;
+  EXPECT_EQ(f.kernel, "standard");
+  EXPECT_EQ(f.re_number_density, 2.3);
+  EXPECT_EQ(f.re_laplacian, 3.3);
+  EXPECT_EQ(f.laplacian_normalisation, "local");
+  EXPECT_EQ(f.wall_kind, boilcht::fluid::WallKind::free_slip);
+  EXPECT_EQ(f.gravity_x_m_s2, 0.5);
+  EXPECT_EQ(f.gravity_y_m_s2, -1.5);
+  EXPECT_TRUE(f.bottom.present);
+  EXPECT_EQ(f.bottom.thermal, boilcht::fluid::WallThermal::temperature);  // coupled
+  EXPECT_EQ(f.bottom.tangential_velocity_m_s, 0.25);
+  EXPECT_TRUE(f.top.present);
+  EXPECT_EQ(f.top.thermal, boilcht::fluid::WallThermal::temperature);
+  EXPECT_EQ(f.top.temperature_K, 310.0);
+  EXPECT_FALSE(f.left.present);  // periodic
+  EXPECT_EQ(f.liquid.sound_speed_m_s, 1200.0);
+  EXPECT_EQ(f.liquid.conductivity_W_mK, 0.6097396362519268);
+  EXPECT_EQ(f.pressure_solver, "cholmod");
+  EXPECT_EQ(f.pressure_tolerance, 1e-9);
+  EXPECT_EQ(f.pressure_max_iterations, 77);
+  EXPECT_EQ(f.source_relaxation, 0.2);
+  EXPECT_EQ(f.wall_pressure, "neumann");
+  EXPECT_EQ(f.pressure_source, "number_density");
+  EXPECT_TRUE(f.clamp_negative_pressure);
+  EXPECT_EQ(f.pressure_gradient, "corrected");
+  EXPECT_EQ(f.surface_beta, 0.95);
+  EXPECT_EQ(f.surface_asymmetry, 0.3);
+  EXPECT_EQ(f.surface_rule, "both");
+  EXPECT_EQ(f.surface_asymmetry_min, 0.07);
+  EXPECT_EQ(f.surface_beta_isolated, 0.7);
+  EXPECT_EQ(f.collision_distance_ratio, 0.4);
+  EXPECT_EQ(f.collision_restitution, 0.3);
+  EXPECT_EQ(f.courant, 0.1);
+  EXPECT_EQ(f.diffusion_factor, 0.4);
+  EXPECT_EQ(f.dt_max_s, 1e-3);
+  ASSERT_EQ(f.blocks.size(), 1u);
+  EXPECT_EQ(f.blocks[0].temperature_K, 300.0);
+  EXPECT_EQ(f.blocks[0].velocity_x_m_s, 0.01);
+  EXPECT_EQ(f.blocks[0].velocity_y_m_s, -0.02);
+  EXPECT_EQ(f.spacing_m, 5e-6);
+  EXPECT_EQ(f.domain.y_max, 4e-4);
+}
+
+TEST(SceneMapping, CouplingKeysReachCouplingConfig) {
+  const boilcht::Scene s = load("conjugate_contact.toml",
+                                {"coupling.scheme=\"serial-implicit\"", "coupling.tolerance_K=2e-3",
+                                 "coupling.max_iterations=9", "coupling.initial_relaxation=0.7"});
+  EXPECT_EQ(s.coupling.scheme, "serial-implicit");
+  EXPECT_EQ(s.coupling.tolerance_K, 2e-3);
+  EXPECT_EQ(s.coupling.max_iterations, 9);
+  EXPECT_EQ(s.coupling.initial_relaxation, 0.7);
+  EXPECT_EQ(s.heater->top.bc, boilcht::heater::FaceBc::coupled);
+  EXPECT_TRUE(s.heater->periodic_sides);
+}
+
+TEST(SceneMapping, HeaterKeysReachHeaterConfig) {
+  namespace bh = boilcht::heater;
+  const boilcht::Scene s = load(
+      "heater_exponential_ramp.toml",
+      {"heater.bottom.bc=\"heat_flux\"", "heater.bottom.heat_flux_W_m2=1e4", "heater.sides.bc=\"periodic\"",
+       "heater.layers[1].grading_ratio=1.3", "heater.layers[1].initial_temperature_K=320.0",
+       "heater.solver.linear_solver=\"spgmr\"", "heater.solver.max_step_s=1e-4", "heater.solver.rtol=1e-8",
+       "heater.solver.atol_K=1e-7"});
+  const bh::HeaterConfig& h = *s.heater;
+  EXPECT_EQ(h.width_m, 2e-3);
+  EXPECT_EQ(h.cells_x, 8);
+  EXPECT_EQ(h.top.bc, bh::FaceBc::convection);
+  EXPECT_EQ(h.top.htc_W_m2K, 5000.0);
+  EXPECT_EQ(h.top.ambient_K, 300.0);
+  EXPECT_EQ(h.bottom.bc, bh::FaceBc::heat_flux);
+  EXPECT_EQ(h.bottom.heat_flux_W_m2, 1e4);
+  EXPECT_TRUE(h.periodic_sides);
+  ASSERT_EQ(h.layers.size(), 2u);
+  EXPECT_EQ(h.layers[0].name, "platinum_film");
+  EXPECT_TRUE(h.layers[0].heated);
+  EXPECT_FALSE(h.layers[1].heated);
+  EXPECT_EQ(h.layers[0].initial_temperature_K, 300.0);  // the heater's, filled in
+  EXPECT_EQ(h.layers[1].grading_ratio, 1.3);
+  EXPECT_EQ(h.layers[1].initial_temperature_K, 320.0);
+  EXPECT_EQ(h.power.shape, bh::PowerShape::exponential);
+  EXPECT_EQ(h.power.period_s, 5e-3);
+  EXPECT_EQ(h.solver.linear_solver, bh::LinearSolver::spgmr);
+  EXPECT_EQ(h.solver.max_step_s, 1e-4);
+  EXPECT_EQ(h.solver.rtol, 1e-8);
+  EXPECT_EQ(h.solver.atol_K, 1e-7);
+
+  const boilcht::Scene linear = load("heater_step_power.toml", {"heater.power.shape=\"linear\"",
+                                                                "heater.power.ramp_rate_W_m3_s=1e12"});
+  EXPECT_EQ(linear.heater->power.shape, bh::PowerShape::linear);
+  EXPECT_EQ(linear.heater->power.ramp_rate_W_m3_s, 1e12);
+  const boilcht::Scene fixed = load("heater_step_power.toml", {"heater.bottom.bc=\"temperature\"",
+                                                               "heater.bottom.temperature_K=310.0"});
+  EXPECT_EQ(fixed.heater->bottom.bc, bh::FaceBc::temperature);
+  EXPECT_EQ(fixed.heater->bottom.temperature_K, 310.0);
+  const boilcht::Scene table = load("heater_pulse_table.toml", {});
+  EXPECT_EQ(table.heater->power.table_time_s.size(), 7u);
+  EXPECT_EQ(table.heater->power.table_power_density_W_m3[1], 4e10);
+}
+
+}  // namespace
