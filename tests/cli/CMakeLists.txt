@@ -10,6 +10,7 @@ gtest_discover_tests(test_cli_input TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${
 add_executable(test_cli_outputs test_outputs.cpp)
 target_link_libraries(test_cli_outputs PRIVATE boilcht_app GTest::gtest_main fmt::fmt
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_include_directories(test_cli_outputs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_cli_outputs PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
                            CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 boilcht_warnings(test_cli_outputs)

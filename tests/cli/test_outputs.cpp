@@ -21,26 +21,14 @@
 #include <sstream>
 
 #include "cli_harness.hpp"
+#include "timeseries_reader.hpp"
 #include "scene.hpp"
 
 namespace {
 
 using boilcht::testing::run_boilcht;
+using boilcht::testing::read_timeseries;
 using boilcht::testing::scratch_dir;
-
-std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 std::vector<std::pair<double, std::string>> read_pvd(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -76,11 +64,13 @@ TEST_P(OutputsOf, ReadBackAsDocumented) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(r.output.empty()) << "a quiet run printed: " << r.output;
 
-  const auto csv = read_csv(out / "timeseries.csv");
-  ASSERT_GE(csv.size(), 2u);
-  for (std::size_t k = 0; k < documented_columns.size(); ++k) EXPECT_EQ(csv[0].at(k), documented_columns[k]);
+  const auto csv = read_timeseries(out / "timeseries.csv");
+  ASSERT_GE(csv.rows.size(), 1u);
+  for (std::size_t k = 0; k < documented_columns.size(); ++k) EXPECT_EQ(csv.names.at(k), documented_columns[k]);
   const auto frames = read_pvd(out / "heater.pvd");
-  ASSERT_EQ(frames.size(), csv.size() - 1) << "frames vs CSV rows";
+  ASSERT_EQ(frames.size(), csv.rows.size()) << "frames vs CSV rows";
+  const auto csv_time = csv.column("time_s");
+  const auto csv_balance = csv.column("energy_balance_rel");
 
   // The resolved scene is itself a valid scene, equal to the original.
   const boilcht::Scene scene = boilcht::load_scene(scene_file, {});
@@ -91,7 +81,7 @@ TEST_P(OutputsOf, ReadBackAsDocumented) {
   const int cells = heater.mesh().cells();
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const double t = frames[f].first;
-    EXPECT_DOUBLE_EQ(std::stod(csv[f + 1][0]), t);
+    EXPECT_DOUBLE_EQ(csv_time[f], t);
     if (f > 0) heater.advance_to(t);
     const auto grid = read_vtr(out / frames[f].second);
     ASSERT_EQ(grid->GetNumberOfCells(), cells);
@@ -103,7 +93,7 @@ TEST_P(OutputsOf, ReadBackAsDocumented) {
       ASSERT_EQ(temperature->GetTuple1(c), heater.temperature()[static_cast<std::size_t>(c)])
           << "frame " << f << " cell " << c;
     }
-    EXPECT_NEAR(std::stod(csv[f + 1][10]), 0.0, 1e-6) << "energy_balance_rel at frame " << f;
+    EXPECT_NEAR(csv_balance[f], 0.0, 1e-6) << "energy_balance_rel at frame " << f;
   }
   // Wetted face at y = 0, heater below.
   const auto last = read_vtr(out / frames.back().second);
@@ -127,14 +117,14 @@ TEST(Outputs, CoupledSceneWritesFluidFramesAndSummary) {
   const auto r = run_boilcht(fmt::format("run '{}' --quiet --out '{}' --set run.end_time_s=1e-3 "
                                          "--set run.output_interval_s=2.5e-4", scene_file, out.string()));
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto csv = read_csv(out / "timeseries.csv");
+  const auto csv = read_timeseries(out / "timeseries.csv");
   const auto fluid_frames = read_pvd(out / "fluid.pvd");
-  ASSERT_EQ(fluid_frames.size(), csv.size() - 1);
+  ASSERT_EQ(fluid_frames.size(), csv.rows.size());
   EXPECT_EQ(read_pvd(out / "heater.pvd").size(), fluid_frames.size());
   for (const char* column : {"fluid_particles", "dt_s", "pressure_iterations", "fluid_kinetic_energy_J_m",
                              "fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
                              "fluid_energy_J_m", "fluid_energy_balance_rel", "wall_superheat_K"}) {
-    EXPECT_NE(std::find(csv[0].begin(), csv[0].end(), column), csv[0].end()) << column;
+    EXPECT_NE(std::find(csv.names.begin(), csv.names.end(), column), csv.names.end()) << column;
   }
   // The first frame is the initial particle set, exactly.
   const boilcht::Scene scene = boilcht::load_scene(scene_file, {});
@@ -170,10 +160,10 @@ TEST(Outputs, DivergingRunExitsThreeAndKeepsCompleteFrames) {
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("heater"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("t = "), std::string::npos) << r.output;
-  const auto csv = read_csv(out / "timeseries.csv");
+  const auto csv = read_timeseries(out / "timeseries.csv");
   const auto frames = read_pvd(out / "heater.pvd");
-  ASSERT_GE(csv.size(), 2u);
-  EXPECT_EQ(frames.size(), csv.size() - 1);
+  ASSERT_GE(csv.rows.size(), 1u);
+  EXPECT_EQ(frames.size(), csv.rows.size());
   for (const auto& frame : frames) {
     EXPECT_EQ(read_vtr(out / frame.second)->GetNumberOfCells(), 240);
   }
