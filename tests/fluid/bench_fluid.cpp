@@ -7,17 +7,12 @@
 #include <string>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "periodic_channel.hpp"
 
 using namespace boilcht::fluid;
 
 static FluidConfig channel(int nx, int ny, const std::string& solver) {
-  FluidConfig c;
-  const double dr = 1.0e-3;
-  c.domain = {0.0, 0.0, nx * dr, ny * dr};
-  c.periodic_x = true;
-  c.bottom.present = c.top.present = true;
-  c.blocks.push_back({c.domain, 293.15, 0.0, 0.0});
-  c.spacing_m = dr;
+  FluidConfig c = boilcht::fluid::testing::periodic_channel(1.0e-3, nx, ny);
   c.gravity_x_m_s2 = 0.5;
   c.gravity_y_m_s2 = -9.80665;
   c.pressure_solver = solver;

@@ -8,22 +8,16 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "periodic_channel.hpp"
 #include "setup.hpp"
 
 using namespace boilcht::fluid;
 
 namespace {
 FluidConfig shear_channel(int threads) {
-  FluidConfig c;
-  const double dr = 1.0e-3;
-  c.domain = {0.0, 0.0, 10 * dr, 16 * dr};
-  c.periodic_x = true;
-  c.bottom.present = c.top.present = true;
+  FluidConfig c = boilcht::fluid::testing::periodic_channel(1.0e-3, 10, 16);
   c.top.tangential_velocity_m_s = 0.01;  // Couette-type shear
-  c.blocks.push_back({c.domain, 293.15, 0.0, 0.0});
-  c.spacing_m = dr;
   c.gravity_x_m_s2 = 0.05;
-  c.gravity_y_m_s2 = 0.0;
   c.liquid.viscosity_Pa_s = 0.05;
   c.bottom.thermal = WallThermal::temperature;
   c.bottom.temperature_K = 303.15;

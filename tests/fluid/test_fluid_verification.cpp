@@ -14,23 +14,14 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "periodic_channel.hpp"
 
 using namespace boilcht::fluid;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-FluidConfig channel(double dr, int nx, int ny) {
-  FluidConfig c;
-  c.domain = {0.0, 0.0, nx * dr, ny * dr};
-  c.periodic_x = true;
-  c.bottom.present = c.top.present = true;
-  c.blocks.push_back({c.domain, 293.15, 0.0, 0.0});
-  c.spacing_m = dr;
-  c.gravity_x_m_s2 = 0.0;
-  c.gravity_y_m_s2 = 0.0;
-  return c;
-}
+FluidConfig channel(double dr, int nx, int ny) { return boilcht::fluid::testing::periodic_channel(dr, nx, ny); }
 }  // namespace
 
 TEST(FluidVerification, ConductionSuddenlyHeatedWallMatchesErf) {
