@@ -12,7 +12,8 @@ namespace {
 // A rough count of BDF steps: a start-up cost that grows with the number of decades between the
 // fastest cell diffusion time and the run, plus a cost per e-fold of the power for the local
 // error rtol (BDF of order ~3-5: steps per unit of ln q scale as rtol^(-1/4)). The constants
-// were fitted to the standard scenes (cases/README.md lists measured against estimated).
+// were fitted by hand to the three heater scenes (measured 193 / 203 / 297 steps; estimated
+// 204 / 166 / 242): good to a factor of about 1.5, which is all `check` promises.
 double estimated_cvode_steps(const heater::HeaterConfig& h, const RunConfig& run) {
   double fastest = run.end_time_s;
   for (const auto& layer : h.layers) {

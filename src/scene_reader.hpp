@@ -69,7 +69,6 @@ class SceneTable {
   void set_resolved(const std::string& key, const std::string& value) const;
   SceneTable table(const std::string& key) const;  // missing table: an empty view
   std::vector<SceneTable> array_of_tables(const std::string& key) const;
-  const std::string& path() const { return path_; }
   std::string key_path(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
   SceneReader& reader() const { return *reader_; }

@@ -167,6 +167,7 @@ class Run {
       heater_wall_heat_J_m_ += r.heater_heat_J_m;
       last_window_ = r;
       max_iterations_ = std::max(max_iterations_, r.iterations);
+      max_residual_K_ = std::max(max_residual_K_, r.residual_K);
       total_iterations_ += r.iterations;
     } else {
       fluid_->reset_wall_heat();
@@ -287,10 +288,11 @@ class Run {
     }
     if (fluid_) log_.line(fmt::format("fluid: {} steps", windows_));
     if (scheme_) {
-      log_.line(fmt::format("coupling: {} windows, iterations mean {:.3f} max {}, heat across the wall {:.9e} J/m, "
-                            "mismatch {:.3e} J/m",
+      log_.line(fmt::format("coupling: {} windows, iterations mean {:.3f} max {}, largest accepted wall-temperature "
+                            "change {:.3e} K, heat across the wall {:.9e} J/m, mismatch {:.3e} J/m",
                             windows_, static_cast<double>(total_iterations_) / std::max<long>(1, windows_),
-                            max_iterations_, fluid_wall_heat_J_m_, heater_wall_heat_J_m_ - fluid_wall_heat_J_m_));
+                            max_iterations_, max_residual_K_, fluid_wall_heat_J_m_,
+                            heater_wall_heat_J_m_ - fluid_wall_heat_J_m_));
     }
     log_.line(fmt::format("frames: {}", frames));
     log_.line(fmt::format("wall time: {:.3f} s", wall_s));
@@ -332,6 +334,7 @@ class Run {
   long windows_ = 0;
   long total_iterations_ = 0;
   int max_iterations_ = 0;
+  double max_residual_K_ = 0.0;       // implicit: largest last-iteration change of an accepted window
 };
 
 }  // namespace

@@ -13,7 +13,6 @@ class PvdCollection {
   explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
   // `relative_frame` is the frame's path relative to the .pvd's folder.
   void add_frame(double time_s, const std::string& relative_frame);
-  std::size_t frames() const { return entries_.size(); }
 
  private:
   std::filesystem::path file_;

@@ -21,7 +21,6 @@ void Timeseries::append(const std::vector<double>& row) {
     text_ += fmt::format("{}{:.12g}", k ? "," : "", row[k]);
   }
   text_ += '\n';
-  ++rows_;
   write_file_atomically(file_, text_);
 }
 

@@ -13,13 +13,11 @@ class Timeseries {
  public:
   Timeseries(std::filesystem::path file, std::vector<std::string> columns);
   void append(const std::vector<double>& row);   // throws std::logic_error on a width mismatch
-  std::size_t rows() const { return rows_; }
 
  private:
   std::filesystem::path file_;
   std::vector<std::string> columns_;
   std::string text_;
-  std::size_t rows_ = 0;
 };
 
 }  // namespace boilcht::output
