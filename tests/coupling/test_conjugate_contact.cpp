@@ -69,4 +69,20 @@ TEST_P(NonMatching, MismatchStaysBelow1e10OfTheHeatExchanged) {
 
 INSTANTIATE_TEST_SUITE_P(SpacingOverCellWidth, NonMatching, ::testing::Values(3, 10, 27));
 
+TEST(ConjugateContact, SideWallsAndCornerParticlesKeepTheAuditExact) {
+  // Not periodic: adiabatic side walls, so the fluid's bottom corner particles lie beyond the
+  // heater's ends and are assigned to the end cells (wall_exchanger.hpp).
+  const auto ts = run_scene("conjugate_contact.toml",
+                            {"heater.sides.bc=\"adiabatic\"", "fluid.periodic_x=false", "heater.cells_x=3",
+                             "run.end_time_s=1e-3", "run.output_interval_s=2.5e-4"},
+                            "sidewalls");
+  const auto mismatch = ts.column("interface_energy_mismatch_J_m");
+  const auto out = ts.column("energy_out_J_m");
+  const auto system = ts.column("system_energy_balance_rel");
+  for (std::size_t k = 1; k < mismatch.size(); ++k) {
+    EXPECT_LE(std::abs(mismatch[k]), 1e-10 * out[k]) << "row " << k;
+    EXPECT_LE(system[k], 1e-6) << "row " << k;
+  }
+}
+
 }  // namespace

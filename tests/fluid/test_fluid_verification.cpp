@@ -24,9 +24,13 @@ constexpr double kPi = std::numbers::pi;
 FluidConfig channel(double dr, int nx, int ny) { return boilcht::fluid::testing::periodic_channel(dr, nx, ny); }
 }  // namespace
 
-TEST(FluidVerification, ConductionSuddenlyHeatedWallMatchesErf) {
+// Both Laplacian normalisations (lattice n⁰, λ⁰ and the particle's own n_i, λ_i of eq. 10).
+class ConductionErf : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ConductionErf, SuddenlyHeatedWallMatchesErf) {
   const double dr = 1.0e-3, t_wall = 353.15, t0 = 293.15;
   FluidConfig c = channel(dr, 8, 60);
+  c.laplacian_normalisation = GetParam();
   c.bottom.thermal = WallThermal::temperature;
   c.bottom.temperature_K = t_wall;
   c.top.thermal = WallThermal::adiabatic;
@@ -57,13 +61,15 @@ TEST(FluidVerification, ConductionSuddenlyHeatedWallMatchesErf) {
   const double balance = std::abs(stored - wall) / std::abs(wall);
   double umax = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) umax = std::max(umax, std::hypot(p.u[i], p.v[i]));
-  std::printf("conduction: %d steps to t = %.1f s, max |T - T_erf|/(Tw - T0) = %.4f (tol 0.01), "
+  std::printf("conduction (%s): %d steps to t = %.1f s, max |T - T_erf|/(Tw - T0) = %.4f (tol 0.01), "
               "stored %.6e J/m, wall pair fluxes %.6e J/m, balance %.2e (tol 1e-6), |u|max %.1e\n",
-              steps, t, err, stored, wall, balance, umax);
+              GetParam().c_str(), steps, t, err, stored, wall, balance, umax);
   EXPECT_LT(err, 0.01);
   EXPECT_LT(balance, 1e-6);
   EXPECT_GT(wall, 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(FluidVerification, ConductionErf, ::testing::Values("reference", "local"));
 
 TEST(FluidVerification, PoiseuilleStartUpMatchesSeries) {
   const double dr = 0.5e-3, h = 20 * dr, nu = 1.0e-4, u_max = 0.01;

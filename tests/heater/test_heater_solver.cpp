@@ -117,6 +117,19 @@ TEST(HeaterSolver, CoupledTopFaceDefaultsToZeroFluxAndBooksItsEnergyExactly) {
   EXPECT_THROW(h.set_top_heat_flux({1.0}), ConfigError);
 }
 
+TEST(HeaterSolver, MaxStepBoundsEveryCvodeStep) {
+  HeaterConfig c = film_on_substrate();
+  HeaterSolver free_steps(c);
+  free_steps.advance_to(2e-3);
+  c.solver.max_step_s = 2e-5;
+  HeaterSolver bounded(c);
+  bounded.advance_to(2e-3);
+  // 2 ms in steps of at most 20 us: at least 100 steps, and more than without the bound.
+  EXPECT_GE(bounded.statistics().steps, 100);
+  EXPECT_GT(bounded.statistics().steps, free_steps.statistics().steps);
+  EXPECT_LE(bounded.statistics().last_step_s, 2e-5 * (1.0 + 1e-12));
+}
+
 TEST(HeaterSolver, RestoredCheckpointRepeatsTheWindowBitForBit) {
   HeaterConfig c = film_on_substrate();
   c.top.bc = FaceBc::coupled;
