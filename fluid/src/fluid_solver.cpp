@@ -65,6 +65,9 @@ struct FluidSolver::Impl {
   std::vector<double> x0, y0, u_star, v_star, div, asym;
   std::vector<double> wall_heat, du, dv, jump_curvature;
   std::vector<std::int32_t> unknown;
+  // Fluid particle off the free surface or next to one that is: part of a liquid body, not a
+  // splash (detect_free_surface).
+  std::vector<std::uint8_t> attached;
   std::vector<double> built_x, built_y;  // positions of the last neighbour build
   Eigen::VectorXd rhs, sol;
   SparseMatrixR matrix;
@@ -96,6 +99,7 @@ struct FluidSolver::Impl {
     for (std::size_t i = 0; i < n; ++i)
       two_phase = two_phase || (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour);
     unknown.assign(n, -1);
+    attached.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i)
       search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
     search();
@@ -159,27 +163,44 @@ struct FluidSolver::Impl {
     const std::size_t n = ps.size();
     std::size_t count = 0;
     const Cloud c = cloud();
+    const double n0 = lat_nd.n0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
     for (std::size_t i = 0; i < n; ++i) {
       bool s = false;
-      if (!cfg.free_surface_detection) {
-        s = false;
-      } else if (ps.kind[i] == Kind::fluid) {
-        const double nd = ps.number_density[i], n0 = lat_nd.n0;
+      if (cfg.free_surface_detection && ps.kind[i] == Kind::fluid) {
+        const double nd = ps.number_density[i];
         if (surface_both)  // deficient AND one-sided, or nearly isolated, or strongly one-sided
           s = (nd < cfg.surface_beta * n0 && asym[i] > cfg.surface_asymmetry_min) ||
               nd < cfg.surface_beta_isolated * n0 || asym[i] > cfg.surface_asymmetry;
         else
           s = nd < cfg.surface_beta * n0 || asym[i] > cfg.surface_asymmetry;
-      } else if (ps.kind[i] == Kind::wall) {
-        if (neumann_walls) {  // P = 0 on a dry wall particle and on one above the liquid
-          bool wet = false;
-          for_each_pair(c, k_nd, i, all_neighbours,
-                        [&](const Pair& p) { wet = wet || ps.kind[p.j] == Kind::fluid; });
-          s = !wet || ps.number_density[i] < cfg.surface_beta * lat_nd.n0;
-        } else {
-          s = ps.number_density[i] < cfg.surface_beta * lat_nd.n0;
-        }
+      }
+      ps.free_surface[i] = s ? 1 : 0;
+      count += s ? 1 : 0;
+    }
+    // Attachment of the fluid particles and the wall particles' flags, after the fluid flags they
+    // read.
+#pragma omp parallel for schedule(static) reduction(+ : count)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] == Kind::fluid) {
+        bool a = !ps.free_surface[i];
+        for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+          a = a || (ps.kind[p.j] == Kind::fluid && !ps.free_surface[p.j]);
+        });
+        attached[i] = a ? 1 : 0;
+      }
+      if (!cfg.free_surface_detection || ps.kind[i] != Kind::wall) continue;
+      bool s = ps.number_density[i] < cfg.surface_beta * n0;
+      if (neumann_walls) {
+        // P = 0 also on a wall particle that no liquid below the surface touches: dry, or touched
+        // only by free-surface particles (a splash particle sliding along a dry wall made it
+        // "wet", and its solve with hydrostatic ghosts gave P ≈ −400 Pa that sucked the particle
+        // through the wall, dam break a/Δr = 10, t = 0.11 s, measured).
+        bool wet = false;
+        for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+          wet = wet || (ps.kind[p.j] == Kind::fluid && !ps.free_surface[p.j]);
+        });
+        s = s || !wet;
       }
       ps.free_surface[i] = s ? 1 : 0;
       count += s ? 1 : 0;
@@ -385,10 +406,18 @@ struct FluidSolver::Impl {
 
   // Pressure that particle i sees on neighbour j in the gradient: a dummy carries i's pressure
   // extrapolated hydrostatically, P_d = P_i + ρ_i g·(r_d − r_i) (the Neumann condition
-  // ∂P/∂n = ρ g·n of a fixed wall); a particle of the other phase its pressure less the
-  // capillary jump (ghost fluid, capillary_jump).
+  // ∂P/∂n = ρ g·n of a fixed wall); so does a P = 0 wall particle above the liquid when i belongs
+  // to a liquid body ("neumann" walls): its stored 0 next to the dummies' extrapolation bent the
+  // linear fit of the contact-line particle and pushed it off the wall, the start of the tank's
+  // surface motion (hydrostatic tank, Δr = 5 mm: KE 2e-4 → 2e-6 J/m with the surface-particle
+  // rule of corrected_pressure_gradient, measured). A splash particle keeps the stored 0: with
+  // only ghosts around it, it floated on their hydrostatic field and slid into the wall (dam
+  // break a/Δr = 40, t = 0.06 s). A particle of the other phase: its pressure less the capillary
+  // jump (ghost fluid, capillary_jump).
   double pressure_seen_by(std::size_t i, std::size_t j) const {
-    if (ps.kind[j] != Kind::dummy) return ps.pressure[j] - capillary_jump(i, j);
+    const bool ghost = ps.kind[j] == Kind::dummy ||
+                       (ps.kind[j] == Kind::wall && neumann_walls && ps.free_surface[j] && attached[i]);
+    if (!ghost) return ps.pressure[j] - capillary_jump(i, j);
     const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
     return ps.pressure[i] + ps.density[i] * (gx() * dx + gy() * dy);
   }
@@ -505,6 +534,10 @@ struct FluidSolver::Impl {
   // (≈ 2ρ|g|Δr) gives the square lattice a negative shear stiffness (adjacent columns slide
   // vertically against each other, growth rate ≈ 0.7 sqrt(|g|/Δr), measured), and keeps particles
   // apart in flow.
+  // No repulsion on a free-surface particle of a liquid body (P_i = 0 is imposed, so P_i − P̌_i
+  // measures the one-sidedness of its neighbourhood, not a compression): at the contact line it
+  // pushed the particle off the wall (Σ r_ij w_ij leans into the wall) and lifted the surface
+  // row. A splash particle keeps it: it is what keeps it off the walls.
   // Falls back to the stabilised form where C_i is singular.
   void corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin, double& gpx,
                                    double& gpy) const {
@@ -537,7 +570,7 @@ struct FluidSolver::Impl {
       gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
       return;
     }
-    const double rep = kDim / lat_nd.n0 * (pi - pdev);
+    const double rep = ps.free_surface[i] && attached[i] ? 0.0 : kDim / lat_nd.n0 * (pi - pdev);
     gpx = (ayy * bx - axy * by) / det + rep * sx;
     gpy = (axx * by - axy * bx) / det + rep * sy;
   }

@@ -197,36 +197,24 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
 
 // Hydrostatic column in a tank (issue 3: dp/dy within 1 % of ρg away from the surface after
 // settling, no particle drifting more than 0.1 Δr over 1 s). NOT YET PASSING, kept disabled; run
-// it with --gtest_also_run_disabled_tests. It runs the resting scheme (the default stabilised
-// gradient fails at t ≈ 0.3 s: particles leave through the bottom wall).
-// Diagnosis (Δr = 5 mm, measured): the exponential growth is the column-sliding mode of the
-// square lattice driven by the stabilised gradient's repulsion (see
-// FluidConfig::pressure_gradient and HydrostaticPeriodicLayerStaysAtRest); in the tank two more
-// defects added to it and are fixed: wall particles above the liquid took P < 0 under "neumann"
-// (contact-line particle pulled into the wall), and the row under the surface flickered in and
-// out of P = 0 (surface_rule "both"). With these the tank no longer blows up (run to 2 s,
-// KE ≈ 2e-4 J/m steady, dp/dy within 0.2 % of ρg at every 0.1 s sample) but it does not come
-// to rest: the start transient (P 25 % high in the first step, column lifted at ~0.01 m/s)
-// disorders the two surface rows at the side walls, the free-surface flags of that disordered
-// layer keep switching, and the pressure pulses sustain |u| ≈ 0.01–0.05 m/s there; drift over
-// 1 s ≈ 1.1 Δr (surface), 0.7 Δr (body). 1000× the water viscosity does not damp it (|u| 0.02
-// m/s at the contact line), so it is forced, not a free slosh. Also measured and rejected: a
-// pairwise wall-penetration guard (fluid–wall/dummy pairs closer than 0.8–0.95 Δr lose
-// approach velocity and are put back) piles particles into the corners (n → 5 n⁰, NaN by
-// 0.2 s); a planar guard at 0.4 Δr from the wall surface, same; the Koshizuka collision
-// already acts on fluid–wall and fluid–dummy pairs (walls immovable), after the position update
-// and with a position correction, but only below 0.5 Δr, which the failing particles pass
-// through in a step or two.
-// Isolated since (measured, Δr = 5 mm, drift/KE at t = 1.3 s): the same tank closed by a top wall
-// (no free surface) stays at rest, drift 0.033 Δr, KE 9e-10 J/m; the periodic layer given a
-// sloshing-mode velocity of 1e-3 m/s damps it (KE 3e-6 → 3e-7 J/m), so surface waves are stable;
-// with side walls the motion starts at the two contact-line particles and grows (KE e-folds in
-// ≈ 0.1 s) to a saturated KE ≈ 2e-4 J/m whatever the start: gravity ramped in over 1 s instead of
-// switched on, free-slip walls, no side wall above the liquid, dummies left out of the gradient,
-// the standard kernel, r_e/Δr = 2.5 or 3.1 (number density) and 2.1 (Laplacian), γ = 0.05 or
-// 0.5, the "either" surface rule or no collision model all give drifts of 0.8–2.2 Δr. Clamping
-// the wall rows' number-density source to ≥ 0, or dropping it, makes it worse (a particle crosses
-// the wall by t ≈ 1.2 s). So the open defect is the pressure at the wall–free-surface corner.
+// it with --gtest_also_run_disabled_tests. Measured (Δr = 5 mm): dp/dy −0.011 % from ρg, drift
+// 0.180 Δr, all of it the two wall–free-surface corner particles moving away from the walls at
+// ≈ 1e-3 m/s: the first step (P 40–70 % high under the surface, the truncated Laplacian) gives
+// them u ≈ 2e-3 m/s, and nothing restores a free-surface particle sideways (its P = 0 is
+// imposed, the viscous time Δr²/ν is 25 s); the rest of the tank is at rest (KE 3.4e-6 J/m at
+// 1.3 s). What brought it there from 1.24 Δr (KE 2e-4 J/m, surface flags switching ~1500 times
+// a second): a free-surface particle of a liquid body has no stabilising repulsion, and sees P = 0
+// wall particles above the liquid as hydrostatic ghosts like the dummies next to them
+// (corrected_pressure_gradient, pressure_seen_by); each alone left the drift at 2.2–2.5 Δr.
+// Earlier history: the column-sliding mode of the stabilised gradient (see
+// FluidConfig::pressure_gradient and HydrostaticPeriodicLayerStaysAtRest), wall particles above
+// the liquid at P < 0 and the flicker of the row under the surface (surface_rule "both") were
+// found and fixed first. Measured and rejected: dry solids (P = 0 walls and the dummies behind
+// them) left out of the gradient (3.3 Δr); ghosts extrapolated along the wall normal only
+// (4.7 Δr); a pairwise wall-penetration guard (particles piled into the corners, NaN by 0.2 s);
+// a gravity ramp, free-slip walls, the standard kernel, other r_e, γ = 0.05 or 0.5, the
+// "either" rule, no collisions, clamping or dropping the wall rows' number-density source (all
+// with the former gradient: 0.8–2.2 Δr, or a particle through the wall).
 TEST(FluidVerification, DISABLED_HydrostaticColumn) {
   double umax = 0.0;
   const HydroResult r = settle_and_measure(true, umax);
@@ -292,11 +280,12 @@ std::vector<double> dam_break_front(double a, int per_a, const std::vector<Front
 
 // Martin & Moyce surge front, Z = z/a against T = t sqrt(2g/a) <= 3, within 5 % at two
 // resolutions (issue [mps-core]). DISABLED: it does not pass. Measured with the default scheme
-// (a = 5 cm): a/Δr = 10 front error +4.8 … +20.7 %, a/Δr = 20 +7.1 … +20.4 %, largest at T ≈ 1.2.
-// The simulated front is resolution-independent to 2–3 % (DamBreakFrontIsResolutionIndependent;
-// a/Δr = 40, run by hand: Z = 1.399 / 1.758 / 2.662 / 4.002 at T = 0.83 / 1.22 / 2.0 / 2.95,
-// against 1.412 / 1.750 / 2.668 / 3.999 at a/Δr = 20), so the gap is not a resolution error: the
-// converged 2-D inviscid front runs ahead of the experiment by a roughly constant time lag
+// (a = 5 cm): a/Δr = 10 front error +7.4 … +19.2 %, a/Δr = 20 +7.7 … +18.6 %, largest at T ≈ 1.2.
+// The simulated front is resolution-independent to 1.5 % (DamBreakFrontIsResolutionIndependent;
+// a/Δr = 40, run by hand: Z = 1.397 / 1.727 / 2.152 / 2.640 / 4.016 at T = 0.83 / 1.22 / 1.6 /
+// 2.0 / 2.95, against 1.396 / 1.718 / 2.106 / 2.609 / 4.016 at a/Δr = 20), so the gap is not a
+// resolution error: the converged 2-D inviscid front runs ahead of the experiment by a roughly
+// constant time lag
 // ΔT ≈ 0.25–0.3 (the gate opening of the experiment, never modelled). Run it with
 // --gtest_also_run_disabled_tests to see the figures.
 TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
@@ -319,7 +308,7 @@ TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
 }
 
 // The front at a/Δr = 10 and 20 agrees within 3 % at every Martin–Moyce time (measured: at most
-// 2.6 %, at T = 2.28), and both runs finish without a particle crossing the far wall at impact
+// 1.5 %, at T = 0.83), and both runs finish without a particle crossing the far wall at impact
 // (the stabilised gradient with truncated walls, the former default, loses a particle through
 // the right wall at T ≈ 2.6 at a/Δr = 40). Not a comparison with the experiment: see above.
 TEST(FluidVerification, DamBreakFrontIsResolutionIndependent) {

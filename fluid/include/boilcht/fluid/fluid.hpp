@@ -166,11 +166,12 @@ struct FluidConfig {
   //     (the Neumann condition ∂P/∂n = ρ g·n, moved to the right-hand side: A stays symmetric);
   //     the divergence is taken over fluid neighbours only and wall rows have no velocity source;
   //     P̂_i of the stabilised gradient is taken over fluid + wall neighbours (never dummies); a
-  //     wall particle is P = 0 when it has no fluid neighbour (dry) or n_i < β n⁰ (above the
-  //     liquid: solved with hydrostatic ghosts it took P < 0, −95 and −181 Pa one and two rows
-  //     above the surface, and pulled the contact-line particle into the wall). Removes the corner and
-  //     lower-side-wall pressure deficit of "truncated" (see the fluid report), but on its own it
-  //     does not stabilise the hydrostatic column.
+  //     wall particle is P = 0 when no fluid particle off the free surface touches it (dry, or
+  //     touched by splash only) or n_i < β n⁰ (above the liquid: solved with hydrostatic ghosts
+  //     it took P < 0, −95 and −181 Pa one and two rows above the surface, and pulled the
+  //     contact-line particle into the wall); in the gradient of a particle of a liquid body such
+  //     a P = 0 wall particle is a hydrostatic ghost too. Removes the corner and lower-side-wall
+  //     pressure deficit of "truncated" (see the fluid report).
   std::string wall_pressure = "neumann";
   // Pressure gradient of the correction step:
   //  "stabilised": (d/n_i) Σ (P_j − min_j P_j) r_ij/r_ij² w_ij (Koshizuka et al. 1998).
@@ -180,7 +181,8 @@ struct FluidConfig {
   //     (measured, periodic layer); the growth of the hydrostatic column.
   //  "corrected" (default): corrective-matrix gradient of (P_j − P_i) (Khayyer & Gotoh 2011, exact for a
   //     linear field on any arrangement) plus the stabilised repulsion built from the deviation
-  //     from hydrostatic, P_i − min_j [P_j − ρ g·(r_j − r_i)], which vanishes at rest. Removes the
+  //     from hydrostatic, P_i − min_j [P_j − ρ g·(r_j − r_i)], which vanishes at rest (and is left
+  //     out on free-surface particles of a liquid body, where P_i = 0 is imposed). Removes the
   //     column-sliding growth (periodic layer at rest to 1e-7 m/s); needs source_relaxation > 0
   //     (≈ 0.2) to keep the particle spacing, and wall_pressure = "neumann" near walls.
   std::string pressure_gradient = "corrected";
