@@ -12,6 +12,7 @@ add_library(boilcht_fluid
   src/mafl_convection.cpp
   src/reconfiguration.cpp
   src/convection_phase.cpp
+  src/point_population.cpp
   src/fluid_solver.cpp)
 add_library(boilcht::fluid ALIAS boilcht_fluid)
 target_include_directories(boilcht_fluid

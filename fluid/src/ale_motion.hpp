@@ -80,6 +80,10 @@ class AleMotion {
   std::span<const double> displacement_y() const { return disp_y_; }
   std::span<const double> courant() const { return courant_; }
   double max_courant() const { return max_courant_seen_; }
+  // After point insertion and merging (point_population.hpp): the diagnostics re-indexed,
+  // new[k] = old[origin[k]]; or zeroed to n entries (a restore to another particle count).
+  void follow_population(std::span<const std::size_t> origin);
+  void clear_diagnostics(std::size_t n);
   Motion motion() const { return motion_; }
 
  private:

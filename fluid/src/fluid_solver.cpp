@@ -16,6 +16,7 @@
 #include "kernel.hpp"
 #include "neighbour_search.hpp"
 #include "operators.hpp"
+#include "point_population.hpp"
 #include "pressure_poisson.hpp"
 #include "setup.hpp"
 #include "surface_tension.hpp"
@@ -69,6 +70,7 @@ struct FluidSolver::Impl {
   Eigen::VectorXd rhs, sol;
   SparseMatrixR matrix;
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
+  PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
 
   explicit Impl(const FluidConfig& c)
       : cfg(c), kernel(make_kernel(c.kernel)), k_nd(c.re_number_density), k_lap(c.re_laplacian) {
@@ -82,6 +84,7 @@ struct FluidSolver::Impl {
 #endif
     }
     ps = build_particles(cfg);
+    if (ale.motion() == Motion::ale) put_solids_first();
     periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
     if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly
       periodicity.length = std::round(periodicity.length / cfg.spacing_m) * cfg.spacing_m;
@@ -90,18 +93,40 @@ struct FluidSolver::Impl {
     lat_nd = lattice_values(kernel, k_nd);
     lat_lap = lattice_values(kernel, k_lap);
     const std::size_t n = ps.size();
-    for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                    &div, &asym, &wall_heat, &du, &dv, &jump_curvature})
-      a->assign(n, 0.0);
+    wall_heat.assign(n, 0.0);
+    size_work_arrays();
     for (std::size_t i = 0; i < n; ++i)
       two_phase = two_phase || (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour);
-    unknown.assign(n, -1);
-    for (std::size_t i = 0; i < n; ++i)
-      search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
     search();
     compute_number_density();
     detect_free_surface();
     detect_interface();
+  }
+
+  // Work arrays of the particle count, and the search radii r_e,i + skin Δr_i (at construction,
+  // and after a population change or a restore that changed the count; outside the phases' loops).
+  void size_work_arrays() {
+    const std::size_t n = ps.size();
+    for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
+                    &div, &asym, &du, &dv, &jump_curvature})
+      a->assign(n, 0.0);
+    wall_heat.resize(n, 0.0);
+    unknown.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+      search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
+  }
+
+  // "ale": solid particles ahead of the fluid ones (stable order within each), so that inserting
+  // and merging fluid points never changes a solid particle's index (the coupling's wall map,
+  // set_wall_temperature, wall_heat_J_m). The other motions keep the layout of build_particles.
+  void put_solids_first() {
+    std::vector<std::size_t> order;
+    order.reserve(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.kind[i] != Kind::fluid) order.push_back(i);
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.kind[i] == Kind::fluid) order.push_back(i);
+    remap(ps, order);
   }
 
   Cloud cloud() const { return Cloud{ps.x, ps.y, ps.spacing, &neighbours, periodicity, kernel}; }
@@ -639,6 +664,24 @@ struct FluidSolver::Impl {
     stats.t_convection += now() - t1;
   }
 
+  // ---- Phase R, population (point_population.hpp): split points where the spacing has opened
+  //      beyond insert_spacing_ratio Δr_t, merge pairs closer than merge_spacing_ratio Δr_t,
+  //      at r^{n+1} (neighbours searched there; with no change the next step reuses the list).
+  void populate() {
+    if (!population.active()) return;
+    const double t0 = now();
+    search();
+    const PopulationChange change = population.apply(ps, neighbours, periodicity);
+    stats.particles_inserted = change.inserted;
+    stats.particles_merged = change.merged;
+    if (change.inserted + change.merged > 0) {
+      remap(wall_heat, population.origin());  // solids first: their entries keep their index
+      ale.follow_population(population.origin());
+      size_work_arrays();
+    }
+    stats.t_reconfiguration += now() - t0;
+  }
+
   // ---- Check: NaN, particle outside the domain --------------------------------------------
   void check_state() const {
     const std::size_t n = ps.size();
@@ -696,6 +739,7 @@ struct FluidSolver::Impl {
     correct(dt);                      // u^{n+1}, r^{n+1}
     collide(dt);
     if (ale.motion() != Motion::lagrangian) reconfigure_and_convect(dt);  // u^n+1, T^n+1 at r^{n+1}
+    if (ale.motion() == Motion::ale) populate();  // split / merge points at r^{n+1}
     time += dt;
     check_state();
   }
@@ -780,6 +824,14 @@ FluidSolver::PhaseSummary FluidSolver::vapour_summary() const {
   return s;
 }
 
+double FluidSolver::fluid_mass_kg_m() const {
+  const ParticleSet& p = impl_->ps;
+  double m = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid) m += p.density[i] * p.spacing[i] * p.spacing[i];
+  return m;
+}
+
 double FluidSolver::thermal_energy_J_m() const {
   const ParticleSet& p = impl_->ps;
   double e = 0.0;
@@ -795,13 +847,23 @@ FluidCheckpoint FluidSolver::checkpoint() const {
 
 void FluidSolver::restore(const FluidCheckpoint& cp) {
   Impl& m = *impl_;
-  const std::size_t n = m.ps.size();
-  if (cp.particles.size() != n || cp.wall_heat_J_m.size() != n)
+  const std::size_t n = m.ps.size(), nc = cp.particles.size();
+  const bool same_count = nc == n;
+  // "ale" inserts and merges fluid points behind the solid ones: any fluid count, same solids.
+  const auto solids = [](const ParticleSet& p) {
+    return static_cast<std::size_t>(std::count_if(p.kind.begin(), p.kind.end(), [](Kind k) { return k != Kind::fluid; }));
+  };
+  const bool same_solids = m.ale.motion() == Motion::ale && solids(cp.particles) == solids(m.ps);
+  if (!(same_count || same_solids) || cp.wall_heat_J_m.size() != nc)
     throw ConfigError("fluid: restore() from a checkpoint of a different particle set");
   m.ps = cp.particles;
   m.time = cp.time_s;
   m.wall_heat = cp.wall_heat_J_m;
   m.stats = cp.last_step;
+  if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
+    m.size_work_arrays();
+    if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points
+  }
   // Leave the solver as the constructor / a completed step does: neighbours, n_i and the free
   // surface of the restored positions (step() recomputes them anyway before reading them).
   m.search();

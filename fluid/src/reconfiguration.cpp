@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ale_motion.hpp"
+#include "point_population.hpp"
 
 namespace boilcht::fluid {
 
@@ -32,6 +33,15 @@ void AleMotion::resize(std::size_t n) {
     a->assign(n, 0.0);
   source_.assign(n, -1);
   phase_.assign(n, 0);  // single phase: the wall ghosts take part in every fit
+}
+
+void AleMotion::follow_population(std::span<const std::size_t> origin) {
+  if (disp_x_.empty()) return;
+  for (auto* a : {&disp_x_, &disp_y_, &courant_}) remap(*a, origin);
+}
+
+void AleMotion::clear_diagnostics(std::size_t n) {
+  for (auto* a : {&disp_x_, &disp_y_, &courant_}) a->assign(n, 0.0);
 }
 
 Cloud AleMotion::cloud(const ParticleSet& ps, const Periodicity& periodicity, const Kernel& kernel) const {

@@ -10,17 +10,9 @@
 
 namespace boilcht::fluid {
 
+// Value-initialised new entries: 0, and the first enumerator (liquid, fluid, none, adiabatic).
 void ParticleSet::resize(std::size_t n) {
-  for (auto* a : {&x, &y, &u, &v, &pressure, &temperature, &density, &viscosity, &conductivity,
-                  &specific_heat, &sound_speed, &spacing, &effective_radius, &number_density,
-                  &wall_normal_x, &wall_normal_y, &wall_depth, &wall_u, &wall_v, &curvature})
-    a->resize(n, 0.0);
-  phase.resize(n, Phase::liquid);
-  kind.resize(n, Kind::fluid);
-  free_surface.resize(n, 0);
-  interface.resize(n, 0);
-  side.resize(n, Side::none);
-  wall_thermal.resize(n, WallThermal::adiabatic);
+  for_each_array([n](auto& a) { a.resize(n); });
 }
 
 namespace {

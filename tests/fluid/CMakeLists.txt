@@ -41,6 +41,7 @@ boilcht_fluid_test(test_oscillating_drop verification)
 boilcht_fluid_test(test_mafl_advection verification)
 boilcht_fluid_test(test_spacing_field unit)
 boilcht_fluid_test(test_mafl_solver unit)
+boilcht_fluid_test(test_point_population unit)
 boilcht_fluid_test(test_cavity_re100 verification)
 target_compile_definitions(test_cavity_re100 PRIVATE
   BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference")

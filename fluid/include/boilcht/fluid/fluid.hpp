@@ -208,6 +208,12 @@ struct FluidConfig {
   // Courant number of the convection phase, q = |u^a|Δt/Δr ≤ this (≤ 1: one upstream cell); the
   // time step keeps q ≤ it for u^a = u, and a step that exceeds it fails.
   double mafl_max_courant = 0.5;
+  // Point insertion and merging ("ale" only; method.md §3 step R, fluid/src/point_population.hpp):
+  // a point whose widest neighbour gap exceeds insert_spacing_ratio Δr_t is split in two, two
+  // points closer than merge_spacing_ratio Δr_t are merged, conserving mass ρΔr², momentum and
+  // heat exactly (Δr_t: spacing_m, or the graded spacing_field). 0 turns either off.
+  double insert_spacing_ratio = 1.5;  // 0 or in (√2, 4]
+  double merge_spacing_ratio = 0.5;   // in [0, 1/√2)
 };
 
 // Statistics of the last step.
@@ -224,6 +230,8 @@ struct StepStats {
   double t_reconfiguration = 0.0, t_convection = 0.0;
   // Convection phase (motion "eulerian" / "ale"; 0 in "lagrangian"): max q = |u^a|Δt/Δr.
   double max_courant = 0.0;
+  // Points split / pairs merged by the re-configuration phase in this step ("ale"; else 0).
+  std::size_t particles_inserted = 0, particles_merged = 0;
 };
 
 // Everything FluidSolver::step() reads: the whole particle set (positions, velocities, the
@@ -268,7 +276,8 @@ class FluidSolver {
 
   // Save / roll back the state (implicit coupling iterations: checkpoint, step, compare, restore,
   // step again). restore() accepts a checkpoint of any solver built from the same configuration
-  // (same particle count); throws ConfigError otherwise.
+  // (same particle count; in "ale" motion, where points are inserted and merged, the same solid
+  // particles and any fluid count); throws ConfigError otherwise.
   FluidCheckpoint checkpoint() const;
   void restore(const FluidCheckpoint& checkpoint);
 
@@ -286,6 +295,8 @@ class FluidSolver {
   std::span<const double> displacement_x_m() const;
   std::span<const double> displacement_y_m() const;
   std::span<const double> courant() const;
+  // Σ ρ_i Δr_i² over fluid particles, kg/m: the mass that point insertion and merging conserve.
+  double fluid_mass_kg_m() const;
 
  private:
   struct Impl;

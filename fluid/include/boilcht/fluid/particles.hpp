@@ -49,6 +49,15 @@ struct ParticleSet {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
+  // f(array) for every per-particle array above (resize, re-indexing after point insertion and
+  // merging, point_population.hpp): a field added to the set must be listed here.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(x), f(y), f(u), f(v), f(pressure), f(temperature), f(density), f(viscosity), f(conductivity);
+    f(specific_heat), f(sound_speed), f(phase), f(kind), f(spacing), f(effective_radius);
+    f(number_density), f(free_surface), f(interface), f(curvature), f(side), f(wall_thermal);
+    f(wall_normal_x), f(wall_normal_y), f(wall_depth), f(wall_u), f(wall_v);
+  }
 };
 
 }  // namespace boilcht::fluid

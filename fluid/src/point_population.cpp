@@ -1,0 +1,218 @@
+// Point insertion (split) and merging of the re-configuration phase (point_population.hpp,
+// method.md §3 step R).
+#include "point_population.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "spacing_field.hpp"
+
+namespace boilcht::fluid {
+
+namespace {
+constexpr int kSectors = 8;
+// Relative slack of the size bounds Δr_t/√2 ≤ Δr ≤ √2 Δr_t: a target-size point splits and two
+// target-size points merge despite the round-off of √2.
+constexpr double kSizeSlack = 1e-9;
+}  // namespace
+
+void remap(ParticleSet& ps, std::span<const std::size_t> origin) {
+  ps.for_each_array([&](auto& a) { remap(a, origin); });
+}
+
+PointPopulation::PointPopulation(const FluidConfig& c)
+    : insert_ratio_(c.insert_spacing_ratio),
+      merge_ratio_(c.merge_spacing_ratio),
+      kernel_ratio_(std::max(c.re_number_density, c.re_laplacian)),
+      field_(c.spacing_field),
+      spacing_m_(c.spacing_m),
+      domain_(c.domain) {
+  if (!(insert_ratio_ == 0.0 || (insert_ratio_ > std::numbers::sqrt2 && insert_ratio_ <= 4.0)))
+    throw ConfigError("fluid: insert_spacing_ratio must be 0 (off) or lie in (√2, 4] (a square lattice "
+                      "of the target spacing has diagonal gaps of √2 Δr_t)");
+  if (!(merge_ratio_ >= 0.0 && merge_ratio_ < 1.0 / std::numbers::sqrt2))
+    throw ConfigError("fluid: merge_spacing_ratio must lie in [0, 1/√2) (0 = off; the two halves of a "
+                      "split target-size point are Δr_t/√2 apart)");
+}
+
+double PointPopulation::target_spacing(double x, double y) const {
+  (void)x;
+  if (field_.kind != "graded") return spacing_m_;
+  const double d = field_.wall == "top" ? domain_.y_max - y : y - domain_.y_min;
+  return fluid::target_spacing({spacing_m_, field_.spacing_max_m, field_.growth_ratio}, std::max(d, 0.0));
+}
+
+bool PointPopulation::inside(double x, double y, double margin, bool periodic_x) const {
+  const bool in_y = y > domain_.y_min + margin && y < domain_.y_max - margin;
+  return in_y && (periodic_x || (x > domain_.x_min + margin && x < domain_.x_max - margin));
+}
+
+// Pairs of same-phase fluid points closer than merge_ratio · Δr_t (pair mean), whose merged point
+// stays within √2 Δr_t (each point's closest such partner of higher index); then the closest
+// pairs first, each point in one merge at most.
+void PointPopulation::find_merges(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per) {
+  merges_.clear();
+  if (merge_ratio_ <= 0.0) return;
+  const std::size_t n = ps.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (ps.kind[a] != Kind::fluid) continue;
+    Merge best{std::numeric_limits<double>::infinity(), a, a};  // a's closest partner b > a
+    for (const auto jj : nl.of(a)) {
+      const auto b = static_cast<std::size_t>(jj);
+      if (b <= a || ps.kind[b] != Kind::fluid || ps.phase[b] != ps.phase[a]) continue;
+      const double lim = merge_ratio_ * 0.5 * (target_[a] + target_[b]);
+      const double dx = per.dx(ps.x[a], ps.x[b]), dy = ps.y[b] - ps.y[a];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= lim * lim) continue;
+      const double area = ps.spacing[a] * ps.spacing[a] + ps.spacing[b] * ps.spacing[b];
+      const double cap = std::numbers::sqrt2 * 0.5 * (target_[a] + target_[b]) * (1.0 + kSizeSlack);
+      if (area > cap * cap) continue;
+      const double closeness = std::sqrt(r2) / lim;
+      if (closeness < best.closeness) best = {closeness, a, b};
+    }
+    if (best.b != a) merges_.push_back(best);  // at most one per point: no growth past n
+  }
+  std::sort(merges_.begin(), merges_.end(), [](const Merge& p, const Merge& q) {
+    return p.closeness < q.closeness || (p.closeness == q.closeness && p.a < q.a);
+  });
+  std::size_t kept = 0;
+  for (const Merge& m : merges_) {
+    if (used_[m.a] || used_[m.b]) continue;
+    used_[m.a] = used_[m.b] = 1;
+    merges_[kept++] = m;
+  }
+  merges_.resize(kept);
+}
+
+// Points (fluid, off the free surface, not merged this step, children ≥ Δr_t/√2) whose widest
+// sector gap exceeds insert_ratio · Δr_t; then the widest first, one per neighbourhood.
+void PointPopulation::find_splits(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per) {
+  splits_.clear();
+  if (insert_ratio_ <= 0.0) return;
+  const std::size_t n = ps.size();
+  const double sector = 2.0 * std::numbers::pi / kSectors;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::fluid || ps.free_surface[i] || used_[i]) continue;
+    if (ps.spacing[i] < target_[i] * (1.0 - kSizeSlack)) continue;
+    double gap[kSectors];
+    std::fill(gap, gap + kSectors, std::numeric_limits<double>::infinity());
+    for (const auto jj : nl.of(i)) {
+      const auto j = static_cast<std::size_t>(jj);
+      const double dx = per.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+      auto k = static_cast<int>(std::lround(std::atan2(dy, dx) / sector));
+      k = (k % kSectors + kSectors) % kSectors;
+      gap[k] = std::min(gap[k], std::hypot(dx, dy));
+    }
+    int widest = -1;
+    for (int k = 0; k < kSectors; ++k)
+      if (std::isfinite(gap[k]) && (widest < 0 || gap[k] > gap[widest])) widest = k;
+    if (widest < 0 || gap[widest] <= insert_ratio_ * target_[i]) continue;
+    const double angle = sector * widest;
+    splits_.push_back({gap[widest] / target_[i], i, std::cos(angle), std::sin(angle)});
+  }
+  std::sort(splits_.begin(), splits_.end(), [](const Split& p, const Split& q) {
+    return p.opening > q.opening || (p.opening == q.opening && p.i < q.i);
+  });
+  std::size_t kept = 0;
+  for (const Split& s : splits_) {
+    if (used_[s.i]) continue;
+    const double half = 0.5 * ps.spacing[s.i] / std::numbers::sqrt2;  // ½ Δr of a child
+    const double x = ps.x[s.i], y = ps.y[s.i];
+    if (!inside(x + half * s.ex, y + half * s.ey, half, per.periodic_x) ||
+        !inside(x - half * s.ex, y - half * s.ey, half, per.periodic_x))
+      continue;
+    used_[s.i] = 1;
+    for (const auto jj : nl.of(s.i)) used_[static_cast<std::size_t>(jj)] = 1;
+    splits_[kept++] = s;
+  }
+  splits_.resize(kept);
+}
+
+PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl, const Periodicity& per) {
+  const std::size_t n = ps.size();
+  origin_.clear();
+  if (!active()) return {};
+  if (target_.size() < n) {  // sized here, outside the particle loops
+    target_.resize(n);
+    used_.resize(n);
+    dead_.resize(n);
+    new_index_.resize(n);
+    merges_.reserve(n);
+    splits_.reserve(n);
+    written_.reserve(n);
+    appended_.reserve(n);
+    origin_.reserve(2 * n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    target_[i] = ps.kind[i] == Kind::fluid ? target_spacing(ps.x[i], ps.y[i]) : 0.0;
+    used_[i] = dead_[i] = 0;
+  }
+  find_merges(ps, nl, per);
+  find_splits(ps, nl, per);
+  if (merges_.empty() && splits_.empty()) return {};
+
+  // New states from the old arrays (point_population.hpp for the conservation rules).
+  written_.clear();
+  appended_.clear();
+  for (const Merge& m : merges_) {
+    const std::size_t a = m.a, b = m.b;  // a < b: a survives
+    const double ma = ps.density[a] * ps.spacing[a] * ps.spacing[a];
+    const double mb = ps.density[b] * ps.spacing[b] * ps.spacing[b];
+    const double mc = ma + mb, wb = mb / mc, wa = ma / mc;
+    const double ea = ma * ps.specific_heat[a] * ps.temperature[a];
+    const double eb = mb * ps.specific_heat[b] * ps.temperature[b];
+    NewPoint c{a,
+               per.wrap(ps.x[a] + wb * per.dx(ps.x[a], ps.x[b])),
+               ps.y[a] + wb * (ps.y[b] - ps.y[a]),
+               wa * ps.u[a] + wb * ps.u[b],
+               wa * ps.v[a] + wb * ps.v[b],
+               (ea + eb) / (mc * ps.specific_heat[a]),
+               wa * ps.pressure[a] + wb * ps.pressure[b],
+               std::sqrt(mc / ps.density[a]),
+               wa * ps.curvature[a] + wb * ps.curvature[b],
+               static_cast<std::uint8_t>(ps.free_surface[a] | ps.free_surface[b]),
+               static_cast<std::uint8_t>(ps.interface[a] | ps.interface[b])};
+    written_.push_back(c);
+    dead_[b] = 1;
+  }
+  for (const Split& s : splits_) {
+    const std::size_t i = s.i;
+    const double dr = ps.spacing[i] / std::numbers::sqrt2, half = 0.5 * dr;
+    NewPoint a{i, per.wrap(ps.x[i] + half * s.ex), ps.y[i] + half * s.ey, ps.u[i], ps.v[i],
+               ps.temperature[i], ps.pressure[i], dr, ps.curvature[i], ps.free_surface[i], ps.interface[i]};
+    NewPoint b = a;
+    b.x = per.wrap(ps.x[i] - half * s.ex);
+    b.y = ps.y[i] - half * s.ey;
+    written_.push_back(a);
+    appended_.push_back(b);
+  }
+
+  // Re-index: survivors in order, then the second children.
+  for (std::size_t i = 0; i < n; ++i) {
+    new_index_[i] = origin_.size();
+    if (!dead_[i]) origin_.push_back(i);
+  }
+  for (const NewPoint& p : appended_) origin_.push_back(p.old_index);
+  remap(ps, origin_);
+  auto write = [&](std::size_t k, const NewPoint& p) {
+    ps.x[k] = p.x;
+    ps.y[k] = p.y;
+    ps.u[k] = p.u;
+    ps.v[k] = p.v;
+    ps.temperature[k] = p.temperature;
+    ps.pressure[k] = p.pressure;
+    ps.spacing[k] = p.spacing;
+    ps.effective_radius[k] = kernel_ratio_ * p.spacing;
+    ps.curvature[k] = p.curvature;
+    ps.free_surface[k] = p.free_surface;
+    ps.interface[k] = p.interface;
+  };
+  for (const NewPoint& p : written_) write(new_index_[p.old_index], p);
+  const std::size_t first_appended = origin_.size() - appended_.size();
+  for (std::size_t s = 0; s < appended_.size(); ++s) write(first_appended + s, appended_[s]);
+  return {splits_.size(), merges_.size()};
+}
+
+}  // namespace boilcht::fluid

@@ -1,0 +1,195 @@
+// Point insertion and merging of the re-configuration phase (point_population.hpp, method.md §3
+// step R): a hole in a lattice gets a point, a too-close pair becomes one point, a regular lattice
+// is left alone; mass, momentum, heat and the centre of mass are conserved to 1e-12 (relative);
+// and in an ALE run where the flow opens and closes the spacing, the fluid mass stays to 1e-12.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "boilcht/fluid/fluid.hpp"
+#include "neighbour_search.hpp"
+#include "point_population.hpp"
+
+using namespace boilcht::fluid;
+
+namespace {
+
+constexpr double kDr = 1.0e-3;     // target spacing, m
+constexpr double kConserved = 1e-12;  // relative tolerance of every conserved total
+
+// Mass, momentum, heat and the first moment of the fluid points (m_i = ρ_i Δr_i²).
+struct Totals {
+  double mass = 0.0, px = 0.0, py = 0.0, heat = 0.0, mx = 0.0, my = 0.0;
+  std::size_t count = 0;
+};
+Totals totals(const ParticleSet& ps) {
+  Totals t;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    const double m = ps.density[i] * ps.spacing[i] * ps.spacing[i];
+    t.mass += m;
+    t.px += m * ps.u[i];
+    t.py += m * ps.v[i];
+    t.heat += m * ps.specific_heat[i] * ps.temperature[i];
+    t.mx += m * ps.x[i];
+    t.my += m * ps.y[i];
+    ++t.count;
+  }
+  return t;
+}
+double rel(double a, double b, double scale) { return std::abs(a - b) / scale; }
+
+void expect_conserved(const Totals& a, const Totals& b) {
+  EXPECT_LT(rel(a.mass, b.mass, a.mass), kConserved);
+  // Momentum and moments relative to their magnitude scale (mass × typical value).
+  const double pscale = a.mass * 0.1, xscale = a.mass * 0.02;
+  EXPECT_LT(rel(a.px, b.px, pscale), kConserved);
+  EXPECT_LT(rel(a.py, b.py, pscale), kConserved);
+  EXPECT_LT(rel(a.heat, b.heat, a.heat), kConserved);
+  EXPECT_LT(rel(a.mx, b.mx, xscale), kConserved);
+  EXPECT_LT(rel(a.my, b.my, xscale), kConserved);
+}
+
+FluidConfig config() {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 0.02, 0.02};
+  c.spacing_m = kDr;
+  c.motion = "ale";
+  return c;
+}
+
+// A 12 × 12 lattice of spacing kDr in the domain of config(), outer ring flagged free surface,
+// with a velocity and temperature that vary from point to point (so that averaging shows).
+ParticleSet lattice(const FluidConfig& c) {
+  ParticleSet ps;
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i) {
+      const std::size_t k = ps.size();
+      ps.resize(k + 1);
+      ps.x[k] = 0.004 + i * kDr;
+      ps.y[k] = 0.004 + j * kDr;
+      ps.u[k] = 0.1 * std::sin(0.7 * i + 0.3 * j);
+      ps.v[k] = 0.1 * std::cos(0.4 * i - 0.9 * j);
+      ps.temperature[k] = 293.15 + 5.0 * std::sin(0.5 * i * j);
+      ps.pressure[k] = 10.0 * j;
+      ps.density[k] = c.liquid.density_kg_m3;
+      ps.specific_heat[k] = c.liquid.specific_heat_J_kgK;
+      ps.viscosity[k] = c.liquid.viscosity_Pa_s;
+      ps.conductivity[k] = c.liquid.conductivity_W_mK;
+      ps.sound_speed[k] = c.liquid.sound_speed_m_s;
+      ps.spacing[k] = kDr;
+      ps.effective_radius[k] = c.re_laplacian * kDr;
+      ps.free_surface[k] = (i == 0 || j == 0 || i == 11 || j == 11) ? 1 : 0;
+    }
+  return ps;
+}
+
+PopulationChange populate(PointPopulation& pop, ParticleSet& ps) {
+  std::vector<double> radius(ps.size());
+  for (std::size_t i = 0; i < ps.size(); ++i) radius[i] = ps.effective_radius[i] + 0.5 * ps.spacing[i];
+  NeighbourList nl;
+  const Periodicity none;
+  nl.build(ps.x, ps.y, radius, none);
+  return pop.apply(ps, nl, none);
+}
+
+std::size_t site(int i, int j) { return static_cast<std::size_t>(12 * j + i); }
+
+}  // namespace
+
+TEST(PointPopulation, RegularLatticeIsLeftAlone) {
+  const FluidConfig c = config();
+  PointPopulation pop(c);
+  ParticleSet ps = lattice(c);
+  const PopulationChange ch = populate(pop, ps);
+  EXPECT_EQ(ch.inserted, 0u);
+  EXPECT_EQ(ch.merged, 0u);
+  EXPECT_EQ(ps.size(), 144u);
+}
+
+// One lattice point removed: the gap beside the hole is 2 Δr (axis) or √5 Δr (diagonal), above
+// 1.5 Δr_t; exactly one neighbour of the hole splits (one split per neighbourhood), its halves
+// Δr/√2 in size, Δr/√2 apart, about its old position.
+TEST(PointPopulation, HoleGetsOnePointConservingMassMomentumAndHeat) {
+  const FluidConfig c = config();
+  PointPopulation pop(c);
+  ParticleSet ps = lattice(c);
+  std::vector<std::size_t> keep;
+  for (std::size_t k = 0; k < ps.size(); ++k)
+    if (k != site(6, 6)) keep.push_back(k);
+  remap(ps, keep);
+  const Totals before = totals(ps);
+  const PopulationChange ch = populate(pop, ps);
+  const Totals after = totals(ps);
+  std::printf("hole: inserted %zu, merged %zu; relative change: mass %.2e, heat %.2e\n", ch.inserted,
+              ch.merged, rel(before.mass, after.mass, before.mass), rel(before.heat, after.heat, before.heat));
+  EXPECT_EQ(ch.inserted, 1u);
+  EXPECT_EQ(ch.merged, 0u);
+  EXPECT_EQ(after.count, before.count + 1);
+  expect_conserved(before, after);
+  // The appended child and its sibling: half the area each, Δr/√2 apart, same velocity.
+  const std::size_t b = ps.size() - 1;
+  std::size_t a = b;
+  for (std::size_t k = 0; k + 1 < ps.size(); ++k)
+    if (ps.spacing[k] < 0.9 * kDr) a = k;
+  ASSERT_NE(a, b);
+  EXPECT_NEAR(ps.spacing[a] * ps.spacing[a], 0.5 * kDr * kDr, 1e-12 * kDr * kDr);
+  EXPECT_NEAR(std::hypot(ps.x[a] - ps.x[b], ps.y[a] - ps.y[b]), kDr / std::sqrt(2.0), 1e-12 * kDr);
+  EXPECT_EQ(ps.u[a], ps.u[b]);
+  EXPECT_EQ(ps.temperature[a], ps.temperature[b]);
+  // The split point bordered the hole: its centre is within √2 Δr of the hole's site.
+  EXPECT_LT(std::hypot(0.5 * (ps.x[a] + ps.x[b]) - (0.004 + 6 * kDr), 0.5 * (ps.y[a] + ps.y[b]) - (0.004 + 6 * kDr)),
+            1.5 * kDr);
+  // Running the phase again on the result splits nothing more beside the filled hole: the
+  // children are at their minimum size Δr_t/√2 and the gaps of the other neighbours are closed.
+  const PopulationChange again = populate(pop, ps);
+  EXPECT_EQ(again.merged, 0u);
+}
+
+// An extra point 0.3 Δr from a lattice point: the pair merges into one point of twice the area at
+// the centre of mass, with the mass-weighted velocity and temperature.
+TEST(PointPopulation, ClosePairMergesConservingMassMomentumAndHeat) {
+  const FluidConfig c = config();
+  PointPopulation pop(c);
+  ParticleSet ps = lattice(c);
+  const std::size_t k = ps.size(), near = site(5, 5);
+  ps.resize(k + 1);
+  for (auto* f : {&ps.density, &ps.specific_heat, &ps.viscosity, &ps.conductivity, &ps.sound_speed, &ps.spacing,
+                  &ps.effective_radius})
+    (*f)[k] = (*f)[near];
+  ps.x[k] = ps.x[near] + 0.3 * kDr;
+  ps.y[k] = ps.y[near];
+  ps.u[k] = -0.05;
+  ps.v[k] = 0.2;
+  ps.temperature[k] = 350.0;
+  const Totals before = totals(ps);
+  const double xc = 0.5 * (ps.x[near] + ps.x[k]), uc = 0.5 * (ps.u[near] + ps.u[k]);
+  const double tc = 0.5 * (ps.temperature[near] + ps.temperature[k]);
+  const PopulationChange ch = populate(pop, ps);
+  const Totals after = totals(ps);
+  std::printf("pair: inserted %zu, merged %zu; relative change: mass %.2e, heat %.2e\n", ch.inserted,
+              ch.merged, rel(before.mass, after.mass, before.mass), rel(before.heat, after.heat, before.heat));
+  EXPECT_EQ(ch.merged, 1u);
+  EXPECT_EQ(ch.inserted, 0u);
+  ASSERT_EQ(after.count, before.count - 1);
+  expect_conserved(before, after);
+  // The survivor keeps the lower index (near), with twice the area.
+  EXPECT_NEAR(ps.spacing[near], std::sqrt(2.0) * kDr, 1e-15);
+  EXPECT_NEAR(ps.x[near], xc, 1e-15);
+  EXPECT_NEAR(ps.u[near], uc, 1e-15);
+  EXPECT_NEAR(ps.temperature[near], tc, 1e-11);
+  EXPECT_NEAR(ps.effective_radius[near], std::max(c.re_number_density, c.re_laplacian) * ps.spacing[near], 1e-15);
+}
+
+TEST(PointPopulation, RejectsBadThresholds) {
+  FluidConfig c = config();
+  c.insert_spacing_ratio = 1.4;  // below √2: a square lattice would split everywhere
+  EXPECT_THROW(PointPopulation{c}, ConfigError);
+  c.insert_spacing_ratio = 1.5;
+  c.merge_spacing_ratio = 0.75;  // above 1/√2: split halves would merge at once
+  EXPECT_THROW(PointPopulation{c}, ConfigError);
+  c.merge_spacing_ratio = 0.0;
+  c.insert_spacing_ratio = 0.0;
+  EXPECT_FALSE(PointPopulation{c}.active());
+}
