@@ -193,3 +193,44 @@ TEST(PointPopulation, RejectsBadThresholds) {
   c.insert_spacing_ratio = 0.0;
   EXPECT_FALSE(PointPopulation{c}.active());
 }
+
+// ALE run of a free square block (no walls, no gravity) started in the straining flow
+// u = a (x − x_c), v = −a (y − y_c): the points drift apart in x and close up in y, so the spacing
+// opens beyond 1.5 Δr_t and closes below 0.5 Δr_t. Points are inserted and merged, and the fluid
+// mass Σ ρ Δr² stays what it was to 1e-12.
+TEST(PointPopulation, StretchingBlockInAleConservesMassThroughInsertionsAndMerges) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 0.08, 0.08};
+  c.spacing_m = kDr;
+  c.gravity_y_m_s2 = 0.0;
+  c.blocks.push_back({{0.03, 0.03, 0.05, 0.05}, 293.15, 0.0, 0.0});
+  c.motion = "ale";
+  c.threads = 1;
+  FluidSolver s(c);
+  constexpr double a = 20.0, xc = 0.04, yc = 0.04;  // strain rate 1/s, centre m
+  FluidCheckpoint cp = s.checkpoint();
+  for (std::size_t i = 0; i < cp.particles.size(); ++i)
+    if (cp.particles.kind[i] == Kind::fluid) {
+      cp.particles.u[i] = a * (cp.particles.x[i] - xc);
+      cp.particles.v[i] = -a * (cp.particles.y[i] - yc);
+    }
+  s.restore(cp);
+  const double mass0 = s.fluid_mass_kg_m();
+  const std::size_t count0 = s.fluid_particle_count();
+  std::size_t inserted = 0, merged = 0, steps = 0;
+  double worst = 0.0;
+  while (s.time_s() < 0.06 && steps < 2000) {
+    s.step(s.max_dt());
+    ++steps;
+    inserted += s.last_step().particles_inserted;
+    merged += s.last_step().particles_merged;
+    worst = std::max(worst, std::abs(s.fluid_mass_kg_m() - mass0) / mass0);
+  }
+  std::printf("stretching block, %zu steps to t = %.4f s: %zu → %zu points, %zu inserted, %zu merged, "
+              "max relative mass change %.2e\n",
+              steps, s.time_s(), count0, s.fluid_particle_count(), inserted, merged, worst);
+  EXPECT_GT(inserted, 0u);
+  EXPECT_GT(merged, 0u);
+  EXPECT_EQ(s.fluid_particle_count(), count0 + inserted - merged);
+  EXPECT_LT(worst, kConserved);
+}
