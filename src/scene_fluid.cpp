@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "errors.hpp"
 #include "scene.hpp"
@@ -180,6 +181,14 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       if (f.max_shift_ratio > f.mafl_max_courant)
         ale.fail("max_shift_ratio", fmt::format("must not exceed max_courant = {} (q of a shifted point is "
                                                 "|δr|/Δr)", f.mafl_max_courant));
+      // Point insertion and merging (fluid/src/point_population.hpp): a square lattice of the
+      // target spacing has diagonal gaps of √2 Δr_t, and the halves of a split point are Δr_t/√2
+      // apart, so insertion needs a ratio above √2 and merging one below 1/√2.
+      f.insert_spacing_ratio = ale.real("insert_spacing_ratio", defaults.insert_spacing_ratio, Range::between(0.0, 4.0));
+      if (f.insert_spacing_ratio != 0.0 && f.insert_spacing_ratio <= std::numbers::sqrt2)
+        ale.fail("insert_spacing_ratio", "must be 0 (off) or above √2 = 1.414 (the diagonal gap of a square lattice)");
+      f.merge_spacing_ratio =
+          ale.real("merge_spacing_ratio", defaults.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
     }
   }
   return f;

@@ -49,7 +49,8 @@ std::vector<std::string> columns(bool heater, bool fluid, bool vapour) {
                                 "energy_stored_J_m", "energy_out_J_m",  "energy_balance_rel",   "heater_cvode_steps"};
   if (fluid) {
     for (const char* name : {"fluid_particles", "dt_s", "pressure_iterations", "fluid_kinetic_energy_J_m",
-                             "fluid_energy_J_m", "fluid_energy_balance_rel", "max_courant"}) {
+                             "fluid_energy_J_m", "fluid_energy_balance_rel", "particles_inserted",
+                             "particles_merged", "max_courant"}) {
       c.emplace_back(name);
     }
   }
@@ -192,6 +193,8 @@ class Run {
       fluid_->step(last_dt_);
     }
     fluid_heat_in_J_m_ += fluid_->total_wall_heat_J_m();
+    inserted_ += fluid_->last_step().particles_inserted;
+    merged_ += fluid_->last_step().particles_merged;
     fluid_cost_.add(fluid_->last_step(), fluid_->particles().size());
     ++windows_;
     if (scheme_) track_onset(t_end);
@@ -256,7 +259,9 @@ class Run {
       row.insert(row.end(), {static_cast<double>(fluid_->fluid_particle_count()), frame > 0 ? last_dt_ : 0.0,
                              static_cast<double>(fluid_->last_step().pressure_iterations),
                              fluid_->kinetic_energy_J_m(), stored, frame > 0 ? balance : 0.0,
+                             static_cast<double>(inserted_), static_cast<double>(merged_),
                              fluid_->last_step().max_courant});
+      inserted_ = merged_ = 0;
       if (has_vapour_) {
         const fluid::FluidSolver::PhaseSummary v = fluid_->vapour_summary();
         row.insert(row.end(), {v.area_m2, v.centroid_x_m, v.centroid_y_m, v.mean_u_m_s, v.mean_v_m_s});
@@ -367,6 +372,7 @@ class Run {
   double fluid_wall_heat_J_m_ = 0.0;  // coupled wall, fluid side, cumulative
   double heater_wall_heat_J_m_ = 0.0; // coupled wall, heater side, cumulative
   double last_dt_ = 0.0;
+  std::size_t inserted_ = 0, merged_ = 0;  // fluid points split / merged since the last row
   long windows_ = 0;
   long total_iterations_ = 0;
   int max_iterations_ = 0;
