@@ -49,7 +49,8 @@ bool PointPopulation::inside(double x, double y, double margin, bool periodic_x)
   return in_y && (periodic_x || (x > domain_.x_min + margin && x < domain_.x_max - margin));
 }
 
-// Pairs of same-phase fluid points closer than merge_ratio · Δr_t (pair mean), whose merged point
+// Pairs of same-phase fluid points, both on or both off the free surface (a surface point stays
+// Lagrangian in phase R, a bulk one is shifted), closer than merge_ratio · Δr_t (pair mean), whose merged point
 // stays within √2 Δr_t (each point's closest such partner of higher index); then the closest
 // pairs first, each point in one merge at most.
 void PointPopulation::find_merges(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per) {
@@ -61,7 +62,9 @@ void PointPopulation::find_merges(const ParticleSet& ps, const NeighbourList& nl
     Merge best{std::numeric_limits<double>::infinity(), a, a};  // a's closest partner b > a
     for (const auto jj : nl.of(a)) {
       const auto b = static_cast<std::size_t>(jj);
-      if (b <= a || ps.kind[b] != Kind::fluid || ps.phase[b] != ps.phase[a]) continue;
+      if (b <= a || ps.kind[b] != Kind::fluid || ps.phase[b] != ps.phase[a] ||
+          ps.free_surface[b] != ps.free_surface[a])
+        continue;
       const double lim = merge_ratio_ * 0.5 * (target_[a] + target_[b]);
       const double dx = per.dx(ps.x[a], ps.x[b]), dy = ps.y[b] - ps.y[a];
       const double r2 = dx * dx + dy * dy;
@@ -172,7 +175,7 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
                wa * ps.pressure[a] + wb * ps.pressure[b],
                std::sqrt(mc / ps.density[a]),
                wa * ps.curvature[a] + wb * ps.curvature[b],
-               static_cast<std::uint8_t>(ps.free_surface[a] | ps.free_surface[b]),
+               ps.free_surface[a],  // = ps.free_surface[b]
                static_cast<std::uint8_t>(ps.interface[a] | ps.interface[b])};
     written_.push_back(c);
     dead_[b] = 1;

@@ -16,7 +16,8 @@
 //   merge  a, b → c: m_c = m_a + m_b (Δr_c² = m_c/ρ_a), u_c and c_p T_c mass-weighted, r_c at the
 //          centre of mass. Merging two points of different velocity is inelastic: the kinetic
 //          energy ½ m_a m_b/(m_a + m_b) |u_a − u_b|² is lost (not moved into heat).
-// Only same-phase fluid pairs merge (ρ and c_p are then those of the phase).
+// Only same-phase fluid pairs merge (ρ and c_p are then those of the phase), both on or both off
+// the free surface (the merged point keeps the pair's flag and its phase-R rule).
 //
 // What "the spacing opens" means here: the neighbours of point i are binned into 8 sectors of 45°
 // about i (all kinds: walls close a gap too); the gap of a sector is the distance to its nearest

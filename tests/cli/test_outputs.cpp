@@ -123,7 +123,8 @@ TEST(Outputs, CoupledSceneWritesFluidFramesAndSummary) {
   EXPECT_EQ(read_pvd(out / "heater.pvd").size(), fluid_frames.size());
   for (const char* column : {"fluid_particles", "dt_s", "pressure_iterations", "fluid_kinetic_energy_J_m",
                              "fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
-                             "fluid_energy_J_m", "fluid_energy_balance_rel", "wall_superheat_K"}) {
+                             "fluid_energy_J_m", "fluid_energy_balance_rel", "particles_inserted",
+                             "particles_merged", "max_courant", "wall_superheat_K"}) {
     EXPECT_NE(std::find(csv.names.begin(), csv.names.end(), column), csv.names.end()) << column;
   }
   // The first frame is the initial particle set, exactly.

@@ -27,6 +27,7 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
        "fluid.time_step.courant=0.1", "fluid.time_step.diffusion_factor=0.4", "fluid.time_step.max_s=1e-3",
        "fluid.blocks[0].velocity_x_m_s=0.01", "fluid.blocks[0].velocity_y_m_s=-0.02", "fluid.motion=\"ale\"",
        "fluid.ale.max_courant=0.7", "fluid.ale.shift_coefficient=0.02", "fluid.ale.max_shift_ratio=0.15",
+       "fluid.ale.insert_spacing_ratio=1.8", "fluid.ale.merge_spacing_ratio=0.4",
        "fluid.spacing.kind=\"graded\"", "fluid.spacing.wall=\"top\"", "fluid.spacing.spacing_max_m=1e-5",
        "fluid.spacing.growth_ratio=1.3"});
   ASSERT_TRUE(s.fluid.has_value());
@@ -76,6 +77,8 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.mafl_max_courant, 0.7);
   EXPECT_EQ(f.shift_coefficient, 0.02);
   EXPECT_EQ(f.max_shift_ratio, 0.15);
+  EXPECT_EQ(f.insert_spacing_ratio, 1.8);
+  EXPECT_EQ(f.merge_spacing_ratio, 0.4);
   EXPECT_EQ(f.spacing_field.kind, "graded");
   EXPECT_EQ(f.spacing_field.wall, "top");
   EXPECT_EQ(f.spacing_field.spacing_max_m, 1e-5);
