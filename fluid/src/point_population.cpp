@@ -108,10 +108,15 @@ void PointPopulation::find_splits(const ParticleSet& ps, const NeighbourList& nl
       k = (k % kSectors + kSectors) % kSectors;
       gap[k] = std::min(gap[k], std::hypot(dx, dy));
     }
-    int widest = -1;
-    for (int k = 0; k < kSectors; ++k)
-      if (std::isfinite(gap[k]) && (widest < 0 || gap[k] > gap[widest])) widest = k;
-    if (widest < 0 || gap[widest] <= insert_ratio_ * target_[i]) continue;
+    // An empty sector: i borders a surface the detector did not flag (or a void wider than the
+    // search radius), not a hole in the cloud.
+    int widest = 0;
+    bool enclosed = true;
+    for (int k = 0; k < kSectors; ++k) {
+      enclosed = enclosed && std::isfinite(gap[k]);
+      if (gap[k] > gap[widest]) widest = k;
+    }
+    if (!enclosed || gap[widest] <= insert_ratio_ * target_[i]) continue;
     const double angle = sector * widest;
     splits_.push_back({gap[widest] / target_[i], i, std::cos(angle), std::sin(angle)});
   }
