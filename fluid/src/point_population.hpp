@@ -21,7 +21,8 @@
 //
 // What "the spacing opens" means here: the neighbours of point i are binned into 8 sectors of 45°
 // about i (all kinds: walls close a gap too); the gap of a sector is the distance to its nearest
-// neighbour, and the point's opening is the largest gap of a non-empty sector. On a square
+// neighbour, and the point's opening is its largest gap; a point with an empty sector (within the
+// neighbour-search radius) borders a surface, not a hole, and is not split. On a square
 // lattice of spacing Δr_t the largest gap is √2 Δr_t (diagonal), so insert_spacing_ratio must
 // exceed √2; a missing lattice point leaves a gap of 2 Δr_t (axis) or √5 Δr_t (diagonal).
 // Free-surface points are not split (their empty side is the surface). At most one split per

@@ -225,6 +225,9 @@ TEST(PointPopulation, StretchingBlockInAleConservesMassThroughInsertionsAndMerge
     inserted += s.last_step().particles_inserted;
     merged += s.last_step().particles_merged;
     worst = std::max(worst, std::abs(s.fluid_mass_kg_m() - mass0) / mass0);
+    // The per-particle outputs follow the points.
+    ASSERT_EQ(s.displacement_x_m().size(), s.particles().size());
+    ASSERT_EQ(s.courant().size(), s.particles().size());
   }
   std::printf("stretching block, %zu steps to t = %.4f s: %zu → %zu points, %zu inserted, %zu merged, "
               "max relative mass change %.2e\n",
@@ -233,4 +236,46 @@ TEST(PointPopulation, StretchingBlockInAleConservesMassThroughInsertionsAndMerge
   EXPECT_GT(merged, 0u);
   EXPECT_EQ(s.fluid_particle_count(), count0 + inserted - merged);
   EXPECT_LT(worst, kConserved);
+}
+
+// A checkpoint taken before a step that inserts and merges points restores the old particle count,
+// and the repeated step gives the same state bit for bit (implicit coupling iterations).
+TEST(PointPopulation, RestoreBeforeAPopulationChangeRepeatsTheStep) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 0.08, 0.08};
+  c.spacing_m = kDr;
+  c.gravity_y_m_s2 = 0.0;
+  c.blocks.push_back({{0.03, 0.03, 0.05, 0.05}, 293.15, 0.0, 0.0});
+  c.motion = "ale";
+  c.threads = 1;
+  FluidSolver s(c);
+  FluidCheckpoint cp = s.checkpoint();
+  for (std::size_t i = 0; i < cp.particles.size(); ++i)
+    if (cp.particles.kind[i] == Kind::fluid) {
+      cp.particles.u[i] = 20.0 * (cp.particles.x[i] - 0.04);
+      cp.particles.v[i] = -20.0 * (cp.particles.y[i] - 0.04);
+    }
+  s.restore(cp);
+  bool changed = false;
+  for (int k = 0; k < 500 && !changed; ++k) {
+    cp = s.checkpoint();
+    const double dt = s.max_dt();
+    s.step(dt);
+    changed = s.last_step().particles_inserted + s.last_step().particles_merged > 0;
+    if (!changed) continue;
+    const ParticleSet after = s.particles();
+    s.restore(cp);
+    ASSERT_EQ(s.particles().size(), cp.particles.size());
+    s.step(dt);
+    const ParticleSet& again = s.particles();
+    ASSERT_EQ(again.size(), after.size());
+    ASSERT_NE(after.size(), cp.particles.size());
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      ASSERT_EQ(again.x[i], after.x[i]) << i;
+      ASSERT_EQ(again.u[i], after.u[i]) << i;
+      ASSERT_EQ(again.spacing[i], after.spacing[i]) << i;
+      ASSERT_EQ(again.temperature[i], after.temperature[i]) << i;
+    }
+  }
+  EXPECT_TRUE(changed);
 }
