@@ -37,8 +37,7 @@ PointPopulation::PointPopulation(const FluidConfig& c)
                       "split target-size point are Δr_t/√2 apart)");
 }
 
-double PointPopulation::target_spacing(double x, double y) const {
-  (void)x;
+double PointPopulation::target_spacing(double y) const {
   if (field_.kind != "graded") return spacing_m_;
   const double d = field_.wall == "top" ? domain_.y_max - y : y - domain_.y_min;
   return fluid::target_spacing({spacing_m_, field_.spacing_max_m, field_.growth_ratio}, std::max(d, 0.0));
@@ -154,7 +153,7 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
     origin_.reserve(2 * n);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    target_[i] = ps.kind[i] == Kind::fluid ? target_spacing(ps.x[i], ps.y[i]) : 0.0;
+    target_[i] = ps.kind[i] == Kind::fluid ? target_spacing(ps.y[i]) : 0.0;
     used_[i] = dead_[i] = 0;
   }
   find_merges(ps, nl, per);

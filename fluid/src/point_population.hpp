@@ -79,8 +79,9 @@ class PointPopulation {
   PopulationChange apply(ParticleSet& ps, const NeighbourList& neighbours, const Periodicity& periodicity);
   std::span<const std::size_t> origin() const { return origin_; }
 
-  // Target spacing Δr_t at (x, y): spacing_m, or the graded field of FluidConfig::spacing_field.
-  double target_spacing(double x, double y) const;
+  // Target spacing Δr_t at height y: spacing_m, or the graded field of FluidConfig::spacing_field
+  // (rows parallel to the bottom or top wall, so Δr_t depends on the distance from it only).
+  double target_spacing(double y) const;
 
  private:
   struct Merge {

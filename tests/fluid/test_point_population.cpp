@@ -279,3 +279,18 @@ TEST(PointPopulation, RestoreBeforeAPopulationChangeRepeatsTheStep) {
   }
   EXPECT_TRUE(changed);
 }
+
+// The target spacing is the scene's spacing field: spacing_m uniform; graded from the wall,
+// Δr_min there and Δr_max far from it (spacing_field.hpp's target_spacing).
+TEST(PointPopulation, TargetSpacingFollowsTheSpacingField) {
+  FluidConfig c = config();
+  EXPECT_EQ(PointPopulation(c).target_spacing(0.013), kDr);
+  c.spacing_field.kind = "graded";
+  c.spacing_field.spacing_max_m = 4.0 * kDr;
+  c.spacing_field.growth_ratio = 1.2;
+  const PointPopulation bottom(c);
+  EXPECT_EQ(bottom.target_spacing(0.2 * kDr), kDr);
+  EXPECT_EQ(bottom.target_spacing(0.0199), 4.0 * kDr);
+  c.spacing_field.wall = "top";
+  EXPECT_EQ(PointPopulation(c).target_spacing(0.0199), kDr);
+}
