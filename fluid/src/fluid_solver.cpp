@@ -669,8 +669,8 @@ struct FluidSolver::Impl {
   //      at r^{n+1} (neighbours searched there; with no change the next step reuses the list).
   void populate() {
     if (!population.active()) return;
+    search();  // timed as t_neighbours
     const double t0 = now();
-    search();
     const PopulationChange change = population.apply(ps, neighbours, periodicity);
     stats.particles_inserted = change.inserted;
     stats.particles_merged = change.merged;
