@@ -56,9 +56,13 @@ void PointPopulation::find_merges(const ParticleSet& ps, const NeighbourList& nl
   merges_.clear();
   if (merge_ratio_ <= 0.0) return;
   const std::size_t n = ps.size();
+  // Each point's closest partner b > a (score_: closeness, choice_: b; −1 for none), in parallel
+  // (one writer per point), then collected in index order: at most n candidates.
+#pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
+    score_[a] = std::numeric_limits<double>::infinity();
+    choice_[a] = -1;
     if (ps.kind[a] != Kind::fluid) continue;
-    Merge best{std::numeric_limits<double>::infinity(), a, a};  // a's closest partner b > a
     for (const auto jj : nl.of(a)) {
       const auto b = static_cast<std::size_t>(jj);
       if (b <= a || ps.kind[b] != Kind::fluid || ps.phase[b] != ps.phase[a] ||
@@ -72,10 +76,14 @@ void PointPopulation::find_merges(const ParticleSet& ps, const NeighbourList& nl
       const double cap = std::numbers::sqrt2 * 0.5 * (target_[a] + target_[b]) * (1.0 + kSizeSlack);
       if (area > cap * cap) continue;
       const double closeness = std::sqrt(r2) / lim;
-      if (closeness < best.closeness) best = {closeness, a, b};
+      if (closeness < score_[a]) {
+        score_[a] = closeness;
+        choice_[a] = jj;
+      }
     }
-    if (best.b != a) merges_.push_back(best);  // at most one per point: no growth past n
   }
+  for (std::size_t a = 0; a < n; ++a)
+    if (choice_[a] >= 0) merges_.push_back({score_[a], a, static_cast<std::size_t>(choice_[a])});
   std::sort(merges_.begin(), merges_.end(), [](const Merge& p, const Merge& q) {
     return p.closeness < q.closeness || (p.closeness == q.closeness && p.a < q.a);
   });
@@ -95,7 +103,11 @@ void PointPopulation::find_splits(const ParticleSet& ps, const NeighbourList& nl
   if (insert_ratio_ <= 0.0) return;
   const std::size_t n = ps.size();
   const double sector = 2.0 * std::numbers::pi / kSectors;
+  // Each point's widest gap (score_: gap/Δr_t, choice_: its sector; −1 for no candidate), in
+  // parallel (one writer per point), then collected in index order.
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    choice_[i] = -1;
     if (ps.kind[i] != Kind::fluid || ps.free_surface[i] || used_[i]) continue;
     if (ps.spacing[i] < target_[i] * (1.0 - kSizeSlack)) continue;
     double gap[kSectors];
@@ -116,8 +128,13 @@ void PointPopulation::find_splits(const ParticleSet& ps, const NeighbourList& nl
       if (gap[k] > gap[widest]) widest = k;
     }
     if (!enclosed || gap[widest] <= insert_ratio_ * target_[i]) continue;
-    const double angle = sector * widest;
-    splits_.push_back({gap[widest] / target_[i], i, std::cos(angle), std::sin(angle)});
+    score_[i] = gap[widest] / target_[i];
+    choice_[i] = widest;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (choice_[i] < 0) continue;
+    const double angle = sector * static_cast<double>(choice_[i]);
+    splits_.push_back({score_[i], i, std::cos(angle), std::sin(angle)});
   }
   std::sort(splits_.begin(), splits_.end(), [](const Split& p, const Split& q) {
     return p.opening > q.opening || (p.opening == q.opening && p.i < q.i);
@@ -143,6 +160,8 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
   if (!active()) return {};
   if (target_.size() < n) {  // sized here, outside the particle loops
     target_.resize(n);
+    score_.resize(n);
+    choice_.resize(n);
     used_.resize(n);
     dead_.resize(n);
     new_index_.resize(n);

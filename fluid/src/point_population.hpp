@@ -108,7 +108,8 @@ class PointPopulation {
   FluidConfig::SpacingField field_;
   double spacing_m_;
   Rect domain_;
-  std::vector<double> target_;
+  std::vector<double> target_, score_;  // Δr_t; per-point candidate score (find_merges / find_splits)
+  std::vector<std::int64_t> choice_;     // per-point candidate: partner index or sector, −1 for none
   std::vector<std::uint8_t> used_, dead_;
   std::vector<Merge> merges_;
   std::vector<Split> splits_;
