@@ -294,3 +294,37 @@ TEST(PointPopulation, TargetSpacingFollowsTheSpacingField) {
   c.spacing_field.wall = "top";
   EXPECT_EQ(PointPopulation(c).target_spacing(0.0199), kDr);
 }
+
+// Dam break (Martin & Moyce: a = 57.15 mm, column a × 2a in a 4a tank, a/Δr = 20, as
+// cases/dam_break.toml) in "ale" motion to T = t sqrt(2g/a) = 3: the run should go through with
+// the fluid mass conserved to 1e-12 through the insertions and merges. It does not (measured,
+// OMP_NUM_THREADS=1, `boilcht run cases/dam_break.toml --set 'fluid.motion="ale"'`): with insertion
+// and merging the run stops at t = 0.0728 s, a particle through the left wall at y = 22.7 mm,
+// after 2141 insertions and 1647 merges (800 → 1323 fluid points by t = 0.06 s; most splits sit
+// where bulk points leave the fixed near-wall points behind and one row under the free
+// surface); without them (both ratios 0) it stops at t = 0.115 s, the kinetic energy having grown
+// from 1.6 J/m at 0.09 s to 8e4 J/m. This test (its own steps, max_dt each) stops at t = 0.0572 s,
+// a particle through the left wall at y = 94.5 mm. The ALE motion itself is the open defect (see
+// cases/README.md).
+TEST(PointPopulation, DISABLED_DamBreakInAleRunsThroughConservingMass) {
+  constexpr double a = 0.05715;
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 4.0 * a, 4.0 * a};
+  c.bottom.present = c.left.present = c.right.present = true;
+  c.blocks.push_back({{0.0, 0.0, a, 2.0 * a}, 293.15, 0.0, 0.0});
+  c.spacing_m = a / 20.0;
+  c.motion = "ale";
+  c.threads = 1;
+  FluidSolver s(c);
+  const double mass0 = s.fluid_mass_kg_m(), t_end = 3.0 / std::sqrt(2.0 * 9.80665 / a);
+  std::size_t inserted = 0, merged = 0;
+  while (s.time_s() < t_end) {
+    s.step(std::min(s.max_dt(), t_end - s.time_s() + 1e-12));
+    inserted += s.last_step().particles_inserted;
+    merged += s.last_step().particles_merged;
+  }
+  std::printf("ALE dam break to T = 3: %zu inserted, %zu merged, mass change %.2e\n", inserted, merged,
+              std::abs(s.fluid_mass_kg_m() - mass0) / mass0);
+  EXPECT_GT(inserted + merged, 0u);
+  EXPECT_LT(std::abs(s.fluid_mass_kg_m() - mass0) / mass0, kConserved);
+}
