@@ -16,6 +16,18 @@ constexpr int kSectors = 8;
 // Relative slack of the size bounds Δr_t/√2 ≤ Δr ≤ √2 Δr_t: a target-size point splits and two
 // target-size points merge despite the round-off of √2.
 constexpr double kSizeSlack = 1e-9;
+
+// Sector k of the direction (dx, dy): the nearest of the 8 directions kπ/4 (k = 0: +x,
+// counter-clockwise), by comparisons against tan(π/8) = √2 − 1 instead of atan2 (this runs for
+// every pair of every step).
+int sector_of(double dx, double dy) {
+  constexpr double t = std::numbers::sqrt2 - 1.0;
+  const double ax = std::abs(dx), ay = std::abs(dy);
+  if (ay <= t * ax) return dx > 0.0 ? 0 : 4;
+  if (ax <= t * ay) return dy > 0.0 ? 2 : 6;
+  if (dy > 0.0) return dx > 0.0 ? 1 : 3;
+  return dx > 0.0 ? 7 : 5;
+}
 }  // namespace
 
 void remap(ParticleSet& ps, std::span<const std::size_t> origin) {
@@ -110,25 +122,25 @@ void PointPopulation::find_splits(const ParticleSet& ps, const NeighbourList& nl
     choice_[i] = -1;
     if (ps.kind[i] != Kind::fluid || ps.free_surface[i] || used_[i]) continue;
     if (ps.spacing[i] < target_[i] * (1.0 - kSizeSlack)) continue;
-    double gap[kSectors];
-    std::fill(gap, gap + kSectors, std::numeric_limits<double>::infinity());
+    double gap2[kSectors];  // squared gap per sector
+    std::fill(gap2, gap2 + kSectors, std::numeric_limits<double>::infinity());
     for (const auto jj : nl.of(i)) {
       const auto j = static_cast<std::size_t>(jj);
       const double dx = per.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
-      auto k = static_cast<int>(std::lround(std::atan2(dy, dx) / sector));
-      k = (k % kSectors + kSectors) % kSectors;
-      gap[k] = std::min(gap[k], std::hypot(dx, dy));
+      const int k = sector_of(dx, dy);
+      gap2[k] = std::min(gap2[k], dx * dx + dy * dy);
     }
     // An empty sector: i borders a surface the detector did not flag (or a void wider than the
     // search radius), not a hole in the cloud.
     int widest = 0;
     bool enclosed = true;
     for (int k = 0; k < kSectors; ++k) {
-      enclosed = enclosed && std::isfinite(gap[k]);
-      if (gap[k] > gap[widest]) widest = k;
+      enclosed = enclosed && std::isfinite(gap2[k]);
+      if (gap2[k] > gap2[widest]) widest = k;
     }
-    if (!enclosed || gap[widest] <= insert_ratio_ * target_[i]) continue;
-    score_[i] = gap[widest] / target_[i];
+    const double open = insert_ratio_ * target_[i];
+    if (!enclosed || gap2[widest] <= open * open) continue;
+    score_[i] = std::sqrt(gap2[widest]) / target_[i];
     choice_[i] = widest;
   }
   for (std::size_t i = 0; i < n; ++i) {
