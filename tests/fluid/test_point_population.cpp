@@ -299,12 +299,12 @@ TEST(PointPopulation, TargetSpacingFollowsTheSpacingField) {
 // cases/dam_break.toml) in "ale" motion to T = t sqrt(2g/a) = 3: the run should go through with
 // the fluid mass conserved to 1e-12 through the insertions and merges. It does not (measured,
 // OMP_NUM_THREADS=1, `boilcht run cases/dam_break.toml --set 'fluid.motion="ale"'`): with insertion
-// and merging the run stops at t = 0.0728 s, a particle through the left wall at y = 22.7 mm,
-// after 2141 insertions and 1647 merges (800 → 1323 fluid points by t = 0.06 s; most splits sit
-// where bulk points leave the fixed near-wall points behind and one row under the free
-// surface); without them (both ratios 0) it stops at t = 0.115 s, the kinetic energy having grown
-// from 1.6 J/m at 0.09 s to 8e4 J/m. This test (its own steps, max_dt each) stops at t = 0.0572 s,
-// a particle through the left wall at y = 94.5 mm. The ALE motion itself is the open defect (see
+// and merging the run stops at t = 0.0590 s, a particle through the left wall at y = 117 mm,
+// after 1263 insertions and 686 merges (800 → 1377 fluid points by t = 0.055 s; the splits sit
+// where bulk points leave the fixed near-wall points behind and one row under the free surface);
+// without them (both ratios 0) it stops at t = 0.115 s, the kinetic energy having grown from
+// 1.6 J/m at 0.09 s to 8e4 J/m. This test (its own steps, max_dt each) stops at t = 0.0572 s, a
+// particle through the left wall at y = 94.5 mm. The ALE motion itself is the open defect (see
 // cases/README.md).
 TEST(PointPopulation, DISABLED_DamBreakInAleRunsThroughConservingMass) {
   constexpr double a = 0.05715;
