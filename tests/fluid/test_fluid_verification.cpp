@@ -198,14 +198,18 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
 // Hydrostatic column in a tank (issue 3: dp/dy within 1 % of ρg away from the surface after
 // settling, no particle drifting more than 0.1 Δr over 1 s). NOT YET PASSING, kept disabled; run
 // it with --gtest_also_run_disabled_tests. Measured (Δr = 5 mm): dp/dy −0.011 % from ρg, drift
-// 0.180 Δr, all of it the two wall–free-surface corner particles moving away from the walls at
-// ≈ 1e-3 m/s: the first step (P 40–70 % high under the surface, the truncated Laplacian) gives
+// 0.109 Δr, all of it the two wall–free-surface corner particles moving away from the walls at
+// ≈ 5e-4–1e-3 m/s: the first step (P 40–70 % high under the surface, the truncated Laplacian) gives
 // them u ≈ 2e-3 m/s, and nothing restores a free-surface particle sideways (its P = 0 is
-// imposed, the viscous time Δr²/ν is 25 s); the rest of the tank is at rest (KE 3.4e-6 J/m at
+// imposed, the viscous time Δr²/ν is 25 s); the rest of the tank is at rest (KE 3.3e-6 J/m at
 // 1.3 s). What brought it there from 1.24 Δr (KE 2e-4 J/m, surface flags switching ~1500 times
-// a second): a free-surface particle of a liquid body has no stabilising repulsion, and sees P = 0
-// wall particles above the liquid as hydrostatic ghosts like the dummies next to them
-// (corrected_pressure_gradient, pressure_seen_by); each alone left the drift at 2.2–2.5 Δr.
+// a second): a free-surface particle of a liquid body is repelled only by neighbours closer than
+// 0.9 of the spacing, and sees P = 0 wall particles above the liquid as hydrostatic ghosts like
+// the dummies next to them (corrected_pressure_gradient, pressure_seen_by); each alone left the
+// drift at 2.2–2.5 Δr. The figure is sensitive to that threshold (0.8: 0.175 Δr; 0.95:
+// 0.095 Δr, but the a/Δr = 10 dam break then loses a particle through the far wall; no
+// repulsion at all: 0.180 Δr, and a free block in a straining flow blows up), so it is not
+// tuned to pass.
 // Earlier history: the column-sliding mode of the stabilised gradient (see
 // FluidConfig::pressure_gradient and HydrostaticPeriodicLayerStaysAtRest), wall particles above
 // the liquid at P < 0 and the flicker of the row under the surface (surface_rule "both") were
@@ -280,13 +284,12 @@ std::vector<double> dam_break_front(double a, int per_a, const std::vector<Front
 
 // Martin & Moyce surge front, Z = z/a against T = t sqrt(2g/a) <= 3, within 5 % at two
 // resolutions (issue [mps-core]). DISABLED: it does not pass. Measured with the default scheme
-// (a = 5 cm): a/Δr = 10 front error +7.4 … +19.2 %, a/Δr = 20 +7.7 … +18.6 %, largest at T ≈ 1.2.
-// The simulated front is resolution-independent to 1.5 % (DamBreakFrontIsResolutionIndependent;
-// a/Δr = 40, run by hand: Z = 1.397 / 1.727 / 2.152 / 2.640 / 4.016 at T = 0.83 / 1.22 / 1.6 /
-// 2.0 / 2.95, against 1.396 / 1.718 / 2.106 / 2.609 / 4.016 at a/Δr = 20), so the gap is not a
-// resolution error: the converged 2-D inviscid front runs ahead of the experiment by a roughly
-// constant time lag
-// ΔT ≈ 0.25–0.3 (the gate opening of the experiment, never modelled). Run it with
+// (a = 5 cm): a/Δr = 10 front error +5.5 … +16.9 %, a/Δr = 20 +7.7 … +19.6 %, largest at T ≈ 1.2.
+// The simulated front converges with resolution (DamBreakFrontConvergesWithResolution;
+// a/Δr = 40: Z = 1.400 / 1.730 / 2.145 / 2.660 / 4.011 at T = 0.83 / 1.21 / 1.6 / 2.0 / 2.95,
+// against 1.386 / 1.726 / 2.140 / 2.625 / 4.015 at a/Δr = 20), so the gap is not a resolution
+// error: the converged 2-D inviscid front runs ahead of the experiment by a roughly constant
+// time lag ΔT ≈ 0.25–0.3 (the gate opening of the experiment, never modelled). Run it with
 // --gtest_also_run_disabled_tests to see the figures.
 TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
   const std::vector<FrontPoint> ref = martin_moyce(3.0);
@@ -307,20 +310,24 @@ TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
   EXPECT_LT(worst[1], worst[0]) << "the finer run must be closer";
 }
 
-// The front at a/Δr = 10 and 20 agrees within 3 % at every Martin–Moyce time (measured: at most
-// 1.5 %, at T = 0.83), and both runs finish without a particle crossing the far wall at impact
-// (the stabilised gradient with truncated walls, the former default, loses a particle through
-// the right wall at T ≈ 2.6 at a/Δr = 40). Not a comparison with the experiment: see above.
-TEST(FluidVerification, DamBreakFrontIsResolutionIndependent) {
+// The front converges with resolution: a/Δr = 20 and 40 agree within 2 % at every Martin–Moyce
+// time (measured: at most 1.4 %, at T = 1.997), closer than a/Δr = 10 and 20 do (at most 3.4 %,
+// at T = 1.602), and all three runs finish without a particle crossing a wall at impact (the
+// stabilised gradient with truncated walls, the former default, lost a particle through the
+// right wall at T ≈ 2.6 at a/Δr = 40). Not a comparison with the experiment: see above.
+TEST(FluidVerification, DamBreakFrontConvergesWithResolution) {
   const std::vector<FrontPoint> ref = martin_moyce(3.0);
   ASSERT_GE(ref.size(), 6u);
-  const std::vector<double> coarse = dam_break_front(0.05, 10, ref), fine = dam_break_front(0.05, 20, ref);
-  double worst = 0.0;
+  const std::vector<double> z10 = dam_break_front(0.05, 10, ref), z20 = dam_break_front(0.05, 20, ref),
+                            z40 = dam_break_front(0.05, 40, ref);
+  double coarse = 0.0, fine = 0.0;
   for (std::size_t k = 0; k < ref.size(); ++k) {
-    const double d = coarse[k] / fine[k] - 1.0;
-    std::printf("dam break T = %.3f: Z(a/dr = 10) = %.3f, Z(a/dr = 20) = %.3f (%+.1f %%), Martin-Moyce %.3f\n",
-                ref[k].T, coarse[k], fine[k], 100.0 * d, ref[k].Z);
-    worst = std::max(worst, std::abs(d));
+    const double d1 = z10[k] / z20[k] - 1.0, d2 = z20[k] / z40[k] - 1.0;
+    std::printf("dam break T = %.3f: Z(a/dr = 10, 20, 40) = %.3f %.3f %.3f (%+.1f %%, %+.1f %%), "
+                "Martin-Moyce %.3f\n", ref[k].T, z10[k], z20[k], z40[k], 100.0 * d1, 100.0 * d2, ref[k].Z);
+    coarse = std::max(coarse, std::abs(d1));
+    fine = std::max(fine, std::abs(d2));
   }
-  EXPECT_LT(worst, 0.03);
+  EXPECT_LT(fine, 0.02);
+  EXPECT_LT(fine, coarse) << "the difference must shrink with resolution";
 }
