@@ -114,9 +114,11 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       block.centre_x_m = b.real("centre_x_m", Range{});
       block.centre_y_m = b.real("centre_y_m", Range{});
       block.radius_m = b.real("radius_m", Range::positive());
-      if (block.centre_x_m - block.radius_m < d.x_min || block.centre_x_m + block.radius_m > d.x_max ||
-          block.centre_y_m - block.radius_m < d.y_min || block.centre_y_m + block.radius_m > d.y_max)
-        b.fail("radius_m", "the circle must lie inside [fluid.domain]");
+      // The domain's edges may cut the disc (a bubble resting on a wall is a disc segment).
+      if (block.centre_x_m < d.x_min || block.centre_x_m > d.x_max)
+        b.fail("centre_x_m", "the circle's centre must lie inside [fluid.domain]");
+      if (block.centre_y_m < d.y_min || block.centre_y_m > d.y_max)
+        b.fail("centre_y_m", "the circle's centre must lie inside [fluid.domain]");
     } else {
       block.region = read_rect(b);
       if (block.region.x_min < d.x_min || block.region.x_max > d.x_max || block.region.y_min < d.y_min ||
@@ -135,6 +137,9 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   // Second phase: saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv).
   f.vapour = read_phase(t.table("vapour"), defaults.vapour);
   f.surface_tension_N_m = t.real("surface_tension_N_m", defaults.surface_tension_N_m, Range::non_negative());
+  // Absent: no wall-adhesion condition (0 in the resolved scene). Given: θ through the liquid,
+  // strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).
+  f.contact_angle_deg = t.real("contact_angle_deg", defaults.contact_angle_deg, Range{0.0, 180.0, true, true});
 
   const SceneTable pressure = t.table("pressure");
   f.pressure_solver =

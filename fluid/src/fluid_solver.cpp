@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include <Eigen/Sparse>
@@ -65,6 +66,9 @@ struct FluidSolver::Impl {
   std::vector<double> x0, y0, u_star, v_star, div, asym;
   std::vector<double> wall_heat, du, dv, jump_curvature;
   std::vector<std::int32_t> unknown;
+  // Phase on either side of a capillary jump: a fluid particle's own; a wall particle's, the
+  // phase of the fluid over it (capillary_curvature).
+  std::vector<Phase> jump_phase;
   std::vector<double> built_x, built_y;  // positions of the last neighbour build
   Eigen::VectorXd rhs, sol;
   SparseMatrixR matrix;
@@ -96,6 +100,7 @@ struct FluidSolver::Impl {
     for (std::size_t i = 0; i < n; ++i)
       two_phase = two_phase || (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour);
     unknown.assign(n, -1);
+    jump_phase = ps.phase;
     for (std::size_t i = 0; i < n; ++i)
       search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
     search();
@@ -232,22 +237,30 @@ struct FluidSolver::Impl {
   //      continuum force σκ∇C/ρ in the predictor left that mismatch to the pressure equation:
   //      Δp 10–28 % off σ/R, Ca 1.4e-3 and a 2.3 Δr drift at ratio 1, blow-up at ratio 10
   //      (static bubble R = 10 Δr, 1000 steps, measured).
-  //      κ is computed at r^n on the interface band; a particle off the band but within the
-  //      Laplacian radius of it takes the |∇C|-weighted band average, because pressure-equation
-  //      pairs reach 3.1 Δr across the interface.
+  //      κ is computed at r^n on the interface band; a particle off the band (a wall particle
+  //      included) but within the Laplacian radius of it takes the |∇C|-weighted band average,
+  //      because pressure-equation pairs reach 3.1 Δr across the interface.
+  //      With a contact angle the normals near walls obey the wall-adhesion condition first
+  //      (surface_tension.hpp, WallAdhesion), so κ carries the wall's pull on the contact line.
   void capillary_curvature() {
     if (!two_phase || cfg.surface_tension_N_m <= 0.0) return;
     const double t0 = now();
     const Cloud c = cloud();
     const std::size_t n = ps.size();
     InterfaceGeometry& g = interface_geometry_;
-    interface_geometry(c, k_nd, ps.phase, ps.kind, surface_tension_options, g);
+    if (cfg.contact_angle_deg > 0.0) {
+      const WallAdhesion adhesion{cfg.contact_angle_deg * std::numbers::pi / 180.0, ps.wall_normal_x,
+                                  ps.wall_normal_y};
+      interface_geometry(c, k_nd, ps.phase, ps.kind, surface_tension_options, adhesion, g);
+    } else {
+      interface_geometry(c, k_nd, ps.phase, ps.kind, surface_tension_options, g);
+    }
     auto on_band = [&](std::size_t j) { return g.band[j] != 0; };
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       ps.curvature[i] = g.curvature[i];
       jump_curvature[i] = g.curvature[i];
-      if (ps.kind[i] != Kind::fluid || g.band[i]) continue;
+      if (ps.kind[i] == Kind::dummy || g.band[i]) continue;
       double num = 0.0, den = 0.0;
       for_each_pair(c, k_lap, i, on_band, [&](const Pair& p) {
         const double w = p.w * std::hypot(g.colour_grad_x[p.j], g.colour_grad_y[p.j]);
@@ -256,18 +269,43 @@ struct FluidSolver::Impl {
       });
       jump_curvature[i] = den > 0.0 ? num / den : 0.0;
     }
+    // A wall particle takes the phase of the fluid over it (kernel-weighted colour of its fluid
+    // neighbours, liquid at ≥ ½), so that the wall layer continues the two pressure levels into
+    // the wall and a particle sees a wall particle of the other phase across the same jump σκ.
+    // With the walls' liquid-level pressure seen directly, the vapour at the contact line of a
+    // bubble resting on a wall (ρ_l/ρ_v = 1604) was pulled into the wall within 40 steps
+    // (measured).
+    auto fluid = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ps.kind[i] != Kind::wall) {
+        jump_phase[i] = ps.phase[i];
+        continue;
+      }
+      double liquid = 0.0, all = 0.0;
+      for_each_pair(c, k_nd, i, fluid, [&](const Pair& p) {
+        liquid += ps.phase[p.j] == Phase::liquid ? p.w : 0.0;
+        all += p.w;
+      });
+      jump_phase[i] = liquid >= 0.5 * all ? Phase::liquid : Phase::vapour;
+    }
     stats.t_operators += now() - t0;
   }
 
   // J_ij = P_j − P_i of a resting interface between fluid particles i and j (0 within a phase,
   // for solids and without surface tension); antisymmetric, so the pressure matrix stays symmetric.
+  // Wall particles take part with the phase of the fluid over them (jump_phase), in their own
+  // rows and as seen by fluid particles alike, so J stays antisymmetric; dummies never. (With the
+  // walls' stored phase, liquid, tested on j only, a wall row under a bubble saw its vapour
+  // neighbours across a jump that the vapour rows did not see, took the liquid's pressure, and
+  // sucked the vapour into the wall at ~20 m/s in the first step; ρ_l/ρ_v = 1604, measured.)
   double capillary_jump(std::size_t i, std::size_t j) const {
-    if (!two_phase || ps.kind[j] != Kind::fluid || ps.phase[j] == ps.phase[i] ||
-        cfg.surface_tension_N_m <= 0.0)
+    if (!two_phase || ps.kind[i] == Kind::dummy || ps.kind[j] == Kind::dummy ||
+        jump_phase[j] == jump_phase[i] || cfg.surface_tension_N_m <= 0.0)
       return 0.0;
     const double ki = jump_curvature[i], kj = jump_curvature[j];
     const double kappa = ki != 0.0 && kj != 0.0 ? 0.5 * (ki + kj) : ki + kj;
-    return cfg.surface_tension_N_m * kappa * (ps.phase[j] == Phase::liquid ? 1.0 : -1.0);
+    return cfg.surface_tension_N_m * kappa * (jump_phase[j] == Phase::liquid ? 1.0 : -1.0);
   }
 
   // ---- Phase: conduction, T^{n+1} = T^n + Δt/(ρ c_p V_i) Σ_j k_ij ½(V_i N_i + V_j N_j)(T_j − T_i) w_ij

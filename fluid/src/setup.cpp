@@ -65,6 +65,8 @@ void validate(const FluidConfig& c) {
             std::string(p == &c.liquid ? "liquid" : "vapour") + " properties must be > 0");
   require(std::isfinite(c.surface_tension_N_m) && c.surface_tension_N_m >= 0.0,
           "surface_tension_N_m must be >= 0");
+  require(c.contact_angle_deg == 0.0 || (c.contact_angle_deg > 0.0 && c.contact_angle_deg < 180.0),
+          "contact_angle_deg must be 0 (no wall adhesion) or lie in (0, 180)");
   require(std::isfinite(c.gravity_x_m_s2) && std::isfinite(c.gravity_y_m_s2), "gravity must be finite");
   require(c.source_relaxation >= 0.0 && c.source_relaxation <= 1.0, "source_relaxation must lie in [0, 1]");
   require(positive_finite(c.pressure_tolerance) && c.pressure_tolerance < 1.0,
@@ -106,9 +108,11 @@ void validate(const FluidConfig& c) {
     if (b.shape == FluidBlock::Shape::circle) {
       require(positive_finite(b.radius_m) && std::isfinite(b.centre_x_m) && std::isfinite(b.centre_y_m),
               "circular fluid blocks need a finite centre and a radius > 0");
-      require(b.centre_x_m - b.radius_m >= d.x_min - 1e-12 && b.centre_x_m + b.radius_m <= d.x_max + 1e-12 &&
-                  b.centre_y_m - b.radius_m >= d.y_min - 1e-12 && b.centre_y_m + b.radius_m <= d.y_max + 1e-12,
-              "fluid blocks must lie inside the domain");
+      // The domain's edges may cut the disc (a bubble resting on a wall is a disc segment); the
+      // centre must lie in the domain, edges included.
+      require(b.centre_x_m >= d.x_min - 1e-12 && b.centre_x_m <= d.x_max + 1e-12 &&
+                  b.centre_y_m >= d.y_min - 1e-12 && b.centre_y_m <= d.y_max + 1e-12,
+              "circular fluid blocks must have their centre inside the domain");
     } else {
       require(b.region.x_max > b.region.x_min && b.region.y_max > b.region.y_min,
               "fluid blocks must be non-empty rectangles");

@@ -5,11 +5,43 @@
 
 namespace boilcht::fluid {
 
-void interface_geometry(const Cloud& c, double ratio, std::span<const Phase> phase,
-                        std::span<const Kind> kind, const SurfaceTensionOptions& opt,
-                        InterfaceGeometry& g) {
+namespace {
+
+// n̂ = t_w sin θ − n_w cos θ on band particles with a wall-layer neighbour (WallAdhesion).
+void apply_wall_adhesion(const Cloud& c, double ratio, std::span<const Kind> kind,
+                         const WallAdhesion& a, InterfaceGeometry& g) {
   const std::size_t n = c.x.size();
-  for (auto* a : {&g.colour_grad_x, &g.colour_grad_y, &g.curvature, &g.colour, &g.scratch}) a->assign(n, 0.0);
+  const double cos_t = std::cos(a.contact_angle_rad), sin_t = std::sin(a.contact_angle_rad);
+  auto wall = [&](std::size_t j) { return kind[j] == Kind::wall; };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!g.band[i]) continue;
+    double wx = 0.0, wy = 0.0;
+    for_each_pair(c, ratio, i, wall, [&](const Pair& p) {
+      wx += p.w * a.normal_x[p.j];
+      wy += p.w * a.normal_y[p.j];
+    });
+    const double wn = std::hypot(wx, wy);
+    if (!(wn > 0.0)) continue;
+    wx /= wn;
+    wy /= wn;
+    const double along = g.normal_x[i] * wx + g.normal_y[i] * wy;
+    double tx = g.normal_x[i] - along * wx, ty = g.normal_y[i] - along * wy;
+    const double tn = std::hypot(tx, ty);
+    if (!(tn > 1e-12)) continue;
+    tx /= tn;
+    ty /= tn;
+    g.normal_x[i] = tx * sin_t - wx * cos_t;
+    g.normal_y[i] = ty * sin_t - wy * cos_t;
+  }
+}
+
+void geometry(const Cloud& c, double ratio, std::span<const Phase> phase, std::span<const Kind> kind,
+              const SurfaceTensionOptions& opt, const WallAdhesion* adhesion, InterfaceGeometry& g) {
+  const std::size_t n = c.x.size();
+  for (auto* a : {&g.colour_grad_x, &g.colour_grad_y, &g.normal_x, &g.normal_y, &g.curvature, &g.colour,
+                  &g.scratch})
+    a->assign(n, 0.0);
   g.band.assign(n, 0);
   auto fluid = [&](std::size_t j) { return kind[j] == Kind::fluid; };
   for (std::size_t i = 0; i < n; ++i) g.colour[i] = phase[i] == Phase::liquid ? 1.0 : 0.0;
@@ -36,12 +68,18 @@ void interface_geometry(const Cloud& c, double ratio, std::span<const Phase> pha
     corrected_gradient_at(c, ratio, i, colour(i), fluid, colour, gx, gy);
     g.colour_grad_x[i] = gx;
     g.colour_grad_y[i] = gy;
-    g.band[i] = std::hypot(gx, gy) * c.spacing[i] >= opt.band_threshold ? 1 : 0;
+    const double gm = std::hypot(gx, gy);
+    g.band[i] = gm * c.spacing[i] >= opt.band_threshold ? 1 : 0;
+    if (g.band[i]) {
+      g.normal_x[i] = gx / gm;
+      g.normal_y[i] = gy / gm;
+    }
   }
+  if (adhesion) apply_wall_adhesion(c, ratio, kind, *adhesion, g);
   // κ = −∇·n̂ over band neighbours (n̂ is defined only there).
   auto on_band = [&](std::size_t j) { return g.band[j] != 0; };
-  auto nx = [&](std::size_t j) { return g.colour_grad_x[j] / std::hypot(g.colour_grad_x[j], g.colour_grad_y[j]); };
-  auto ny = [&](std::size_t j) { return g.colour_grad_y[j] / std::hypot(g.colour_grad_x[j], g.colour_grad_y[j]); };
+  auto nx = [&](std::size_t j) { return g.normal_x[j]; };
+  auto ny = [&](std::size_t j) { return g.normal_y[j]; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.band[i]) continue;
@@ -69,6 +107,20 @@ void interface_geometry(const Cloud& c, double ratio, std::span<const Phase> pha
     for (std::size_t i = 0; i < n; ++i)
       if (g.band[i]) g.curvature[i] = g.scratch[i];
   }
+}
+
+}  // namespace
+
+void interface_geometry(const Cloud& c, double ratio, std::span<const Phase> phase,
+                        std::span<const Kind> kind, const SurfaceTensionOptions& opt,
+                        InterfaceGeometry& g) {
+  geometry(c, ratio, phase, kind, opt, nullptr, g);
+}
+
+void interface_geometry(const Cloud& c, double ratio, std::span<const Phase> phase,
+                        std::span<const Kind> kind, const SurfaceTensionOptions& opt,
+                        const WallAdhesion& adhesion, InterfaceGeometry& g) {
+  geometry(c, ratio, phase, kind, opt, &adhesion, g);
 }
 
 double capillary_time_step(double rho_l, double rho_v, double dr, double sigma) {

@@ -7,6 +7,9 @@
 //               gradient
 //   band        particles with |∇C_i| Δr_i ≥ band_threshold (the interface layer, ~2 r_e thick)
 //   normal      n̂_i = ∇C_i/|∇C_i| (points into the liquid)
+//   adhesion    optional, Brackbill wall adhesion (method.md §4): on band particles within r_e of
+//               a wall the normal is replaced by the one the contact angle prescribes (below),
+//               before the curvature, so κ and the σκ jump see the contact angle
 //   curvature   κ_i = −∇·n̂ by the corrected gradient over band neighbours, then a |∇C|-weighted
 //               kernel average over the band (smoothing_passes times): a bubble has κ = −1/R, a
 //               drop κ = +1/R (2-D), so P_vapour − P_liquid = −σκ across a resting interface
@@ -34,9 +37,25 @@ struct SurfaceTensionOptions {
   int colour_smoothing_passes = 2;
 };
 
+// Brackbill, Kothe & Zemach (1992) wall adhesion, method.md §4. θ is the static contact angle
+// measured through the liquid. With n_w the wall normal into the fluid and t_w the unit wall
+// tangent pointing into the liquid (the tangential part of the particle's own n̂, which points
+// into the liquid), the interface normal at the wall is
+//   n̂ = t_w sin θ − n_w cos θ,
+// Brackbill's n̂_w cos θ + t̂_w sin θ with his n̂_w directed into the wall. Check: θ = 90° gives
+// n̂ = t_w (interface perpendicular to the wall); θ → 0 gives n̂ = −n_w (liquid under the vapour,
+// complete wetting). A band particle is "at the wall" when a wall-layer particle lies within the
+// gradient's r_e; n_w is the kernel-weighted mean normal of those wall particles (corner particles
+// carry none). Where n̂ has no tangential part t_w is undefined and the normal is kept.
+struct WallAdhesion {
+  double contact_angle_rad = 0.0;            // θ in (0, π)
+  std::span<const double> normal_x, normal_y;  // wall normal into the fluid, on solid particles
+};
+
 // Per-particle interface geometry, length N (0 off the band).
 struct InterfaceGeometry {
   std::vector<double> colour_grad_x, colour_grad_y;  // ∇C, 1/m
+  std::vector<double> normal_x, normal_y;             // n̂ (after wall adhesion), on the band
   std::vector<double> curvature;                      // κ, 1/m
   std::vector<std::uint8_t> band;                     // 1 on the interface band
   std::vector<double> colour, scratch;                 // (smoothed) colour; work array
@@ -47,6 +66,10 @@ struct InterfaceGeometry {
 void interface_geometry(const Cloud& cloud, double ratio, std::span<const Phase> phase,
                         std::span<const Kind> kind, const SurfaceTensionOptions& options,
                         InterfaceGeometry& out);
+// The same with the wall-adhesion condition on the normals near walls (kind == wall particles).
+void interface_geometry(const Cloud& cloud, double ratio, std::span<const Phase> phase,
+                        std::span<const Kind> kind, const SurfaceTensionOptions& options,
+                        const WallAdhesion& adhesion, InterfaceGeometry& out);
 
 // Capillary time-step limit (Brackbill et al. 1992, method.md §7):
 //   Δt ≤ sqrt((ρ_l + ρ_v) Δr³ / (4π σ)).

@@ -45,3 +45,6 @@ boilcht_fluid_test(test_cavity_re100 verification)
 target_compile_definitions(test_cavity_re100 PRIVATE
   BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference")
 boilcht_fluid_test(test_graded_cloud verification)
+# Wall contact angle (issue [two-phase]): a steam bubble resting on the bottom wall settles to the
+# prescribed angle (Brackbill wall adhesion, method.md §4).
+boilcht_fluid_test(test_contact_angle verification)
