@@ -250,7 +250,7 @@ struct FluidSolver::Impl {
     InterfaceGeometry& g = interface_geometry_;
     if (cfg.contact_angle_deg > 0.0) {
       const WallAdhesion adhesion{cfg.contact_angle_deg * std::numbers::pi / 180.0, ps.wall_normal_x,
-                                  ps.wall_normal_y};
+                                  ps.wall_normal_y, ps.wall_depth};
       interface_geometry(c, k_nd, ps.phase, ps.kind, surface_tension_options, adhesion, g);
     } else {
       interface_geometry(c, k_nd, ps.phase, ps.kind, surface_tension_options, g);

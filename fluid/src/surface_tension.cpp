@@ -1,13 +1,15 @@
 #include "surface_tension.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace boilcht::fluid {
 
 namespace {
 
-// n̂ = t_w sin θ − n_w cos θ on band particles with a wall-layer neighbour (WallAdhesion).
+// n̂ = t_w sin θ − n_w cos θ on band particles next to a wall (WallAdhesion).
 void apply_wall_adhesion(const Cloud& c, double ratio, std::span<const Kind> kind,
                          const WallAdhesion& a, InterfaceGeometry& g) {
   const std::size_t n = c.x.size();
@@ -16,13 +18,17 @@ void apply_wall_adhesion(const Cloud& c, double ratio, std::span<const Kind> kin
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.band[i]) continue;
-    double wx = 0.0, wy = 0.0;
+    // n_w: kernel-weighted wall normal; d: distance of i from the wall surface (r_i − r_j)·n_j − depth_j.
+    double wx = 0.0, wy = 0.0, d = std::numeric_limits<double>::infinity();
     for_each_pair(c, ratio, i, wall, [&](const Pair& p) {
-      wx += p.w * a.normal_x[p.j];
-      wy += p.w * a.normal_y[p.j];
+      const double nx = a.normal_x[p.j], ny = a.normal_y[p.j];
+      if (nx == 0.0 && ny == 0.0) return;  // corner particle: no normal
+      wx += p.w * nx;
+      wy += p.w * ny;
+      d = std::min(d, -(p.dx * nx + p.dy * ny) - a.depth[p.j]);
     });
     const double wn = std::hypot(wx, wy);
-    if (!(wn > 0.0)) continue;
+    if (!(wn > 0.0) || !(d < a.thickness_ratio * c.spacing[i])) continue;
     wx /= wn;
     wy /= wn;
     const double along = g.normal_x[i] * wx + g.normal_y[i] * wy;

@@ -7,8 +7,8 @@
 //               gradient
 //   band        particles with |∇C_i| Δr_i ≥ band_threshold (the interface layer, ~2 r_e thick)
 //   normal      n̂_i = ∇C_i/|∇C_i| (points into the liquid)
-//   adhesion    optional, Brackbill wall adhesion (method.md §4): on band particles within r_e of
-//               a wall the normal is replaced by the one the contact angle prescribes (below),
+//   adhesion    optional, Brackbill wall adhesion (method.md §4): on band particles of the first
+//               row at a wall the normal is replaced by the one the contact angle prescribes (below),
 //               before the curvature, so κ and the σκ jump see the contact angle
 //   curvature   κ_i = −∇·n̂ by the corrected gradient over band neighbours, then a |∇C|-weighted
 //               kernel average over the band (smoothing_passes times): a bubble has κ = −1/R, a
@@ -44,12 +44,19 @@ struct SurfaceTensionOptions {
 //   n̂ = t_w sin θ − n_w cos θ,
 // Brackbill's n̂_w cos θ + t̂_w sin θ with his n̂_w directed into the wall. Check: θ = 90° gives
 // n̂ = t_w (interface perpendicular to the wall); θ → 0 gives n̂ = −n_w (liquid under the vapour,
-// complete wetting). A band particle is "at the wall" when a wall-layer particle lies within the
-// gradient's r_e; n_w is the kernel-weighted mean normal of those wall particles (corner particles
-// carry none). Where n̂ has no tangential part t_w is undefined and the normal is kept.
+// complete wetting). It is imposed on band particles closer than thickness_ratio Δr_i to the wall
+// surface (the first fluid row, centred Δr/2 from it); n_w is the kernel-weighted mean normal of
+// the wall-layer neighbours within r_e (corner particles carry none). Where n̂ has no tangential
+// part t_w is undefined and the normal is kept.
+// Why one row and not all of r_e (method.md's wording, two rows at r_e = 2.1 Δr): with two rows
+// the interface kept a kink at the wall, and a circle fitted to all interface points of a
+// 120° bubble (ρ_l/ρ_v = 10) read 131° where the fit above r_e read 114°; with one row the two
+// fits agree within 1.5° (tests/fluid/test_contact_angle.cpp set-up, measured).
 struct WallAdhesion {
-  double contact_angle_rad = 0.0;            // θ in (0, π)
+  double contact_angle_rad = 0.0;              // θ in (0, π)
   std::span<const double> normal_x, normal_y;  // wall normal into the fluid, on solid particles
+  std::span<const double> depth;               // distance of a solid particle behind the wall surface
+  double thickness_ratio = 1.0;                // imposed where the distance from the wall < this · Δr_i
 };
 
 // Per-particle interface geometry, length N (0 off the band).

@@ -125,7 +125,7 @@ struct FluidConfig {
   // Static contact angle at every wall, degrees, measured through the liquid; 0 = no adhesion
   // condition (the interface normal near a wall is the colour gradient's). Otherwise in (0, 180):
   // Brackbill, Kothe & Zemach (1992) wall adhesion (method.md §4; fluid/src/surface_tension.hpp),
-  // the normal of interface-band particles within r_e of a wall set to t_w sin θ − n_w cos θ
+  // the normal of interface-band particles in the first row at a wall set to t_w sin θ − n_w cos θ
   // before the curvature. The seed's nucleate-boiling case uses 45° on a no-slip wall.
   double contact_angle_deg = 0.0;
   double gravity_x_m_s2 = 0.0, gravity_y_m_s2 = -9.80665;
