@@ -210,7 +210,15 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.blocks[0]", "centre_x_m"}},
                       BadSet{"negative_surface_tension", "fluid.surface_tension_N_m=-0.01",
                              {"fluid.surface_tension_N_m"}},
-                      BadSet{"zero_vapour_density", "fluid.vapour.density_kg_m3=0", {"fluid.vapour.density_kg_m3"}}),
+                      BadSet{"zero_vapour_density", "fluid.vapour.density_kg_m3=0", {"fluid.vapour.density_kg_m3"}},
+                      BadSet{"circle_centre_outside",
+                             "fluid.blocks[0].shape=\"circle\"' --set 'fluid.blocks[0].centre_x_m=2e-5' --set "
+                             "'fluid.blocks[0].centre_y_m=-1e-4' --set 'fluid.blocks[0].radius_m=2e-5",
+                             {"fluid.blocks[0].centre_y_m", "centre must lie inside"}},
+                      BadSet{"zero_contact_angle", "fluid.contact_angle_deg=0", {"fluid.contact_angle_deg", "> 0"}},
+                      BadSet{"straight_contact_angle", "fluid.contact_angle_deg=180", {"fluid.contact_angle_deg", "< 180"}},
+                      BadSet{"contact_angle_text", "fluid.contact_angle_deg=\"wet\"",
+                             {"fluid.contact_angle_deg", "must be a number"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
 
 }  // namespace

@@ -124,10 +124,12 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
       {"fluid.surface_tension_N_m=0.07", "fluid.vapour.density_kg_m3=1.5", "fluid.vapour.viscosity_Pa_s=2e-5",
        "fluid.vapour.conductivity_W_mK=0.03", "fluid.vapour.specific_heat_J_kgK=2100.0",
        "fluid.vapour.sound_speed_m_s=400.0", "fluid.blocks[0].centre_x_m=9e-4", "fluid.blocks[0].centre_y_m=1.1e-3",
-       "fluid.blocks[0].radius_m=4e-4", "fluid.blocks[1].phase=\"liquid\"", "fluid.blocks[1].shape=\"rectangle\""});
+       "fluid.blocks[0].radius_m=4e-4", "fluid.blocks[1].phase=\"liquid\"", "fluid.blocks[1].shape=\"rectangle\"",
+       "fluid.contact_angle_deg=45.0"});
   ASSERT_TRUE(s.fluid.has_value());
   const boilcht::fluid::FluidConfig& f = *s.fluid;
   EXPECT_EQ(f.surface_tension_N_m, 0.07);
+  EXPECT_EQ(f.contact_angle_deg, 45.0);
   EXPECT_EQ(f.vapour.density_kg_m3, 1.5);
   EXPECT_EQ(f.vapour.viscosity_Pa_s, 2e-5);
   EXPECT_EQ(f.vapour.conductivity_W_mK, 0.03);
@@ -142,6 +144,15 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
   EXPECT_EQ(f.blocks[1].phase, boilcht::fluid::Phase::liquid);
   EXPECT_EQ(f.blocks[1].shape, boilcht::fluid::FluidBlock::Shape::rectangle);
   EXPECT_FALSE(f.free_surface_detection);
+}
+
+// Without the key there is no wall-adhesion condition (FluidConfig's 0), and a circle may be cut
+// by the domain's edge (a bubble resting on the bottom wall).
+TEST(SceneMapping, ContactAngleAbsentMeansNoAdhesion) {
+  const boilcht::Scene s = load("static_bubble.toml", {"fluid.blocks[0].centre_y_m=0.0"});
+  ASSERT_TRUE(s.fluid.has_value());
+  EXPECT_EQ(s.fluid->contact_angle_deg, 0.0);
+  EXPECT_EQ(s.fluid->blocks[0].centre_y_m, 0.0);
 }
 
 TEST(SceneMapping, CouplingKeysReachCouplingConfig) {
