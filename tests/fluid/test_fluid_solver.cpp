@@ -124,6 +124,11 @@ TEST(FluidSolverUnit, RejectsInvalidConfiguration) {
   c.surface_rule = "any";
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
+  c.contact_angle_deg = 180.0;  // (0, 180) exclusive, or 0 for no wall adhesion
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c.contact_angle_deg = -10.0;
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
   c.surface_rule = "both";
   c.surface_beta_isolated = 0.99;  // above surface_beta
   EXPECT_THROW(FluidSolver{c}, ConfigError);

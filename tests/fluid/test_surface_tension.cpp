@@ -109,3 +109,51 @@ TEST(SurfaceTension, CapillaryTimeStepMatchesMethodTable) {
   EXPECT_NEAR(capillary_time_step(958.37, 0.5977, 1.0e-4, 0.05891682), 3.6e-5, 0.05e-5);
   EXPECT_NEAR(capillary_time_step(958.37, 0.5977, 0.5e-4, 0.05891682), 1.27e-5, 0.01e-5);
 }
+
+// Wall adhesion (WallAdhesion, method.md §4) on a straight interface x = 0 standing on a bottom
+// wall (one wall layer at y = −Δr/2, normal +y, depth Δr/2), vapour at x < 0, liquid at x > 0:
+// the natural normal is +x (into the liquid); in the first fluid row the band normals become
+// t_w sin θ − n_w cos θ = (sin θ, −cos θ) (t_w = +x, into the liquid), θ through the liquid; the
+// rows above keep the colour gradient's normal, and θ = 90° changes nothing.
+TEST(SurfaceTension, WallAdhesionSetsTheFirstRowNormalsFromTheContactAngle) {
+  const double dr = 1.0e-4, ratio = 2.1;
+  std::vector<double> x, y, s, nx, ny, depth;
+  std::vector<Phase> phase;
+  std::vector<Kind> kind;
+  for (int j = -1; j < 12; ++j)
+    for (int i = -10; i < 10; ++i) {
+      x.push_back((i + 0.5) * dr);
+      y.push_back((j + 0.5) * dr);
+      s.push_back(dr);
+      const bool wall = j < 0;
+      kind.push_back(wall ? Kind::wall : Kind::fluid);
+      phase.push_back(!wall && i < 0 ? Phase::vapour : Phase::liquid);
+      nx.push_back(0.0);
+      ny.push_back(wall ? 1.0 : 0.0);
+      depth.push_back(wall ? 0.5 * dr : 0.0);
+    }
+  NeighbourList list;
+  const std::vector<double> search(x.size(), ratio * dr);
+  list.build(x, y, search, Periodicity{});
+  const Cloud c{x, y, s, &list, Periodicity{}, make_kernel("seed")};
+  InterfaceGeometry plain;
+  interface_geometry(c, ratio, phase, kind, SurfaceTensionOptions{}, plain);
+  for (const double theta_deg : {45.0, 90.0, 120.0}) {
+    const double theta = theta_deg * std::numbers::pi / 180.0;
+    InterfaceGeometry g;
+    interface_geometry(c, ratio, phase, kind, SurfaceTensionOptions{}, WallAdhesion{theta, nx, ny, depth}, g);
+    int first_row = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (!g.band[k] || std::abs(x[k]) > 6.0 * dr) continue;  // away from the side edges of the patch
+      if (y[k] < dr) {
+        ++first_row;
+        EXPECT_NEAR(g.normal_x[k], std::sin(theta), 1e-12) << theta_deg;
+        EXPECT_NEAR(g.normal_y[k], -std::cos(theta), 1e-12) << theta_deg;
+      } else {
+        EXPECT_EQ(g.normal_x[k], plain.normal_x[k]);
+        EXPECT_EQ(g.normal_y[k], plain.normal_y[k]);
+      }
+    }
+    EXPECT_GT(first_row, 0);
+  }
+}
