@@ -25,13 +25,16 @@
 //   ρ_l/ρ_v = 100,    θ = 120°: 118.30° (0.76°), 0.013 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 120°: 116.61° (1.10°), 0.0053 m/s
 // DISABLED, the issue's own case, ρ_l/ρ_v = 1603.5 with θ = 45°: the run stops ("particle left the
-// domain", a first-row particle through the bottom wall) at t = 1.58 ms, ~130 steps. Where the
-// imposed 45° normal meets the 90° cap the curvature spikes (κR −3 … −5 at the contact line) and
-// the first-row vapour particles there reach several m/s within 40 steps (measured). Variants
-// that also stopped: the normal imposed on both rows within r_e (~65 steps), a 60° cap as the
-// start (42.8° at step 300, stopped at ~340), 10 × water's vapour viscosity, free-slip walls.
-// At 120° the spike is smaller (a 30° turn) and the real ratio runs through. Tolerance 5° (the
-// issue's), not widened.
+// domain", a particle through the bottom wall) at t = 1.58 ms, ~130 steps. Where the imposed 45°
+// normal meets the 90° cap the curvature spikes (κR −3 … −5 at the contact line) and the first-row
+// vapour particles there reach several m/s within 40 steps (measured in a scratch driver of this
+// set-up). Variants of the scratch driver that also stopped, all at ρ_l/ρ_v = 1604: this set-up at
+// exactly 1604 (t = 0.42 ms) and started as a 60° cap (42.8° at step 300, stopped at t = 3.6 ms)
+// or a 75° cap (t = 0.59 ms); with the normal imposed on both rows within r_e, in a 3 × 1.5 mm box,
+// liquid viscosity 10 × water's: as is (t = 0.45 ms), with 10 × steam's viscosity (t = 1.7 ms),
+// with free-slip walls (t = 0.52 ms), and with 50 × water's liquid viscosity (t = 1.4 ms). At 120°
+// the turn at the contact line is 30°, not 45°, and the physical ratio runs through. Tolerance 5°
+// (the issue's), not widened.
 #include <gtest/gtest.h>
 
 #include <algorithm>
