@@ -33,7 +33,11 @@
 // or a 75° cap (t = 0.59 ms); with the normal imposed on both rows within r_e, in a 3 × 1.5 mm box,
 // liquid viscosity 10 × water's: as is (t = 0.45 ms), with 10 × steam's viscosity (t = 1.7 ms),
 // with free-slip walls (t = 0.52 ms), and with 50 × water's liquid viscosity (t = 1.4 ms). At 120°
-// the turn at the contact line is 30°, not 45°, and the physical ratio runs through. Tolerance 5°
+// the turn at the contact line is 30°, not 45°, and the physical ratio runs through. Also tried:
+// a fractional wall colour in the jump (J = σκ (C_j − C_w), C_w the kernel-weighted liquid
+// fraction over the wall particle instead of a phase at ≥ ½) runs this case through, but to the
+// wrong angle: 24.9° (sd 1.8°; 8° at step 300, back to 22–28° by step 450), and it biased the
+// others towards wetting (ratio 100, 45°: 40.8°; 1603.5, 120°: 115.3°); not kept. Tolerance 5°
 // (the issue's), not widened.
 #include <gtest/gtest.h>
 
