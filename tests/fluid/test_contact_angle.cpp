@@ -37,7 +37,9 @@
 // a fractional wall colour in the jump (J = σκ (C_j − C_w), C_w the kernel-weighted liquid
 // fraction over the wall particle instead of a phase at ≥ ½) runs this case through, but to the
 // wrong angle: 24.9° (sd 1.8°; 8° at step 300, back to 22–28° by step 450), and it biased the
-// others towards wetting (ratio 100, 45°: 40.8°; 1603.5, 120°: 115.3°); not kept. Tolerance 5°
+// others towards wetting (ratio 100, 45°: 40.8°; 1603.5, 120°: 115.3°); not kept. Nor a ramp of the
+// imposed normal over two rows (weight 1 on the first row, ½ on the second): stopped at 0.27 ms,
+// and 40.8° at ratio 100. Tolerance 5°
 // (the issue's), not widened.
 #include <gtest/gtest.h>
 
