@@ -49,9 +49,10 @@ struct SurfaceTensionOptions {
 // the wall-layer neighbours within r_e (corner particles carry none). Where n̂ has no tangential
 // part t_w is undefined and the normal is kept.
 // Why one row and not all of r_e (method.md's wording, two rows at r_e = 2.1 Δr): with two rows
-// the interface kept a kink at the wall, and a circle fitted to all interface points of a
-// 120° bubble (ρ_l/ρ_v = 10) read 131° where the fit above r_e read 114°; with one row the two
-// fits agree within 1.5° (tests/fluid/test_contact_angle.cpp set-up, measured).
+// the interface kept a kink at the wall: after 2000 steps a circle fitted to all interface points
+// of a 120° bubble read 131.4° where the fit above r_e read 114.4°; with one row, 116.9° and
+// 115.5° (ρ_l/ρ_v = 10, liquid viscosity 10 × water's, otherwise the set-up of
+// tests/fluid/test_contact_angle.cpp; measured).
 struct WallAdhesion {
   double contact_angle_rad = 0.0;              // θ in (0, π)
   std::span<const double> normal_x, normal_y;  // wall normal into the fluid, on solid particles
