@@ -7,6 +7,9 @@
 //               gradient
 //   band        particles with |∇C_i| Δr_i ≥ band_threshold (the interface layer, ~2 r_e thick)
 //   normal      n̂_i = ∇C_i/|∇C_i| (points into the liquid)
+//   adhesion    optional, Brackbill wall adhesion (method.md §4): on band particles of the first
+//               row at a wall the normal is replaced by the one the contact angle prescribes (below),
+//               before the curvature, so κ and the σκ jump see the contact angle
 //   curvature   κ_i = −∇·n̂ by the corrected gradient over band neighbours, then a |∇C|-weighted
 //               kernel average over the band (smoothing_passes times): a bubble has κ = −1/R, a
 //               drop κ = +1/R (2-D), so P_vapour − P_liquid = −σκ across a resting interface
@@ -34,9 +37,33 @@ struct SurfaceTensionOptions {
   int colour_smoothing_passes = 2;
 };
 
+// Brackbill, Kothe & Zemach (1992) wall adhesion, method.md §4. θ is the static contact angle
+// measured through the liquid. With n_w the wall normal into the fluid and t_w the unit wall
+// tangent pointing into the liquid (the tangential part of the particle's own n̂, which points
+// into the liquid), the interface normal at the wall is
+//   n̂ = t_w sin θ − n_w cos θ,
+// Brackbill's n̂_w cos θ + t̂_w sin θ with his n̂_w directed into the wall. Check: θ = 90° gives
+// n̂ = t_w (interface perpendicular to the wall); θ → 0 gives n̂ = −n_w (liquid under the vapour,
+// complete wetting). It is imposed on band particles closer than thickness_ratio Δr_i to the wall
+// surface (the first fluid row, centred Δr/2 from it); n_w is the kernel-weighted mean normal of
+// the wall-layer neighbours within r_e (corner particles carry none). Where n̂ has no tangential
+// part t_w is undefined and the normal is kept.
+// Why one row and not all of r_e (method.md's wording, two rows at r_e = 2.1 Δr): with two rows
+// the interface kept a kink at the wall: after 2000 steps a circle fitted to all interface points
+// of a 120° bubble read 131.4° where the fit above r_e read 114.4°; with one row, 116.9° and
+// 115.5° (ρ_l/ρ_v = 10, liquid viscosity 10 × water's, otherwise the set-up of
+// tests/fluid/test_contact_angle.cpp; measured).
+struct WallAdhesion {
+  double contact_angle_rad = 0.0;              // θ in (0, π)
+  std::span<const double> normal_x, normal_y;  // wall normal into the fluid, on solid particles
+  std::span<const double> depth;               // distance of a solid particle behind the wall surface
+  double thickness_ratio = 1.0;                // imposed where the distance from the wall < this · Δr_i
+};
+
 // Per-particle interface geometry, length N (0 off the band).
 struct InterfaceGeometry {
   std::vector<double> colour_grad_x, colour_grad_y;  // ∇C, 1/m
+  std::vector<double> normal_x, normal_y;             // n̂ (after wall adhesion), on the band
   std::vector<double> curvature;                      // κ, 1/m
   std::vector<std::uint8_t> band;                     // 1 on the interface band
   std::vector<double> colour, scratch;                 // (smoothed) colour; work array
@@ -47,6 +74,10 @@ struct InterfaceGeometry {
 void interface_geometry(const Cloud& cloud, double ratio, std::span<const Phase> phase,
                         std::span<const Kind> kind, const SurfaceTensionOptions& options,
                         InterfaceGeometry& out);
+// The same with the wall-adhesion condition on the normals near walls (kind == wall particles).
+void interface_geometry(const Cloud& cloud, double ratio, std::span<const Phase> phase,
+                        std::span<const Kind> kind, const SurfaceTensionOptions& options,
+                        const WallAdhesion& adhesion, InterfaceGeometry& out);
 
 // Capillary time-step limit (Brackbill et al. 1992, method.md §7):
 //   Δt ≤ sqrt((ρ_l + ρ_v) Δr³ / (4π σ)).
