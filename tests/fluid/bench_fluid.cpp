@@ -14,6 +14,7 @@
 #include <string>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "two_phase_blocks.hpp"
 
 using namespace boilcht::fluid;
 
@@ -100,18 +101,13 @@ void static_bubble_step(benchmark::State& state, double density_ratio) {
   c.free_surface_detection = false;
   c.threads = 1;
   c.spacing_m = radius / 10.0;
-  c.liquid = {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
-  FluidBlock pool;
-  pool.region = c.domain;
+  c.liquid = saturated_water_1atm();
   if (density_ratio > 0.0) {
     c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
-    FluidBlock bubble;
-    bubble.shape = FluidBlock::Shape::circle;
-    bubble.centre_x_m = bubble.centre_y_m = 0.5 * side;
-    bubble.radius_m = radius;
-    bubble.phase = Phase::vapour;
-    c.blocks = {bubble, pool};
+    c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * side, 0.5 * side, radius, c.domain, 293.15);
   } else {
+    FluidBlock pool;
+    pool.region = c.domain;
     c.blocks = {pool};
   }
   FluidSolver s(c);

@@ -51,13 +51,14 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "two_phase_blocks.hpp"
 
 using namespace boilcht::fluid;
 
 namespace {
 
 constexpr double kR0 = 0.5e-3, kDr = kR0 / 10.0;
-constexpr double kLiquidDensity = 958.3674966784074;  // saturated water, 1 atm
+const double kLiquidDensity = saturated_water_1atm().density_kg_m3;
 
 struct Circle {
   double xc = 0.0, yc = 0.0, r = 0.0;
@@ -122,29 +123,21 @@ long vapour_count(const ParticleSet& p) {
 }
 
 SessileResult sessile_bubble(double vapour_density, double theta_deg) {
-  const double width = 5.0 * kR0, height = 2.0 * kR0, t_sat = 373.12429603877786;
+  const double width = 5.0 * kR0, height = 2.0 * kR0, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, width, height};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
   // Saturated water at 1 atm (IAPWS-95), viscosity × 100 (see the header).
-  c.liquid = {kLiquidDensity, 100.0 * 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
+  c.liquid = saturated_water_1atm();
+  c.liquid.viscosity_Pa_s *= 100.0;
   c.vapour.density_kg_m3 = vapour_density;
   c.free_surface_detection = false;  // the box is full
   c.spacing_m = kDr;
   c.threads = 1;
   c.contact_angle_deg = theta_deg;
-  FluidBlock bubble;
-  bubble.shape = FluidBlock::Shape::circle;
-  bubble.centre_x_m = 0.5 * width;
-  bubble.centre_y_m = 0.0;  // on the wall surface: a half-disc
-  bubble.radius_m = kR0;
-  bubble.phase = Phase::vapour;
-  bubble.temperature_K = t_sat;
-  FluidBlock pool;
-  pool.region = {0.0, 0.0, width, height};
-  pool.temperature_K = t_sat;
-  c.blocks = {bubble, pool};
+  // Centred on the wall surface: a half-disc.
+  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * width, 0.0, kR0, c.domain, t_sat);
   FluidSolver s(c);
   const ParticleSet& p = s.particles();
   SessileResult r;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "two_phase_blocks.hpp"
 #include "periodic_channel.hpp"
 #include "pressure_poisson.hpp"
 #include "setup.hpp"
@@ -340,14 +341,7 @@ TEST(FluidSolverUnit, StepBeyondTheCapillaryLimitIsRefused) {
   c.spacing_m = 5.0e-5;
   c.threads = 1;
   c.liquid.density_kg_m3 = 958.37;
-  FluidBlock bubble;
-  bubble.shape = FluidBlock::Shape::circle;
-  bubble.centre_x_m = bubble.centre_y_m = 0.5e-3;
-  bubble.radius_m = 0.25e-3;
-  bubble.phase = Phase::vapour;
-  FluidBlock pool;
-  pool.region = c.domain;
-  c.blocks = {bubble, pool};
+  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5e-3, 0.5e-3, 0.25e-3, c.domain, 293.15);
   FluidSolver s(c);
   const double limit = capillary_time_step(c.liquid.density_kg_m3, c.vapour.density_kg_m3, c.spacing_m,
                                            c.surface_tension_N_m);

@@ -15,11 +15,12 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "two_phase_blocks.hpp"
 
 using namespace boilcht::fluid;
 
 TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
-  const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = 373.12429603877786;
+  const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
@@ -28,17 +29,8 @@ TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   c.threads = 1;
   // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv); vapour: the
   // saturated-steam defaults.
-  c.liquid = {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
-  FluidBlock drop;
-  drop.shape = FluidBlock::Shape::circle;
-  drop.centre_x_m = drop.centre_y_m = 0.5 * side;
-  drop.radius_m = radius;
-  drop.temperature_K = t_sat;
-  FluidBlock steam;
-  steam.region = {0.0, 0.0, side, side};
-  steam.phase = Phase::vapour;
-  steam.temperature_K = t_sat;
-  c.blocks = {drop, steam};
+  c.liquid = saturated_water_1atm();
+  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::liquid, 0.5 * side, 0.5 * side, radius, {0.0, 0.0, side, side}, t_sat);
   c.spacing_m = dr;
   FluidSolver s(c);
 

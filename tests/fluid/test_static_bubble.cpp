@@ -19,6 +19,7 @@
 #include <numbers>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "two_phase_blocks.hpp"
 
 using namespace boilcht::fluid;
 
@@ -29,27 +30,18 @@ struct BubbleResult {
 };
 
 BubbleResult static_bubble(double density_ratio) {
-  const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = 373.12429603877786;
+  const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
   // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv).
-  c.liquid = {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
+  c.liquid = saturated_water_1atm();
   c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
   c.free_surface_detection = false;  // the box is full: no P = 0 particle anywhere
   c.spacing_m = dr;
   c.threads = 1;
-  FluidBlock bubble;
-  bubble.shape = FluidBlock::Shape::circle;
-  bubble.centre_x_m = bubble.centre_y_m = 0.5 * side;
-  bubble.radius_m = radius;
-  bubble.phase = Phase::vapour;
-  bubble.temperature_K = t_sat;
-  FluidBlock pool;
-  pool.region = {0.0, 0.0, side, side};
-  pool.temperature_K = t_sat;
-  c.blocks = {bubble, pool};
+  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * side, 0.5 * side, radius, c.domain, t_sat);
   FluidSolver s(c);
   const ParticleSet& p = s.particles();
   const double sigma = c.surface_tension_N_m, jump = sigma / radius;

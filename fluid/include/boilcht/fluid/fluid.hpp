@@ -67,10 +67,19 @@ struct PhaseProperties {
   double sound_speed_m_s = 1482.0;
 };
 
+// Saturation temperature of water at 1 atm (101325 Pa), IAPWS-95, shared/reference/sat_water_1atm.csv.
+inline constexpr double kSaturationTemperature1atm_K = 373.12429603877786;
+
 // Saturated steam at 1 atm (T_sat = 373.124 K), IAPWS-95, shared/reference/sat_water_1atm.csv;
 // sound speed 472 m/s (saturated vapour at 1 atm, IAPWS-95; method.md §4 quotes ≈ 470 m/s).
 inline PhaseProperties saturated_steam_1atm() {
   return {0.5976567734628981, 1.223125938795241e-05, 0.024567736437490526, 2079.937082832666, 472.0};
+}
+
+// Saturated liquid water at 1 atm, IAPWS-95, shared/reference/sat_water_1atm.csv; sound speed
+// 1543 m/s (saturated liquid at 1 atm, IAPWS-95).
+inline PhaseProperties saturated_water_1atm() {
+  return {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
 }
 
 // A block of fluid of one phase, filled on the lattice x = domain.x_min + (i + 1/2) Δr (same in
