@@ -35,13 +35,21 @@ fluid::PhaseProperties read_phase(const SceneTable& t, const fluid::PhasePropert
   return p;
 }
 
-// One side of the tank. Returns true when the side is coupled to the heater.
-bool read_side(const SceneTable& t, fluid::WallSide& side, const std::string& fallback, bool may_couple) {
+fluid::WallKind read_wall_kind(const SceneTable& t, const std::string& key, const std::string& fallback) {
+  return t.text(key, fallback, {"no_slip", "free_slip"}) == "no_slip" ? fluid::WallKind::no_slip
+                                                                    : fluid::WallKind::free_slip;
+}
+
+// One side of the tank; `kind` ([fluid] walls) is the default of its velocity condition.
+// Returns true when the side is coupled to the heater.
+bool read_side(const SceneTable& t, fluid::WallSide& side, const std::string& fallback, bool may_couple,
+               const std::string& kind) {
   std::vector<std::string> choices = {"none", "adiabatic", "temperature"};
   if (may_couple) choices.push_back("coupled");
   const std::string bc = t.text("bc", fallback, choices);
   side.present = bc != "none";
   if (!side.present) return false;
+  side.kind = read_wall_kind(t, "kind", kind);
   side.tangential_velocity_m_s = t.real("tangential_velocity_m_s", 0.0, Range{});
   if (bc == "temperature") {
     side.thermal = fluid::WallThermal::temperature;
@@ -77,8 +85,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.re_laplacian = t.real("re_laplacian_ratio", defaults.re_laplacian, Range::between(1.5, 5.0));
   f.laplacian_normalisation =
       t.text("laplacian_normalisation", defaults.laplacian_normalisation, {"reference", "local"});
-  f.wall_kind = t.text("walls", "no_slip", {"no_slip", "free_slip"}) == "no_slip" ? fluid::WallKind::no_slip
-                                                                                  : fluid::WallKind::free_slip;
+  // Velocity condition of every wall unless its side table says otherwise ([fluid.left] kind).
+  const std::string walls = t.text("walls", "no_slip", {"no_slip", "free_slip"});
   f.periodic_x = t.boolean("periodic_x", false);
   f.gravity_x_m_s2 = t.real("gravity_x_m_s2", defaults.gravity_x_m_s2, Range{});
   f.gravity_y_m_s2 = t.real("gravity_y_m_s2", defaults.gravity_y_m_s2, Range{});
@@ -91,10 +99,11 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       t.fail("periodic_x", fmt::format("the domain width must be a whole number of spacing_m (it is {:.6g})", cells));
     }
   }
-  bottom_coupled = read_side(t.table("bottom"), f.bottom, heater_present ? "coupled" : "adiabatic", heater_present);
-  read_side(t.table("top"), f.top, "none", false);
-  read_side(t.table("left"), f.left, f.periodic_x ? "none" : "adiabatic", false);
-  read_side(t.table("right"), f.right, f.periodic_x ? "none" : "adiabatic", false);
+  bottom_coupled =
+      read_side(t.table("bottom"), f.bottom, heater_present ? "coupled" : "adiabatic", heater_present, walls);
+  read_side(t.table("top"), f.top, "none", false, walls);
+  read_side(t.table("left"), f.left, f.periodic_x ? "none" : "adiabatic", false, walls);
+  read_side(t.table("right"), f.right, f.periodic_x ? "none" : "adiabatic", false, walls);
   if (f.periodic_x && (f.left.present || f.right.present)) {
     t.table("left").fail("bc", "a periodic fluid (periodic_x = true) has no left or right wall: use \"none\"");
   }

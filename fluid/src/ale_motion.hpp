@@ -15,6 +15,7 @@
 // phases do not allocate except inside MaflConvection::build.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -95,7 +96,7 @@ class AleMotion {
 
   Motion motion_;
   double shift_coefficient_, max_shift_ratio_, max_courant_;
-  bool free_slip_;
+  std::array<bool, 5> free_slip_;  // by Side (free_slip_sides)
   NeighbourList neighbours_;
   MaflConvection operator_;
   std::vector<double> x_new_, y_new_, ua_, va_, nd_, gnx_, gny_, f_old_, f_old_v_, f_old_t_, f_new_;

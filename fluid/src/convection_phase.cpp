@@ -67,7 +67,7 @@ void AleMotion::ghost_velocity(const ParticleSet& ps, std::span<const double> u,
   gv = ps.wall_v[j];
   if (source_[j] < 0) return;
   const auto i = static_cast<std::size_t>(source_[j]);
-  if (free_slip_ || reflect) {
+  if (free_slip_[static_cast<std::size_t>(ps.side[j])] || reflect) {
     const double nx = ps.wall_normal_x[j], ny = ps.wall_normal_y[j];
     const double un = u[i] * nx + v[i] * ny;
     const bool corner = nx == 0.0 && ny == 0.0;

@@ -1,5 +1,6 @@
 // FluidSolver: one Lagrangian MPS step as a flat list of named phases (method.md §3, step L).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -57,6 +58,7 @@ struct FluidSolver::Impl {
   bool corrected_gradient = false;  // cfg.pressure_gradient == "corrected"
   bool surface_both = false;  // cfg.surface_rule == "both"
   bool two_phase = false;     // vapour particles present: interface, surface tension, pair densities
+  std::array<bool, 5> free_slip_side{};  // by Side: the wall is left out of the viscous sum
   InterfaceGeometry interface_geometry_;
   SurfaceTensionOptions surface_tension_options;
 
@@ -76,6 +78,7 @@ struct FluidSolver::Impl {
     neumann_walls = cfg.wall_pressure == "neumann";
     corrected_gradient = cfg.pressure_gradient == "corrected";
     surface_both = cfg.surface_rule == "both";
+    free_slip_side = free_slip_sides(cfg);
     if (cfg.threads > 0) {
 #ifdef _OPENMP
       omp_set_num_threads(cfg.threads);
@@ -332,8 +335,9 @@ struct FluidSolver::Impl {
     const double t0 = now();
     const Cloud c = cloud();
     const std::size_t n = ps.size();
-    const bool no_slip = cfg.wall_kind == WallKind::no_slip;
-    auto include = [&](std::size_t j) { return no_slip || !is_solid(j); };
+    auto include = [&](std::size_t j) {
+      return !is_solid(j) || !free_slip_side[static_cast<std::size_t>(ps.side[j])];
+    };
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       x0[i] = ps.x[i];

@@ -24,7 +24,7 @@ AleMotion::AleMotion(const FluidConfig& c)
       shift_coefficient_(c.shift_coefficient),
       max_shift_ratio_(c.max_shift_ratio),
       max_courant_(c.mafl_max_courant),
-      free_slip_(c.wall_kind == WallKind::free_slip) {}
+      free_slip_(free_slip_sides(c)) {}
 
 void AleMotion::resize(std::size_t n) {
   for (auto* a : {&x_new_, &y_new_, &ua_, &va_, &nd_, &gnx_, &gny_, &f_old_, &f_old_v_, &f_old_t_, &f_new_,

@@ -16,7 +16,7 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   const boilcht::Scene s = load(
       "conjugate_contact.toml",
       {"fluid.kernel=\"standard\"", "fluid.re_number_density_ratio=2.3", "fluid.re_laplacian_ratio=3.3",
-       "fluid.laplacian_normalisation=\"local\"", "fluid.walls=\"free_slip\"", "fluid.gravity_x_m_s2=0.5",
+       "fluid.laplacian_normalisation=\"local\"", "fluid.walls=\"free_slip\"", "fluid.bottom.kind=\"no_slip\"", "fluid.gravity_x_m_s2=0.5",
        "fluid.gravity_y_m_s2=-1.5", "fluid.bottom.tangential_velocity_m_s=0.25", "fluid.top.bc=\"temperature\"",
        "fluid.top.temperature_K=310.0", "fluid.liquid.sound_speed_m_s=1200.0", "fluid.pressure.solver=\"cholmod\"",
        "fluid.pressure.tolerance=1e-9", "fluid.pressure.max_iterations=77", "fluid.pressure.source_relaxation=0.3",
@@ -35,7 +35,9 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.re_number_density, 2.3);
   EXPECT_EQ(f.re_laplacian, 3.3);
   EXPECT_EQ(f.laplacian_normalisation, "local");
-  EXPECT_EQ(f.wall_kind, boilcht::fluid::WallKind::free_slip);
+  // [fluid] walls is the default of every side; a side's own kind overrides it.
+  EXPECT_EQ(f.bottom.kind, boilcht::fluid::WallKind::no_slip);
+  EXPECT_EQ(f.top.kind, boilcht::fluid::WallKind::free_slip);
   EXPECT_EQ(f.gravity_x_m_s2, 0.5);
   EXPECT_EQ(f.gravity_y_m_s2, -1.5);
   EXPECT_TRUE(f.bottom.present);
@@ -101,7 +103,10 @@ TEST(SceneMapping, CavitySceneIsTheVerifiedCavity) {
   EXPECT_EQ(f.bottom.tangential_velocity_m_s, 0.0);
   EXPECT_EQ(f.left.tangential_velocity_m_s, 0.0);
   EXPECT_EQ(f.right.tangential_velocity_m_s, 0.0);
-  EXPECT_EQ(f.wall_kind, t.wall_kind);
+  EXPECT_EQ(f.bottom.kind, t.bottom.kind);
+  EXPECT_EQ(f.top.kind, t.top.kind);
+  EXPECT_EQ(f.left.kind, t.left.kind);
+  EXPECT_EQ(f.right.kind, t.right.kind);
   EXPECT_EQ(f.gravity_x_m_s2, 0.0);
   EXPECT_EQ(f.gravity_y_m_s2, 0.0);
   EXPECT_EQ(f.liquid.density_kg_m3, t.liquid.density_kg_m3);

@@ -356,3 +356,40 @@ TEST(FluidSolverUnit, StepBeyondTheCapillaryLimitIsRefused) {
   }
   EXPECT_NO_THROW(s.step(s.max_dt()));
 }
+
+// Per-side wall kind: a uniform stream u₀ along a periodic channel with a no-slip bottom and a
+// free-slip top. The no-slip wall mirrors the fluid velocity and so retards the row next to it;
+// the free-slip wall is left out of the viscous sum and leaves the stream alone (ν = 5e-5 m²/s,
+// 0.1 s: diffusion length √(νt) ≈ 2.2 Δr).
+TEST(FluidSolverUnit, FreeSlipSideKeepsTangentialFlowNoSlipSideRetardsIt) {
+  const double dr = 1.0e-3, u0 = 0.01;
+  FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 10, 12);
+  c.bottom.kind = WallKind::no_slip;
+  c.top.kind = WallKind::free_slip;
+  c.blocks[0].velocity_x_m_s = u0;
+  c.liquid.viscosity_Pa_s = 0.05;
+  c.threads = 1;
+  FluidSolver s(c);
+  double t = 0.0;
+  while (t < 0.1 - 1e-12) {
+    const double dt = std::min(s.max_dt(), 0.1 - t);
+    s.step(dt);
+    t += dt;
+  }
+  const ParticleSet& p = s.particles();
+  double bottom = 0.0, top = 0.0;
+  int nb = 0, nt = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    if (p.y[i] < dr) bottom += p.u[i], ++nb;
+    if (p.y[i] > 11.0 * dr) top += p.u[i], ++nt;
+  }
+  ASSERT_GT(nb, 0);
+  ASSERT_GT(nt, 0);
+  bottom /= nb * u0;
+  top /= nt * u0;
+  std::printf("mean u/u0 after 0.1 s: row at the no-slip bottom %.4f, row at the free-slip top %.4f\n",
+              bottom, top);
+  EXPECT_LT(bottom, 0.8);
+  EXPECT_GT(top, 0.99);
+}

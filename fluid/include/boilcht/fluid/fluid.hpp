@@ -7,6 +7,7 @@
 // wall_heat_J_m() and the driver through max_dt() / step().
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -45,16 +46,21 @@ struct Rect {
   double x_min = 0.0, y_min = 0.0, x_max = 0.0, y_max = 0.0;
 };
 
+// Velocity condition of a wall: no-slip mirrors the fluid velocity about the wall surface in the
+// viscous term (zero tangential velocity relative to the wall); free-slip leaves the wall out of the
+// viscous sum (zero tangential stress). Both keep the normal velocity through the pressure equation.
+enum class WallKind { no_slip, free_slip };
+
 // One side of the rectangular tank. Walls lie outside the domain rectangle: one wall layer
 // (in the pressure equation) plus dummy layers, enough to fill the largest kernel radius.
+// Corner particles belong to the first present side of bottom, top, left, right and take its kind.
 struct WallSide {
   bool present = false;
+  WallKind kind = WallKind::no_slip;
   WallThermal thermal = WallThermal::adiabatic;
   double temperature_K = 293.15;      // used when thermal == temperature
   double tangential_velocity_m_s = 0.0;  // wall velocity along the side (bottom/top: x; left/right: y)
 };
-
-enum class WallKind { no_slip, free_slip };
 
 // Properties of one phase. Defaults: liquid water at 1 atm, 293.15 K, from
 // shared/reference/liquid_water_1atm.csv (IAPWS-95 based table); sound speed 1482 m/s (IAPWS-95,
@@ -90,7 +96,6 @@ struct FluidConfig {
   // Δr/2) stops the run. Walls are built outside the domain on the sides marked present.
   Rect domain;
   WallSide bottom, top, left, right;
-  WallKind wall_kind = WallKind::no_slip;
   bool periodic_x = false;            // left/right must then be absent; width a multiple of Δr
   std::vector<FluidBlock> blocks;
 
@@ -209,6 +214,17 @@ struct FluidConfig {
   // time step keeps q ≤ it for u^a = u, and a step that exceeds it fails.
   double mafl_max_courant = 0.5;
 };
+
+// Free-slip flag of each side, indexed by Side (Side::none: false). Built once by the solver and
+// the MAFL ghost mirror so the per-pair test in the viscous sum is one table look-up.
+inline std::array<bool, 5> free_slip_sides(const FluidConfig& c) {
+  std::array<bool, 5> f{};
+  f[static_cast<std::size_t>(Side::bottom)] = c.bottom.kind == WallKind::free_slip;
+  f[static_cast<std::size_t>(Side::top)] = c.top.kind == WallKind::free_slip;
+  f[static_cast<std::size_t>(Side::left)] = c.left.kind == WallKind::free_slip;
+  f[static_cast<std::size_t>(Side::right)] = c.right.kind == WallKind::free_slip;
+  return f;
+}
 
 // Statistics of the last step.
 struct StepStats {
