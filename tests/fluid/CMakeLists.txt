@@ -33,6 +33,8 @@ endif()
 # Static steam bubble (issue [two-phase], Laplace law).
 boilcht_fluid_test(test_static_bubble verification)
 boilcht_fluid_test(test_oscillating_drop verification)
+# Hysing et al. (2009) rising bubble, case 1 (40 particles per unit length, t = 3).
+boilcht_fluid_test(test_rising_bubble verification)
 
 # MPS-MAFL (issue 5): pure advection on fixed points; graded spacing field and layout; the phases
 # in the solver (lagrangian unchanged, Eulerian fixed points, ALE rules); the lid-driven cavity at
