@@ -66,6 +66,7 @@ struct FluidSolver::Impl {
   std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
   std::vector<double> x0, y0, u_star, v_star, div, asym;
   std::vector<double> wall_heat, du, dv, jump_curvature;
+  std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
   std::vector<std::int32_t> unknown;
   std::vector<double> built_x, built_y;  // positions of the last neighbour build
   Eigen::VectorXd rhs, sol;
@@ -94,7 +95,7 @@ struct FluidSolver::Impl {
     lat_lap = lattice_values(kernel, k_lap);
     const std::size_t n = ps.size();
     for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                    &div, &asym, &wall_heat, &du, &dv, &jump_curvature})
+                    &div, &asym, &wall_heat, &du, &dv, &jump_curvature, &stress_x, &stress_y})
       a->assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i)
       two_phase = two_phase || (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour);
@@ -330,9 +331,54 @@ struct FluidSolver::Impl {
     return std::min(ps.wall_depth[j] / std::max(di, floor_d), kMirrorCap);
   }
 
-  // ---- Phase: explicit predictor u* = u + Δt[(1/ρ)⟨∇·(μ∇u)⟩ + g], r* = r + Δt u* -------------
+  // Viscous stress of two phases: ∇·[μ(∇u + ∇uᵀ)] = ∇·(μ∇u) + (∇u)ᵀ·∇μ + μ∇(∇·u), and the last
+  // term vanishes for an incompressible flow. The Laplacian of the predictor is the first term only;
+  // within one phase the second is zero, but across the interface it carries the part of the
+  // tangential-stress balance that the Laplacian form misses. Measured on Hysing case 1 (40 per
+  // unit): without it the bubble over-deforms, circularity 0.816 against 0.866 with it (the C = ½
+  // contour estimate that reads 0.963 on the initial lattice disc and TP2D's 0.9013 as ≈ 0.868),
+  // and the rise velocity at t = 0.92 is 0.255 against 0.237 with it (TP2D 0.2417).
+  // Gradients by the corrected operator over fluid neighbours (Khayyer & Gotoh 2011), ∇μ non-zero
+  // on interface particles only (same radius as the interface flag).
+  void interface_viscous_stress() {
+    const Cloud c = cloud();
+    const std::size_t n = ps.size();
+    auto fluid_only = [&](std::size_t j) { return !is_solid(j); };
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      stress_x[i] = stress_y[i] = 0.0;
+      if (ps.kind[i] != Kind::fluid || !ps.interface[i]) continue;
+      double axx = 0.0, axy = 0.0, ayy = 0.0, bu[2] = {0.0, 0.0}, bv[2] = {0.0, 0.0}, bm[2] = {0.0, 0.0};
+      for_each_pair(c, k_nd, i, fluid_only, [&](const Pair& p) {
+        const double f = p.w / p.r2;
+        axx += f * p.dx * p.dx;
+        axy += f * p.dx * p.dy;
+        ayy += f * p.dy * p.dy;
+        const double du_ = (ps.u[p.j] - ps.u[i]) * f, dv_ = (ps.v[p.j] - ps.v[i]) * f;
+        const double dm = (ps.viscosity[p.j] - ps.viscosity[i]) * f;
+        bu[0] += du_ * p.dx, bu[1] += du_ * p.dy;
+        bv[0] += dv_ * p.dx, bv[1] += dv_ * p.dy;
+        bm[0] += dm * p.dx, bm[1] += dm * p.dy;
+      });
+      const double det = axx * ayy - axy * axy;
+      if (!(std::abs(det) > 1e-14 * (axx * ayy + 1e-300))) continue;
+      auto solve = [&](const double* b, double& gx_, double& gy_) {
+        gx_ = (ayy * b[0] - axy * b[1]) / det;
+        gy_ = (axx * b[1] - axy * b[0]) / det;
+      };
+      double ux, uy, vx, vy, mx, my;
+      solve(bu, ux, uy);
+      solve(bv, vx, vy);
+      solve(bm, mx, my);
+      stress_x[i] = ux * mx + vx * my;
+      stress_y[i] = uy * mx + vy * my;
+    }
+  }
+
+  // ---- Phase: explicit predictor u* = u + Δt[(1/ρ)(⟨∇·(μ∇u)⟩ + (∇u)ᵀ·∇μ) + g], r* = r + Δt u* --
   void predict(double dt) {
     const double t0 = now();
+    if (two_phase) interface_viscous_stress();
     const Cloud c = cloud();
     const std::size_t n = ps.size();
     auto include = [&](std::size_t j) {
@@ -361,8 +407,8 @@ struct FluidSolver::Impl {
         lu += coef * (uj - ui);
         lv += coef * (vj - vi);
       });
-      u_star[i] = ui + dt * (lu / ps.density[i] + gx());
-      v_star[i] = vi + dt * (lv / ps.density[i] + gy());
+      u_star[i] = ui + dt * ((lu + stress_x[i]) / ps.density[i] + gx());
+      v_star[i] = vi + dt * ((lv + stress_y[i]) / ps.density[i] + gy());
     }
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
