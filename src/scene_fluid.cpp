@@ -144,6 +144,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   // Second phase: saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv).
   f.vapour = read_phase(t.table("vapour"), defaults.vapour);
   f.surface_tension_N_m = t.real("surface_tension_N_m", defaults.surface_tension_N_m, Range::non_negative());
+  f.viscous_stress = t.text("viscous_stress", defaults.viscous_stress, {"laplacian", "full"});
 
   const SceneTable pressure = t.table("pressure");
   f.pressure_solver =

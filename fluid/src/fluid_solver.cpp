@@ -59,6 +59,7 @@ struct FluidSolver::Impl {
   bool surface_both = false;  // cfg.surface_rule == "both"
   bool two_phase = false;     // vapour particles present: interface, surface tension, pair densities
   std::array<bool, 5> free_slip_side{};  // by Side: the wall is left out of the viscous sum
+  bool full_stress = false;   // cfg.viscous_stress == "full" and two phases present
   InterfaceGeometry interface_geometry_;
   SurfaceTensionOptions surface_tension_options;
 
@@ -102,6 +103,7 @@ struct FluidSolver::Impl {
     unknown.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i)
       search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
+    full_stress = two_phase && cfg.viscous_stress == "full";
     search();
     compute_number_density();
     detect_free_surface();
@@ -378,7 +380,7 @@ struct FluidSolver::Impl {
   // ---- Phase: explicit predictor u* = u + Δt[(1/ρ)(⟨∇·(μ∇u)⟩ + (∇u)ᵀ·∇μ) + g], r* = r + Δt u* --
   void predict(double dt) {
     const double t0 = now();
-    if (two_phase) interface_viscous_stress();
+    if (full_stress) interface_viscous_stress();
     const Cloud c = cloud();
     const std::size_t n = ps.size();
     auto include = [&](std::size_t j) {
@@ -770,6 +772,13 @@ struct FluidSolver::Impl {
       alpha = std::max(alpha, ps.conductivity[i] / (ps.density[i] * ps.specific_heat[i]));
     }
     if (!std::isfinite(drmin)) return cfg.dt_max_s;
+    // Across the interface the viscous pair coefficient is the harmonic mean of the two phases and
+    // it acts on the lighter particle: ν = 2μ_lμ_v/(μ_l + μ_v)/ρ_v exceeds both phases' own ν
+    // (Hysing case 2: 0.198 against 0.1; case 1: 0.0182 against 0.01), and the run blew up at
+    // t = 0.025 on the phases' own limit (case 2, 40 per unit).
+    if (two_phase)
+      nu = std::max(nu, harmonic(cfg.liquid.viscosity_Pa_s, cfg.vapour.viscosity_Pa_s) /
+                            std::min(cfg.liquid.density_kg_m3, cfg.vapour.density_kg_m3));
     double dt = std::min(cfg.dt_max_s, capillary_limit());
     if (umax > 0.0) dt = std::min(dt, cfg.courant * drmin / umax);
     if (umax > 0.0 && ale.motion() != Motion::lagrangian)  // MAFL q ≤ mafl_max_courant for u^a = u

@@ -45,6 +45,8 @@ void validate(const FluidConfig& c) {
               c.re_laplacian < 10.0,
           "kernel radius ratios must lie in (1, 10)");
   (void)make_kernel(c.kernel);
+  require(c.viscous_stress == "laplacian" || c.viscous_stress == "full",
+          "viscous_stress must be \"laplacian\" or \"full\"");
   require(c.laplacian_normalisation == "reference" || c.laplacian_normalisation == "local",
           "laplacian_normalisation must be \"reference\" or \"local\"");
   require(c.pressure_source == "mixed" || c.pressure_source == "number_density",

@@ -35,6 +35,7 @@ FluidConfig hysing_case1(int per_unit) {
   c.vapour.viscosity_Pa_s = 1.0;
   c.vapour.sound_speed_m_s = 500.0;
   c.surface_tension_N_m = 24.5;
+  c.viscous_stress = "full";  // (∇u)ᵀ·∇μ at the interface (without it: circularity 0.847 of 0.9013)
   FluidBlock bubble;
   bubble.shape = FluidBlock::Shape::circle;
   bubble.centre_x_m = bubble.centre_y_m = 0.5;
@@ -96,9 +97,9 @@ void report(const RiseHistory& h, double v_max, double t_max) {
 
 }  // namespace
 
-// Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides a scratch run gave
-// 1.033, −4.5 %). Measured (1 thread, 17 s CPU): y_c(3) = 1.1029 (+2.0 %) at 40 per unit;
-// 1.0904 (+0.84 %) at 60 per unit (cases/rising_bubble_hysing1.toml).
+// Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides 1.0313, −4.6 %, at
+// 40 per unit). Measured (1 thread): y_c(3) = 1.1027 (+1.98 %) at 40 per unit (17 s CPU), 1.0912
+// (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (121 s, cases/rising_bubble_hysing1.toml).
 TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;
@@ -109,10 +110,12 @@ TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
 }
 
 // NOT met; disabled with the measured figures (see the scene's header for the diagnosis).
-// The velocity reaches ≈ 0.25 by t ≈ 0.9 (TP2D's maximum is 0.2417 at 0.921) but then holds a
-// plateau to t ≈ 1.25 before falling to ≈ 0.20, so the maximum is late: centroid-slope maximum
-// 0.2805 at t = 1.19 (+16 %, +29 %) at 40 per unit, 0.2528 at 1.15 (+4.6 %, +25 %) at 60,
-// 0.2659 at 1.13 at 80 (c = 500, Δt = 0.005 / 0.0037 / 0.0025).
+// At t = 0.92 the velocity is 0.237 / 0.239 / 0.239 at 40 / 60 / 80 per unit (TP2D's maximum is
+// 0.2417 at 0.921), but it then holds a plateau of 0.235–0.245 and rises again to a second peak at
+// t ≈ 1.25 (a burst of liquid velocity below the bubble at t ≈ 1.17: KE jumps 4–9 % in one frame at
+// 40 and 60 per unit), so the maximum is late and high: centroid-slope maximum 0.2679 at t = 1.25
+// (+10.8 %, +36 %) at 40 per unit, 0.2643 at 1.25 (+9.4 %, +36 %) at 60, 0.2503 at 1.28 (+3.6 %,
+// +39 %) at 80 (c = 500, Δt = 0.005 / 0.0037 / 0.0025).
 TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;

@@ -8,10 +8,9 @@
 //  - parasitic capillary number Ca = μ_l |u|max/σ ≤ 1e-3 at step 1000;
 //  - the bubble area, vapour particle count × Δr², equals its initial value exactly (no phase
 //    change), within 1 % of πR² (lattice disc), and the vapour centroid moves < 0.05 Δr.
-// Measured (1 thread, with the interface viscous stress (∇u)ᵀ·∇μ): ρ_l/ρ_v = 10: mean Δp/(σ/R)
-// 1.0003, Ca 3.31e-4, drift 0.003 Δr; ρ_l/ρ_v = 1000: 0.9890, 5.79e-4, 0.000 Δr (without that term:
-// 0.9926, 6.35e-4, 0.001 Δr and 0.9894, 2.66e-4, 0.000 Δr). At the physical 1604 the mean was 0.981
-// without it (1.9 % low, too close to the tolerance to be tested).
+// Measured (1 thread): ρ_l/ρ_v = 10: mean Δp/(σ/R) 0.9926, Ca 6.35e-4, drift 0.001 Δr;
+// ρ_l/ρ_v = 1000: 0.9894, 2.66e-4, 0.000 Δr. At the physical 1604 the mean is 0.981
+// (1.9 % low, too close to the tolerance to be tested).
 #include <gtest/gtest.h>
 
 #include <algorithm>

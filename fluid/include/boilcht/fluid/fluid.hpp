@@ -128,6 +128,11 @@ struct FluidConfig {
   // shared/reference/sat_water_1atm.csv).
   double surface_tension_N_m = 0.05891682234780747;
   double gravity_x_m_s2 = 0.0, gravity_y_m_s2 = -9.80665;
+  // Viscous term of two phases: "laplacian" ⟨∇·(μ∇u)⟩ with harmonic-mean pair viscosities (exact
+  // within a phase); "full" adds (∇u)ᵀ·∇μ on interface particles, the rest of ∇·[μ(∇u + ∇uᵀ)] for
+  // an incompressible flow. "full" is explicit with the liquid viscosity over the vapour density:
+  // stable at ratio 10 (Hysing case 1), it blew up at t = 0.02 at ratio 1000 (Hysing case 2).
+  std::string viscous_stress = "laplacian";
 
   // Pressure equation (eq. 12 + compressibility of method.md §3):
   //   Σ_j a_ij (P_j − P_i) − P_i/(ρc²Δt²) = ∇·u*/Δt − γ (n* − n⁰)/(n⁰ Δt²) − P_i^n/(ρc²Δt²)
