@@ -197,6 +197,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSet{"block_outside_domain", "fluid.blocks[0].y_max_m=1.0", {"fluid.blocks[0]", "inside"}},
                       BadSet{"unknown_pressure_solver", "fluid.pressure.solver=\"amg\"", {"fluid.pressure.solver"}},
                       BadSet{"unknown_wall_kind", "fluid.bottom.kind=\"slip\"", {"fluid.bottom.kind", "free_slip"}},
+                      BadSet{"unknown_viscous_stress", "fluid.viscous_stress=\"tensor\"", {"fluid.viscous_stress", "full"}},
                       BadSet{"unknown_motion", "fluid.motion=\"euler\"", {"fluid.motion", "did you mean \"eulerian\""}},
                       BadSet{"ale_key_with_lagrangian", "fluid.ale.max_courant=0.5", {"fluid.ale", "not used"}},
                       BadSet{"shift_key_with_eulerian", "fluid.motion=\"eulerian\"' --set 'fluid.ale.shift_coefficient=0.1",
