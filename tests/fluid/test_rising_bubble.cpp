@@ -99,7 +99,7 @@ void report(const RiseHistory& h, double v_max, double t_max) {
 
 // Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides 1.0313, −4.6 %, at
 // 40 per unit). Measured (1 thread): y_c(3) = 1.1027 (+1.98 %) at 40 per unit (17 s CPU), 1.0912
-// (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (121 s, cases/rising_bubble_hysing1.toml).
+// (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (129 s, cases/rising_bubble_hysing1.toml).
 TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;
@@ -110,7 +110,7 @@ TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
 }
 
 // NOT met; disabled with the measured figures (see the scene's header for the diagnosis).
-// At t = 0.92 the velocity is 0.237 / 0.239 / 0.239 at 40 / 60 / 80 per unit (TP2D's maximum is
+// At t = 0.92 the velocity is 0.237 / 0.237 / 0.238 at 40 / 60 / 80 per unit (TP2D's maximum is
 // 0.2417 at 0.921), but it then holds a plateau of 0.235–0.245 and rises again to a second peak at
 // t ≈ 1.25 (a burst of liquid velocity below the bubble at t ≈ 1.17: KE jumps 4–9 % in one frame at
 // 40 and 60 per unit), so the maximum is late and high: centroid-slope maximum 0.2679 at t = 1.25
