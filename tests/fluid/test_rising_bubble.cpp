@@ -7,6 +7,7 @@
 // The rise velocity is the centroid slope over ±0.05 (dy_c/dt, equal to Hysing's ∫v dA/∫dA for a
 // bubble of fixed area; the particle mean is noisier frame to frame and is printed too).
 // Sound speed 500 (Mach 5e-4): at c = 50 the run diverges unless Δt ≥ 0.007 (see the scene).
+// Also: a steam bubble rising in saturated water at the real ratio 1604 (cases/rising_steam_bubble.toml).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -123,4 +124,44 @@ TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) 
   report(h, v_max, t_max);
   EXPECT_NEAR(v_max, 0.2417, 0.03 * 0.2417);
   EXPECT_NEAR(t_max, 0.921, 0.03 * 0.921);
+}
+
+// Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
+// 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml. The issue asks
+// for a stable run with the area within 1 %: the run completes, the vapour particle count (area) is
+// fixed, and the bubble rises. Measured (1 thread, 1400 steps, 45 s CPU): centroid 2.00 → 6.24 mm.
+TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
+  const double radius = 1.0e-3, t_sat = 373.12429603877786;
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
+  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
+  c.free_surface_detection = false;  // the box is full
+  c.threads = 1;
+  // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv); vapour: the
+  // saturated-steam defaults; σ: the default.
+  c.liquid = {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
+  FluidBlock bubble;
+  bubble.shape = FluidBlock::Shape::circle;
+  bubble.centre_x_m = bubble.centre_y_m = 2.0 * radius;
+  bubble.radius_m = radius;
+  bubble.phase = Phase::vapour;
+  bubble.temperature_K = t_sat;
+  FluidBlock pool;
+  pool.region = c.domain;
+  pool.temperature_K = t_sat;
+  c.blocks = {bubble, pool};
+  c.spacing_m = radius / 10.0;
+  FluidSolver s(c);
+  const FluidSolver::PhaseSummary v0 = s.vapour_summary();
+  const double frame = 5.0e-4;
+  for (int f = 1; f <= 100; ++f) {
+    const double span = f * frame - s.time_s();
+    const int k = static_cast<int>(std::ceil(span / s.max_dt() - 1e-9));
+    for (int i = 0; i < k; ++i) ASSERT_NO_THROW(s.step(span / k)) << "t = " << s.time_s();
+  }
+  const FluidSolver::PhaseSummary v1 = s.vapour_summary();
+  std::printf("50 ms: centroid y %.4g -> %.4g m, area %.6g -> %.6g m2, rise velocity %.3g m/s\n", v0.centroid_y_m,
+              v1.centroid_y_m, v0.area_m2, v1.area_m2, v1.mean_v_m_s);
+  EXPECT_NEAR(v1.area_m2, v0.area_m2, 0.01 * v0.area_m2);
+  EXPECT_GT(v1.centroid_y_m, v0.centroid_y_m + radius);
 }
