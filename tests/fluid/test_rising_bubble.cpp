@@ -129,7 +129,8 @@ TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) 
 // Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
 // 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml. The issue asks
 // for a stable run with the area within 1 %: the run completes, the vapour particle count (area) is
-// fixed, and the bubble rises. Measured (1 thread, 1400 steps, 45 s CPU): centroid 2.00 → 6.24 mm.
+// fixed, and the bubble rises. Measured (1 thread, 1400 steps, 44 s CPU): centroid 2.00 → 6.26 mm,
+// rise velocity 0.099 m/s at 50 ms (boilcht run of the scene: 6.24 mm, 0.027 m/s; not traced why).
 TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
   const double radius = 1.0e-3, t_sat = 373.12429603877786;
   FluidConfig c;
