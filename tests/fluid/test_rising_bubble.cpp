@@ -116,7 +116,8 @@ TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
 // t ≈ 1.25 (a burst of liquid velocity below the bubble at t ≈ 1.17: KE jumps 4–9 % in one frame at
 // 40 and 60 per unit), so the maximum is late and high: centroid-slope maximum 0.2679 at t = 1.25
 // (+10.8 %, +36 %) at 40 per unit, 0.2643 at 1.25 (+9.4 %, +36 %) at 60, 0.2503 at 1.28 (+3.6 %,
-// +39 %) at 80 (c = 500, Δt = 0.005 / 0.0037 / 0.0025).
+// +39 %) at 80 (c = 500, Δt = 0.005 / 0.0037 / 0.0025). At 40 per unit with Δt = 0.0025 the burst
+// and the second peak are gone but v(0.92) = 0.254: maximum 0.2571 at 1.12 (+6.4 %, +22 %).
 TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;
