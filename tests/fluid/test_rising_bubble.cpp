@@ -100,7 +100,8 @@ void report(const RiseHistory& h, double v_max, double t_max) {
 
 // Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides 1.0313, −4.6 %, at
 // 40 per unit). Measured (1 thread): y_c(3) = 1.1027 (+1.98 %) at 40 per unit (17 s CPU), 1.0912
-// (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (129 s, cases/rising_bubble_hysing1.toml).
+// (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (129 s); 1.0813 (0.00 %) at 80 with Δt = 1.25e-3 (245 s,
+// cases/rising_bubble_hysing1.toml).
 TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;
@@ -117,7 +118,8 @@ TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
 // 40 and 60 per unit), so the maximum is late and high: centroid-slope maximum 0.2679 at t = 1.25
 // (+10.8 %, +36 %) at 40 per unit, 0.2643 at 1.25 (+9.4 %, +36 %) at 60, 0.2503 at 1.28 (+3.6 %,
 // +39 %) at 80 (c = 500, Δt = 0.005 / 0.0037 / 0.0025). At 40 per unit with Δt = 0.0025 the burst
-// and the second peak are gone but v(0.92) = 0.254: maximum 0.2571 at 1.12 (+6.4 %, +22 %).
+// and the second peak are gone but v(0.92) = 0.254: maximum 0.2571 at 1.12 (+6.4 %, +22 %); at 80
+// per unit with Δt = 1.25e-3 (the scene): 0.2308 at 0.95 (−4.5 %, +3.1 %). Not converged in Δt.
 TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;
