@@ -1,5 +1,6 @@
 // FluidSolver: one Lagrangian MPS step as a flat list of named phases (method.md §3, step L).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -59,6 +60,8 @@ struct FluidSolver::Impl {
   bool corrected_gradient = false;  // cfg.pressure_gradient == "corrected"
   bool surface_both = false;  // cfg.surface_rule == "both"
   bool two_phase = false;     // vapour particles present: interface, surface tension, pair densities
+  std::array<bool, 5> free_slip_side{};  // by Side: the wall is left out of the viscous sum
+  bool full_stress = false;   // cfg.viscous_stress == "full" and two phases present
   InterfaceGeometry interface_geometry_;
   SurfaceTensionOptions surface_tension_options;
 
@@ -66,6 +69,7 @@ struct FluidSolver::Impl {
   std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
   std::vector<double> x0, y0, u_star, v_star, div, asym;
   std::vector<double> wall_heat, du, dv, jump_curvature;
+  std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
   std::vector<std::int32_t> unknown;
   // Fluid particle off the free surface or next to one that is: part of a liquid body, not a
   // splash (detect_free_surface).
@@ -85,6 +89,7 @@ struct FluidSolver::Impl {
     neumann_walls = cfg.wall_pressure == "neumann";
     corrected_gradient = cfg.pressure_gradient == "corrected";
     surface_both = cfg.surface_rule == "both";
+    free_slip_side = free_slip_sides(cfg);
     if (cfg.threads > 0) {
 #ifdef _OPENMP
       omp_set_num_threads(cfg.threads);
@@ -104,6 +109,7 @@ struct FluidSolver::Impl {
     size_work_arrays();
     for (std::size_t i = 0; i < n; ++i)
       two_phase = two_phase || (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour);
+    full_stress = two_phase && cfg.viscous_stress == "full";
     search();
     compute_number_density();
     detect_free_surface();
@@ -115,7 +121,7 @@ struct FluidSolver::Impl {
   void size_work_arrays() {
     const std::size_t n = ps.size();
     for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                    &div, &asym, &du, &dv, &jump_curvature})
+                    &div, &asym, &du, &dv, &jump_curvature, &stress_x, &stress_y})
       a->assign(n, 0.0);
     wall_heat.resize(n, 0.0);
     unknown.assign(n, -1);
@@ -411,13 +417,59 @@ struct FluidSolver::Impl {
     return std::min(ps.wall_depth[j] / std::max(di, floor_d), kMirrorCap);
   }
 
-  // ---- Phase: explicit predictor u* = u + Δt[(1/ρ)⟨∇·(μ∇u)⟩ + g], r* = r + Δt u* -------------
-  void predict(double dt) {
-    const double t0 = now();
+  // Viscous stress of two phases: ∇·[μ(∇u + ∇uᵀ)] = ∇·(μ∇u) + (∇u)ᵀ·∇μ + μ∇(∇·u), and the last
+  // term vanishes for an incompressible flow. The Laplacian of the predictor is the first term only;
+  // within one phase the second is zero, but across the interface it carries the part of the
+  // tangential-stress balance that the Laplacian form misses. Measured on Hysing case 1 (40 per
+  // unit): without it the bubble over-deforms, circularity 0.816 against 0.866 with it (the C = ½
+  // contour estimate that reads 0.963 on the initial lattice disc and TP2D's 0.9013 as ≈ 0.868),
+  // and the rise velocity at t = 0.92 is 0.255 against 0.237 with it (TP2D 0.2417).
+  // Gradients by the corrected operator over fluid neighbours (Khayyer & Gotoh 2011), ∇μ non-zero
+  // on interface particles only (same radius as the interface flag).
+  void interface_viscous_stress() {
     const Cloud c = cloud();
     const std::size_t n = ps.size();
-    const bool no_slip = cfg.wall_kind == WallKind::no_slip;
-    auto include = [&](std::size_t j) { return no_slip || !is_solid(j); };
+    auto fluid_only = [&](std::size_t j) { return !is_solid(j); };
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      stress_x[i] = stress_y[i] = 0.0;
+      if (ps.kind[i] != Kind::fluid || !ps.interface[i]) continue;
+      double axx = 0.0, axy = 0.0, ayy = 0.0, bu[2] = {0.0, 0.0}, bv[2] = {0.0, 0.0}, bm[2] = {0.0, 0.0};
+      for_each_pair(c, k_nd, i, fluid_only, [&](const Pair& p) {
+        const double f = p.w / p.r2;
+        axx += f * p.dx * p.dx;
+        axy += f * p.dx * p.dy;
+        ayy += f * p.dy * p.dy;
+        const double du_ = (ps.u[p.j] - ps.u[i]) * f, dv_ = (ps.v[p.j] - ps.v[i]) * f;
+        const double dm = (ps.viscosity[p.j] - ps.viscosity[i]) * f;
+        bu[0] += du_ * p.dx, bu[1] += du_ * p.dy;
+        bv[0] += dv_ * p.dx, bv[1] += dv_ * p.dy;
+        bm[0] += dm * p.dx, bm[1] += dm * p.dy;
+      });
+      const double det = axx * ayy - axy * axy;
+      if (!(std::abs(det) > 1e-14 * (axx * ayy + 1e-300))) continue;
+      auto solve = [&](const double* b, double& gx_, double& gy_) {
+        gx_ = (ayy * b[0] - axy * b[1]) / det;
+        gy_ = (axx * b[1] - axy * b[0]) / det;
+      };
+      double ux, uy, vx, vy, mx, my;
+      solve(bu, ux, uy);
+      solve(bv, vx, vy);
+      solve(bm, mx, my);
+      stress_x[i] = ux * mx + vx * my;
+      stress_y[i] = uy * mx + vy * my;
+    }
+  }
+
+  // ---- Phase: explicit predictor u* = u + Δt[(1/ρ)(⟨∇·(μ∇u)⟩ + (∇u)ᵀ·∇μ) + g], r* = r + Δt u* --
+  void predict(double dt) {
+    const double t0 = now();
+    if (full_stress) interface_viscous_stress();
+    const Cloud c = cloud();
+    const std::size_t n = ps.size();
+    auto include = [&](std::size_t j) {
+      return !is_solid(j) || !free_slip_side[static_cast<std::size_t>(ps.side[j])];
+    };
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       x0[i] = ps.x[i];
@@ -441,8 +493,8 @@ struct FluidSolver::Impl {
         lu += coef * (uj - ui);
         lv += coef * (vj - vi);
       });
-      u_star[i] = ui + dt * (lu / ps.density[i] + gx());
-      v_star[i] = vi + dt * (lv / ps.density[i] + gy());
+      u_star[i] = ui + dt * ((lu + stress_x[i]) / ps.density[i] + gx());
+      v_star[i] = vi + dt * ((lv + stress_y[i]) / ps.density[i] + gy());
     }
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -843,6 +895,13 @@ struct FluidSolver::Impl {
       alpha = std::max(alpha, ps.conductivity[i] / (ps.density[i] * ps.specific_heat[i]));
     }
     if (!std::isfinite(drmin)) return cfg.dt_max_s;
+    // Across the interface the viscous pair coefficient is the harmonic mean of the two phases and
+    // it acts on the lighter particle: ν = 2μ_lμ_v/(μ_l + μ_v)/ρ_v exceeds both phases' own ν
+    // (Hysing case 2: 0.198 against 0.1; case 1: 0.0182 against 0.01), and the run blew up at
+    // t = 0.025 on the phases' own limit (case 2, 40 per unit).
+    if (two_phase)
+      nu = std::max(nu, harmonic(cfg.liquid.viscosity_Pa_s, cfg.vapour.viscosity_Pa_s) /
+                            std::min(cfg.liquid.density_kg_m3, cfg.vapour.density_kg_m3));
     double dt = std::min(cfg.dt_max_s, capillary_limit());
     if (umax > 0.0) dt = std::min(dt, cfg.courant * drmin / umax);
     if (umax > 0.0 && ale.motion() != Motion::lagrangian)  // MAFL q ≤ mafl_max_courant for u^a = u

@@ -16,7 +16,7 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   const boilcht::Scene s = load(
       "conjugate_contact.toml",
       {"fluid.kernel=\"standard\"", "fluid.re_number_density_ratio=2.3", "fluid.re_laplacian_ratio=3.3",
-       "fluid.laplacian_normalisation=\"local\"", "fluid.walls=\"free_slip\"", "fluid.gravity_x_m_s2=0.5",
+       "fluid.laplacian_normalisation=\"local\"", "fluid.walls=\"free_slip\"", "fluid.bottom.kind=\"no_slip\"", "fluid.gravity_x_m_s2=0.5",
        "fluid.gravity_y_m_s2=-1.5", "fluid.bottom.tangential_velocity_m_s=0.25", "fluid.top.bc=\"temperature\"",
        "fluid.top.temperature_K=310.0", "fluid.liquid.sound_speed_m_s=1200.0", "fluid.pressure.solver=\"cholmod\"",
        "fluid.pressure.tolerance=1e-9", "fluid.pressure.max_iterations=77", "fluid.pressure.source_relaxation=0.3",
@@ -36,7 +36,9 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.re_number_density, 2.3);
   EXPECT_EQ(f.re_laplacian, 3.3);
   EXPECT_EQ(f.laplacian_normalisation, "local");
-  EXPECT_EQ(f.wall_kind, boilcht::fluid::WallKind::free_slip);
+  // [fluid] walls is the default of every side; a side's own kind overrides it.
+  EXPECT_EQ(f.bottom.kind, boilcht::fluid::WallKind::no_slip);
+  EXPECT_EQ(f.top.kind, boilcht::fluid::WallKind::free_slip);
   EXPECT_EQ(f.gravity_x_m_s2, 0.5);
   EXPECT_EQ(f.gravity_y_m_s2, -1.5);
   EXPECT_TRUE(f.bottom.present);
@@ -104,7 +106,10 @@ TEST(SceneMapping, CavitySceneIsTheVerifiedCavity) {
   EXPECT_EQ(f.bottom.tangential_velocity_m_s, 0.0);
   EXPECT_EQ(f.left.tangential_velocity_m_s, 0.0);
   EXPECT_EQ(f.right.tangential_velocity_m_s, 0.0);
-  EXPECT_EQ(f.wall_kind, t.wall_kind);
+  EXPECT_EQ(f.bottom.kind, t.bottom.kind);
+  EXPECT_EQ(f.top.kind, t.top.kind);
+  EXPECT_EQ(f.left.kind, t.left.kind);
+  EXPECT_EQ(f.right.kind, t.right.kind);
   EXPECT_EQ(f.gravity_x_m_s2, 0.0);
   EXPECT_EQ(f.gravity_y_m_s2, 0.0);
   EXPECT_EQ(f.liquid.density_kg_m3, t.liquid.density_kg_m3);
@@ -128,11 +133,12 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
        "fluid.vapour.conductivity_W_mK=0.03", "fluid.vapour.specific_heat_J_kgK=2100.0",
        "fluid.vapour.sound_speed_m_s=400.0", "fluid.blocks[0].centre_x_m=9e-4", "fluid.blocks[0].centre_y_m=1.1e-3",
        "fluid.blocks[0].radius_m=4e-4", "fluid.blocks[1].phase=\"liquid\"", "fluid.blocks[1].shape=\"rectangle\"",
-       "fluid.contact_angle_deg=45.0"});
+       "fluid.contact_angle_deg=45.0", "fluid.viscous_stress=\"full\""});
   ASSERT_TRUE(s.fluid.has_value());
   const boilcht::fluid::FluidConfig& f = *s.fluid;
   EXPECT_EQ(f.surface_tension_N_m, 0.07);
   EXPECT_EQ(f.contact_angle_deg, 45.0);
+  EXPECT_EQ(f.viscous_stress, "full");
   EXPECT_EQ(f.vapour.density_kg_m3, 1.5);
   EXPECT_EQ(f.vapour.viscosity_Pa_s, 2e-5);
   EXPECT_EQ(f.vapour.conductivity_W_mK, 0.03);

@@ -7,6 +7,7 @@
 // wall_heat_J_m() and the driver through max_dt() / step().
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -45,16 +46,21 @@ struct Rect {
   double x_min = 0.0, y_min = 0.0, x_max = 0.0, y_max = 0.0;
 };
 
+// Velocity condition of a wall: no-slip mirrors the fluid velocity about the wall surface in the
+// viscous term (zero tangential velocity relative to the wall); free-slip leaves the wall out of the
+// viscous sum (zero tangential stress). Both keep the normal velocity through the pressure equation.
+enum class WallKind { no_slip, free_slip };
+
 // One side of the rectangular tank. Walls lie outside the domain rectangle: one wall layer
 // (in the pressure equation) plus dummy layers, enough to fill the largest kernel radius.
+// Corner particles belong to the first present side of bottom, top, left, right and take its kind.
 struct WallSide {
   bool present = false;
+  WallKind kind = WallKind::no_slip;
   WallThermal thermal = WallThermal::adiabatic;
   double temperature_K = 293.15;      // used when thermal == temperature
   double tangential_velocity_m_s = 0.0;  // wall velocity along the side (bottom/top: x; left/right: y)
 };
-
-enum class WallKind { no_slip, free_slip };
 
 // Properties of one phase. Defaults: liquid water at 1 atm, 293.15 K, from
 // shared/reference/liquid_water_1atm.csv (IAPWS-95 based table); sound speed 1482 m/s (IAPWS-95,
@@ -99,7 +105,6 @@ struct FluidConfig {
   // Δr/2) stops the run. Walls are built outside the domain on the sides marked present.
   Rect domain;
   WallSide bottom, top, left, right;
-  WallKind wall_kind = WallKind::no_slip;
   bool periodic_x = false;            // left/right must then be absent; width a multiple of Δr
   std::vector<FluidBlock> blocks;
 
@@ -138,6 +143,11 @@ struct FluidConfig {
   // before the curvature. The seed's nucleate-boiling case uses 45° on a no-slip wall.
   double contact_angle_deg = 0.0;
   double gravity_x_m_s2 = 0.0, gravity_y_m_s2 = -9.80665;
+  // Viscous term of two phases: "laplacian" ⟨∇·(μ∇u)⟩ with harmonic-mean pair viscosities (exact
+  // within a phase); "full" adds (∇u)ᵀ·∇μ on interface particles, the rest of ∇·[μ(∇u + ∇uᵀ)] for
+  // an incompressible flow. "full" is explicit with the liquid viscosity over the vapour density:
+  // stable at ratio 10 (Hysing case 1), it blew up at t = 0.02 at ratio 1000 (Hysing case 2).
+  std::string viscous_stress = "laplacian";
 
   // Pressure equation (eq. 12 + compressibility of method.md §3):
   //   Σ_j a_ij (P_j − P_i) − P_i/(ρc²Δt²) = ∇·u*/Δt − γ (n* − n⁰)/(n⁰ Δt²) − P_i^n/(ρc²Δt²)
@@ -232,6 +242,17 @@ struct FluidConfig {
   double insert_spacing_ratio = 1.5;  // 0 or in (√2, 4]
   double merge_spacing_ratio = 0.5;   // in [0, 1/√2)
 };
+
+// Free-slip flag of each side, indexed by Side (Side::none: false). Built once by the solver and
+// the MAFL ghost mirror so the per-pair test in the viscous sum is one table look-up.
+inline std::array<bool, 5> free_slip_sides(const FluidConfig& c) {
+  std::array<bool, 5> f{};
+  f[static_cast<std::size_t>(Side::bottom)] = c.bottom.kind == WallKind::free_slip;
+  f[static_cast<std::size_t>(Side::top)] = c.top.kind == WallKind::free_slip;
+  f[static_cast<std::size_t>(Side::left)] = c.left.kind == WallKind::free_slip;
+  f[static_cast<std::size_t>(Side::right)] = c.right.kind == WallKind::free_slip;
+  return f;
+}
 
 // Statistics of the last step.
 struct StepStats {
