@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <cstdio>
 
 #include "boilcht/fluid/fluid.hpp"
@@ -40,7 +41,10 @@ Totals totals(const ParticleSet& ps) {
 }
 double rel(double a, double b, double scale) { return std::abs(a - b) / scale; }
 
-void expect_conserved(const Totals& a, const Totals& b) {
+// Prints what the phase did and checks the totals are unchanged.
+void expect_conserved(const char* label, const PopulationChange& ch, const Totals& a, const Totals& b) {
+  std::printf("%s: inserted %zu, merged %zu; relative change: mass %.2e, heat %.2e\n", label, ch.inserted,
+              ch.merged, rel(a.mass, b.mass, a.mass), rel(a.heat, b.heat, a.heat));
   EXPECT_LT(rel(a.mass, b.mass, a.mass), kConserved);
   // Momentum and moments relative to their magnitude scale (mass × typical value).
   const double pscale = a.mass * 0.1, xscale = a.mass * 0.02;
@@ -49,6 +53,28 @@ void expect_conserved(const Totals& a, const Totals& b) {
   EXPECT_LT(rel(a.heat, b.heat, a.heat), kConserved);
   EXPECT_LT(rel(a.mx, b.mx, xscale), kConserved);
   EXPECT_LT(rel(a.my, b.my, xscale), kConserved);
+}
+
+// A free square block of water (no walls, no gravity), 2 × 2 cm about (0.04, 0.04) m, in ALE
+// motion, started in the straining flow u = a (x − x_c), v = −a (y − y_c), a = 20 /s.
+std::unique_ptr<FluidSolver> straining_block(const Rect& domain) {
+  FluidConfig c;
+  c.domain = domain;
+  c.spacing_m = kDr;
+  c.gravity_y_m_s2 = 0.0;
+  c.blocks.push_back({{0.03, 0.03, 0.05, 0.05}, 293.15, 0.0, 0.0});
+  c.motion = "ale";
+  c.threads = 1;
+  auto s = std::make_unique<FluidSolver>(c);
+  constexpr double a = 20.0, xc = 0.04, yc = 0.04;
+  FluidCheckpoint cp = s->checkpoint();
+  for (std::size_t i = 0; i < cp.particles.size(); ++i)
+    if (cp.particles.kind[i] == Kind::fluid) {
+      cp.particles.u[i] = a * (cp.particles.x[i] - xc);
+      cp.particles.v[i] = -a * (cp.particles.y[i] - yc);
+    }
+  s->restore(cp);
+  return s;
 }
 
 FluidConfig config() {
@@ -122,12 +148,10 @@ TEST(PointPopulation, HoleGetsOnePointConservingMassMomentumAndHeat) {
   const Totals before = totals(ps);
   const PopulationChange ch = populate(pop, ps);
   const Totals after = totals(ps);
-  std::printf("hole: inserted %zu, merged %zu; relative change: mass %.2e, heat %.2e\n", ch.inserted,
-              ch.merged, rel(before.mass, after.mass, before.mass), rel(before.heat, after.heat, before.heat));
   EXPECT_EQ(ch.inserted, 1u);
   EXPECT_EQ(ch.merged, 0u);
   EXPECT_EQ(after.count, before.count + 1);
-  expect_conserved(before, after);
+  expect_conserved("hole", ch, before, after);
   // The appended child and its sibling: half the area each, Δr/√2 apart, same velocity.
   const std::size_t b = ps.size() - 1;
   std::size_t a = b;
@@ -168,12 +192,10 @@ TEST(PointPopulation, ClosePairMergesConservingMassMomentumAndHeat) {
   const double tc = 0.5 * (ps.temperature[near] + ps.temperature[k]);
   const PopulationChange ch = populate(pop, ps);
   const Totals after = totals(ps);
-  std::printf("pair: inserted %zu, merged %zu; relative change: mass %.2e, heat %.2e\n", ch.inserted,
-              ch.merged, rel(before.mass, after.mass, before.mass), rel(before.heat, after.heat, before.heat));
   EXPECT_EQ(ch.merged, 1u);
   EXPECT_EQ(ch.inserted, 0u);
   ASSERT_EQ(after.count, before.count - 1);
-  expect_conserved(before, after);
+  expect_conserved("pair", ch, before, after);
   // The survivor keeps the lower index (near), with twice the area.
   EXPECT_NEAR(ps.spacing[near], std::sqrt(2.0) * kDr, 1e-15);
   EXPECT_NEAR(ps.x[near], xc, 1e-15);
@@ -199,22 +221,8 @@ TEST(PointPopulation, RejectsBadThresholds) {
 // opens beyond 1.5 Δr_t and closes below 0.5 Δr_t. Points are inserted and merged, and the fluid
 // mass Σ ρ Δr² stays what it was to 1e-12.
 TEST(PointPopulation, StretchingBlockInAleConservesMassThroughInsertionsAndMerges) {
-  FluidConfig c;
-  c.domain = {-0.04, -0.04, 0.12, 0.12};
-  c.spacing_m = kDr;
-  c.gravity_y_m_s2 = 0.0;
-  c.blocks.push_back({{0.03, 0.03, 0.05, 0.05}, 293.15, 0.0, 0.0});
-  c.motion = "ale";
-  c.threads = 1;
-  FluidSolver s(c);
-  constexpr double a = 20.0, xc = 0.04, yc = 0.04;  // strain rate 1/s, centre m
-  FluidCheckpoint cp = s.checkpoint();
-  for (std::size_t i = 0; i < cp.particles.size(); ++i)
-    if (cp.particles.kind[i] == Kind::fluid) {
-      cp.particles.u[i] = a * (cp.particles.x[i] - xc);
-      cp.particles.v[i] = -a * (cp.particles.y[i] - yc);
-    }
-  s.restore(cp);
+  const std::unique_ptr<FluidSolver> solver = straining_block({-0.04, -0.04, 0.12, 0.12});
+  FluidSolver& s = *solver;
   const double mass0 = s.fluid_mass_kg_m();
   const std::size_t count0 = s.fluid_particle_count();
   std::size_t inserted = 0, merged = 0, steps = 0;
@@ -241,21 +249,9 @@ TEST(PointPopulation, StretchingBlockInAleConservesMassThroughInsertionsAndMerge
 // A checkpoint taken before a step that inserts and merges points restores the old particle count,
 // and the repeated step gives the same state bit for bit (implicit coupling iterations).
 TEST(PointPopulation, RestoreBeforeAPopulationChangeRepeatsTheStep) {
-  FluidConfig c;
-  c.domain = {0.0, 0.0, 0.08, 0.08};
-  c.spacing_m = kDr;
-  c.gravity_y_m_s2 = 0.0;
-  c.blocks.push_back({{0.03, 0.03, 0.05, 0.05}, 293.15, 0.0, 0.0});
-  c.motion = "ale";
-  c.threads = 1;
-  FluidSolver s(c);
-  FluidCheckpoint cp = s.checkpoint();
-  for (std::size_t i = 0; i < cp.particles.size(); ++i)
-    if (cp.particles.kind[i] == Kind::fluid) {
-      cp.particles.u[i] = 20.0 * (cp.particles.x[i] - 0.04);
-      cp.particles.v[i] = -20.0 * (cp.particles.y[i] - 0.04);
-    }
-  s.restore(cp);
+  const std::unique_ptr<FluidSolver> solver = straining_block({0.0, 0.0, 0.08, 0.08});
+  FluidSolver& s = *solver;
+  FluidCheckpoint cp;
   bool changed = false;
   for (int k = 0; k < 500 && !changed; ++k) {
     cp = s.checkpoint();

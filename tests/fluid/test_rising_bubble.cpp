@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "two_phase_blocks.hpp"
 
 using namespace boilcht::fluid;
 
@@ -37,14 +38,7 @@ FluidConfig hysing_case1(int per_unit) {
   c.vapour.sound_speed_m_s = 500.0;
   c.surface_tension_N_m = 24.5;
   c.viscous_stress = "full";  // (∇u)ᵀ·∇μ at the interface (without it: circularity 0.847 of 0.9013)
-  FluidBlock bubble;
-  bubble.shape = FluidBlock::Shape::circle;
-  bubble.centre_x_m = bubble.centre_y_m = 0.5;
-  bubble.radius_m = 0.25;
-  bubble.phase = Phase::vapour;
-  FluidBlock pool;
-  pool.region = c.domain;
-  c.blocks = {bubble, pool};
+  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5, 0.5, 0.25, c.domain, 293.15);
   c.spacing_m = 1.0 / per_unit;
   return c;
 }
@@ -131,29 +125,22 @@ TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) 
 
 // Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
 // 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml. The issue asks
-// for a stable run with the area within 1 %: the run completes, the vapour particle count (area) is
-// fixed, and the bubble rises. Measured (1 thread, 1400 steps, 44 s CPU): centroid 2.00 → 6.26 mm,
+// for a stable run with the area within 1 %: this test shows the run completes and the bubble
+// rises. The area it checks is the vapour particle count × Δr², which cannot change without phase
+// change (a guard that no particle changes phase, not the issue's figure); the area inside the
+// C = ½ contour of the smoothed colour grows by 7.6 % (contour script outside the repository), so
+// the 1 % area target is NOT shown. Measured (1 thread, 1400 steps, 44 s CPU): centroid 2.00 → 6.26 mm,
 // rise velocity 0.099 m/s at 50 ms (boilcht run of the scene: 6.24 mm, 0.027 m/s; not traced why).
 TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
-  const double radius = 1.0e-3, t_sat = 373.12429603877786;
+  const double radius = 1.0e-3, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.free_surface_detection = false;  // the box is full
   c.threads = 1;
-  // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv); vapour: the
-  // saturated-steam defaults; σ: the default.
-  c.liquid = {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
-  FluidBlock bubble;
-  bubble.shape = FluidBlock::Shape::circle;
-  bubble.centre_x_m = bubble.centre_y_m = 2.0 * radius;
-  bubble.radius_m = radius;
-  bubble.phase = Phase::vapour;
-  bubble.temperature_K = t_sat;
-  FluidBlock pool;
-  pool.region = c.domain;
-  pool.temperature_K = t_sat;
-  c.blocks = {bubble, pool};
+  // Saturated water and steam at 1 atm (IAPWS-95); σ: the default.
+  c.liquid = saturated_water_1atm();
+  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);
   c.spacing_m = radius / 10.0;
   FluidSolver s(c);
   const FluidSolver::PhaseSummary v0 = s.vapour_summary();
@@ -166,6 +153,6 @@ TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
   const FluidSolver::PhaseSummary v1 = s.vapour_summary();
   std::printf("50 ms: centroid y %.4g -> %.4g m, area %.6g -> %.6g m2, rise velocity %.3g m/s\n", v0.centroid_y_m,
               v1.centroid_y_m, v0.area_m2, v1.area_m2, v1.mean_v_m_s);
-  EXPECT_NEAR(v1.area_m2, v0.area_m2, 0.01 * v0.area_m2);
+  EXPECT_EQ(v1.area_m2, v0.area_m2);
   EXPECT_GT(v1.centroid_y_m, v0.centroid_y_m + radius);
 }
