@@ -154,6 +154,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.pressure_source = pressure.text("source", defaults.pressure_source, {"mixed", "number_density"});
   f.clamp_negative_pressure = pressure.boolean("clamp_negative", defaults.clamp_negative_pressure);
   f.pressure_gradient = pressure.text("gradient", defaults.pressure_gradient, {"stabilised", "corrected"});
+  f.pressure_first_moment =
+      pressure.text("first_moment", defaults.pressure_first_moment, {"none", "hydrostatic"});
 
   const SceneTable surface = t.table("free_surface");
   f.free_surface_detection = surface.boolean("detect", defaults.free_surface_detection);

@@ -531,6 +531,7 @@ struct FluidSolver::Impl {
     sol.resize(m);
     const double gamma = cfg.source_relaxation, n0 = lat_nd.n0;
     const bool nd_source = cfg.pressure_source == "number_density";
+    const bool first_moment = cfg.pressure_first_moment == "hydrostatic";
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::int32_t r = unknown[i];
@@ -541,10 +542,14 @@ struct FluidSolver::Impl {
       double diag = comp, ghost = 0.0;
       for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
         const double a = 0.5 * (norm[i] + norm[p.j]) * 2.0 / pair_density_sum(i, p.j) * p.w;
-        if (ps.kind[p.j] == Kind::dummy) {  // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i)
-          ghost += a * ps.density[i] * (gx() * p.dx + gy() * p.dy);
+        const double hydro = a * ps.density[i] * (gx() * p.dx + gy() * p.dy);
+        // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i); "hydrostatic" first moment: − a r_ij·ρ_i g
+        // on every pair (the dummies' two terms cancel).
+        if (ps.kind[p.j] == Kind::dummy) {
+          if (!first_moment) ghost += hydro;
           return;
         }
+        if (first_moment) ghost -= hydro;
         diag += a;
         ghost -= a * capillary_jump(i, p.j);
         const std::int32_t col = unknown[p.j];

@@ -68,6 +68,20 @@ void laplacian(const Cloud& c, double ratio, std::span<const double> phi,
     out[i] = laplacian_at(c, ratio, i, phi[i], norm, all_neighbours, value, one);
 }
 
+void laplacian_first_moment_corrected(const Cloud& c, double ratio, std::span<const double> phi,
+                                      std::span<const double> norm, std::span<const double> gx,
+                                      std::span<const double> gy, std::span<double> out) {
+  const std::size_t np = c.x.size();
+  auto value = [&](std::size_t j) { return phi[j]; };
+  auto one = [](std::size_t) { return 1.0; };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    double mx = 0.0, my = 0.0;
+    laplacian_first_moment_at(c, ratio, i, norm, all_neighbours, one, mx, my);
+    out[i] = laplacian_at(c, ratio, i, phi[i], norm, all_neighbours, value, one) - mx * gx[i] - my * gy[i];
+  }
+}
+
 LatticeValues lattice_values(const Kernel& kernel, double ratio) {
   const int m = static_cast<int>(std::ceil(ratio)) + 1;
   double n0 = 0.0, num = 0.0;

@@ -6,6 +6,12 @@
 //   divergence (eq. 8)      ⟨∇·u⟩_i = (d/n_i) Σ (u_j − u_i)·r_ij/r_ij² w_ij
 //   Laplacian (eq. 10)      ⟨∇·(κ∇φ)⟩_i = Σ κ_ij N_ij (φ_j − φ_i) w_ij, N_ij = ½(N_i + N_j),
 //                           N_i = 2d/(λ_i n_i) (the pair average keeps the pair flux antisymmetric)
+//   first moment            m_i = Σ κ_ij N_ij w_ij r_ij of the Laplacian's pair weights: 0 on a
+//                           full lattice, not where the spacing changes (graded clouds) or the
+//                           neighbourhood is truncated. The first-moment-corrected Laplacian
+//                           Σ κ_ij N_ij (φ_j − φ_i) w_ij − m_i·G_i, with G_i an estimate of ∇φ at
+//                           i, reproduces 0 for a linear field whose gradient G is, on any cloud,
+//                           and keeps the pair sum (hence a symmetric matrix) when G is known.
 //   corrected gradient      (Khayyer & Gotoh 2011 corrective matrix) exact for linear fields on
 //                           any cloud: ⟨∇φ⟩_i = C_i (1/n_i) Σ (φ_j − φ_i) r_ij/r² w_ij,
 //                           C_i = [(1/n_i) Σ r_ij⊗r_ij/r² w_ij]⁻¹
@@ -111,6 +117,21 @@ inline double laplacian_at(const Cloud& c, double ratio, std::size_t i, double p
   return s;
 }
 
+// m_i = Σ κ_ij N_ij w_ij r_ij over the neighbours with include(j) (the Laplacian's weights).
+template <class Include, class Coefficient>
+inline void laplacian_first_moment_at(const Cloud& c, double ratio, std::size_t i,
+                                      std::span<const double> norm, Include&& include,
+                                      Coefficient&& kappa, double& mx, double& my) {
+  double sx = 0.0, sy = 0.0;
+  for_each_pair(c, ratio, i, include, [&](const Pair& p) {
+    const double a = kappa(p.j) * 0.5 * (norm[i] + norm[p.j]) * p.w;
+    sx += a * p.dx;
+    sy += a * p.dy;
+  });
+  mx = sx;
+  my = sy;
+}
+
 // Corrected gradient at i over the neighbours with include(j) (Khayyer & Gotoh 2011): exact for a
 // linear field on any arrangement. Returns false (and 0) where the moment matrix is singular
 // (fewer than two independent directions among the included neighbours).
@@ -152,6 +173,11 @@ void divergence(const Cloud& c, double ratio, std::span<const double> u, std::sp
                 std::span<const double> n, std::span<double> out);
 void laplacian(const Cloud& c, double ratio, std::span<const double> phi,
                std::span<const double> norm, std::span<double> out);
+// First-moment-corrected Laplacian Σ N_ij (φ_j − φ_i) w_ij − m_i·G_i with the gradient
+// estimate (gx_i, gy_i).
+void laplacian_first_moment_corrected(const Cloud& c, double ratio, std::span<const double> phi,
+                                      std::span<const double> norm, std::span<const double> gx,
+                                      std::span<const double> gy, std::span<double> out);
 
 // n⁰ and λ⁰ of the kernel on an infinite square lattice of unit spacing with r_e = ratio.
 struct LatticeValues {

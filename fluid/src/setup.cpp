@@ -45,6 +45,8 @@ void validate(const FluidConfig& c) {
           "wall_pressure must be \"truncated\" or \"neumann\"");
   require(c.pressure_gradient == "stabilised" || c.pressure_gradient == "corrected",
           "pressure_gradient must be \"stabilised\" or \"corrected\"");
+  require(c.pressure_first_moment == "none" || c.pressure_first_moment == "hydrostatic",
+          "pressure_first_moment must be \"none\" or \"hydrostatic\"");
   require(c.surface_rule == "either" || c.surface_rule == "both",
           "surface_rule must be \"either\" or \"both\"");
   require(c.surface_asymmetry_min >= 0.0 && c.surface_beta_isolated >= 0.0 &&

@@ -192,6 +192,14 @@ struct FluidConfig {
   //     column-sliding growth (periodic layer at rest to 1e-7 m/s); needs source_relaxation > 0
   //     (≈ 0.2) to keep the particle spacing, and wall_pressure = "neumann" near walls.
   std::string pressure_gradient = "corrected";
+  // First moment of the pressure equation's Laplacian, m_i = Σ_j a_ij r_ij (operators.hpp): 0 on
+  // a full lattice, not in the transition rows of a graded cloud, where the exact hydrostatic
+  // field is then no discrete solution (a spurious source m_i·ρ g).
+  //  "none": the pair sum Σ a_ij (P_j − P_i) alone.
+  //  "hydrostatic": Σ a_ij (P_j − P_i) − m_i·ρ_i g, the first-moment-corrected Laplacian with
+  //     the hydrostatic gradient as the estimate of ∇P; the term is known, so it goes to the
+  //     right-hand side and the matrix stays the same (symmetric).
+  std::string pressure_first_moment = "none";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
   double collision_distance_ratio = 0.5;
