@@ -154,8 +154,10 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.pressure_source = pressure.text("source", defaults.pressure_source, {"mixed", "number_density"});
   f.clamp_negative_pressure = pressure.boolean("clamp_negative", defaults.clamp_negative_pressure);
   f.pressure_gradient = pressure.text("gradient", defaults.pressure_gradient, {"stabilised", "corrected"});
+  f.pressure_laplacian = pressure.text("laplacian", defaults.pressure_laplacian, {"pair_average", "conservative"});
   f.pressure_first_moment =
       pressure.text("first_moment", defaults.pressure_first_moment, {"none", "hydrostatic"});
+  f.source_reference = pressure.text("source_reference", defaults.source_reference, {"lattice", "initial"});
 
   const SceneTable surface = t.table("free_surface");
   f.free_surface_detection = surface.boolean("detect", defaults.free_surface_detection);
@@ -196,6 +198,9 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
         ale.fail("insert_spacing_ratio", "must be 0 (off) or above √2 = 1.414 (the diagonal gap of a square lattice)");
       f.merge_spacing_ratio =
           ale.real("merge_spacing_ratio", defaults.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
+      if (f.source_reference == "initial" && (f.insert_spacing_ratio != 0.0 || f.merge_spacing_ratio != 0.0))
+        t.table("pressure").fail("source_reference", "\"initial\" needs [fluid.ale] insert_spacing_ratio = "
+                                 "merge_spacing_ratio = 0 (an inserted or merged point has no initial number density)");
     }
   }
   return f;

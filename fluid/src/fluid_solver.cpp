@@ -106,6 +106,8 @@ struct FluidSolver::Impl {
       two_phase = two_phase || (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour);
     search();
     compute_number_density();
+    const bool initial = cfg.source_reference == "initial";
+    for (std::size_t i = 0; i < n; ++i) ps.reference_number_density[i] = initial ? ps.number_density[i] : lat_nd.n0;
     detect_free_surface();
     detect_interface();
   }
@@ -529,19 +531,24 @@ struct FluidSolver::Impl {
     for (std::int32_t r = 0; r <= m; ++r) outer[r] = static_cast<int>(start[r]);
     rhs.resize(m);
     sol.resize(m);
-    const double gamma = cfg.source_relaxation, n0 = lat_nd.n0;
+    const double gamma = cfg.source_relaxation;
     const bool nd_source = cfg.pressure_source == "number_density";
     const bool first_moment = cfg.pressure_first_moment == "hydrostatic";
+    const bool conservative = cfg.pressure_laplacian == "conservative";
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::int32_t r = unknown[i];
       if (r < 0) continue;
-      const double comp = 1.0 / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
+      // "conservative": row i times V_i = Δr_i², pair weight ½(V_i N_i + V_j N_j).
+      const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
+      const std::span<const double> pair_norm = conservative ? std::span<const double>(heat_norm)
+                                                             : std::span<const double>(norm);
+      const double comp = vol / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
       std::int64_t pos = start[r];
       std::int64_t diag_pos = -1;
       double diag = comp, ghost = 0.0;
       for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
-        const double a = 0.5 * (norm[i] + norm[p.j]) * 2.0 / pair_density_sum(i, p.j) * p.w;
+        const double a = 0.5 * (pair_norm[i] + pair_norm[p.j]) * 2.0 / pair_density_sum(i, p.j) * p.w;
         const double hydro = a * ps.density[i] * (gx() * p.dx + gy() * p.dy);
         // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i); "hydrostatic" first moment: − a r_ij·ρ_i g
         // on every pair (the dummies' two terms cancel).
@@ -562,7 +569,8 @@ struct FluidSolver::Impl {
       if (diag_pos < 0) diag_pos = pos++;
       inner[diag_pos] = r;
       val[diag_pos] = diag;
-      rhs[r] = ghost - (nd_source ? 0.0 : div[i] / dt) + gamma * (ps.number_density[i] - n0) / (n0 * dt * dt) +
+      const double n0i = ps.reference_number_density[i];
+      rhs[r] = ghost + vol * (-(nd_source ? 0.0 : div[i] / dt) + gamma * (ps.number_density[i] - n0i) / (n0i * dt * dt)) +
                comp * ps.pressure[i];
       sol[r] = ps.pressure[i];  // warm start
     }

@@ -45,8 +45,16 @@ void validate(const FluidConfig& c) {
           "wall_pressure must be \"truncated\" or \"neumann\"");
   require(c.pressure_gradient == "stabilised" || c.pressure_gradient == "corrected",
           "pressure_gradient must be \"stabilised\" or \"corrected\"");
+  require(c.pressure_laplacian == "pair_average" || c.pressure_laplacian == "conservative",
+          "pressure_laplacian must be \"pair_average\" or \"conservative\"");
   require(c.pressure_first_moment == "none" || c.pressure_first_moment == "hydrostatic",
           "pressure_first_moment must be \"none\" or \"hydrostatic\"");
+  require(c.source_reference == "lattice" || c.source_reference == "initial",
+          "source_reference must be \"lattice\" or \"initial\"");
+  require(c.source_reference == "lattice" || c.motion != "ale" ||
+              (c.insert_spacing_ratio == 0.0 && c.merge_spacing_ratio == 0.0),
+          "source_reference = \"initial\" with motion = \"ale\" needs insert_spacing_ratio = merge_spacing_ratio = 0 "
+          "(an inserted or merged point has no initial number density)");
   require(c.surface_rule == "either" || c.surface_rule == "both",
           "surface_rule must be \"either\" or \"both\"");
   require(c.surface_asymmetry_min >= 0.0 && c.surface_beta_isolated >= 0.0 &&

@@ -3,7 +3,9 @@
 //    linear field (eq. 8), Laplacian of x² = 2 (eq. 10) — to round-off;
 //  - jittered clouds (±20 % Δr uniform jitter), refined 3 times: observed order of the error of
 //    the gradient and the Laplacian of a smooth field, and exactness of the corrected gradient
-//    for a linear field.
+//    for a linear field;
+//  - a graded cloud (rows Δr 0.01 → 0.04, ratio 1.2, over a lattice of the finest spacing): the
+//    first moment of the Laplacian's weights and the first-moment-corrected Laplacian.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "kernel.hpp"
 #include "neighbour_search.hpp"
 #include "operators.hpp"
+#include "spacing_field.hpp"
 
 using namespace boilcht::fluid;
 
@@ -135,4 +138,66 @@ TEST(FluidOperatorsJittered, ConvergenceRates) {
               p_g, p_c, p_l);
   for (double e : elin) EXPECT_LT(e, 1e-10);  // corrective matrix: exact for linear fields
   EXPECT_GT(p_c, 0.9);                        // first order or better on jittered clouds
+}
+
+// Graded cloud, periodic in x (width 1): a lattice of Δr = 0.01 for y < 0 (30 rows) under the
+// graded rows of lay_out_graded (Δr 0.01 → 0.04, ratio 1.2) up to y = 1; interior = particles
+// whose pair-averaged neighbourhood, (2 r_e + 1) Δr_max, lies inside the cloud. With the
+// reference normalisation N_i = 2d/(λ⁰ n⁰ Δr_i²) of the pressure equation, the pair sum
+// Σ N_ij (φ_j − φ_i) w_ij of the linear field y (exact 0) is −0.4/Δr_i in the transition rows:
+// its first moment m_i = Σ N_ij w_ij r_ij does not vanish there. The corrected form
+// Σ N_ij (φ_j − φ_i) w_ij − m_i·∇φ_i is 0 for a linear field (to round-off), and for y² (exact 2)
+// leaves the second-moment error alone.
+TEST(FluidOperatorsGraded, FirstMomentCorrectedLaplacian) {
+  const Kernel kernel = make_kernel("seed");
+  const double k_lap = 3.1, dr = 0.01, dr_max = 0.04;
+  TestCloud c;
+  for (int k = 0; k < 30; ++k)
+    for (int i = 0; i < 100; ++i) {
+      c.x.push_back((i + 0.5) * dr);
+      c.y.push_back(-(k + 0.5) * dr);
+      c.s.push_back(dr);
+    }
+  const GradedLayout g = lay_out_graded({dr, dr_max, 1.2}, 0.0, 1.0, 0.0, 1.0);
+  c.x.insert(c.x.end(), g.x.begin(), g.x.end());
+  c.y.insert(c.y.end(), g.y.begin(), g.y.end());
+  c.s.insert(c.s.end(), g.spacing.begin(), g.spacing.end());
+  const Periodicity per{true, 0.0, 1.0};
+  const std::size_t n = c.x.size();
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) radius[i] = k_lap * c.s[i];
+  c.list.build(c.x, c.y, radius, per);
+  const Cloud cl{c.x, c.y, c.s, &c.list, per, kernel};
+  const LatticeValues lat = lattice_values(kernel, k_lap);
+  std::vector<double> norm(n), lin(n), quad(n), zero(n, 0.0), one(n, 1.0), gq(n), l_raw(n), l_cor(n), q_raw(n),
+      q_cor(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    norm[i] = 2.0 * kDim / (lat.lambda0 * lat.n0 * c.s[i] * c.s[i]);
+    lin[i] = c.y[i];
+    quad[i] = c.y[i] * c.y[i];
+    gq[i] = 2.0 * c.y[i];
+  }
+  laplacian(cl, k_lap, lin, norm, l_raw);
+  laplacian_first_moment_corrected(cl, k_lap, lin, norm, zero, one, l_cor);
+  laplacian(cl, k_lap, quad, norm, q_raw);
+  laplacian_first_moment_corrected(cl, k_lap, quad, norm, zero, gq, q_cor);
+  const double margin = (2.0 * k_lap + 1.0) * dr_max;
+  double lin_raw = 0.0, lin_cor = 0.0, quad_raw = 0.0, quad_cor = 0.0, quad_lattice = 0.0;
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (c.y[i] < -0.3 + (2.0 * k_lap + 1.0) * dr || c.y[i] > 1.0 - margin) continue;
+    ++m;
+    lin_raw = std::max(lin_raw, std::abs(l_raw[i]) * c.s[i]);
+    lin_cor = std::max(lin_cor, std::abs(l_cor[i]) * c.s[i]);
+    quad_raw = std::max(quad_raw, std::abs(q_raw[i] - 2.0));
+    quad_cor = std::max(quad_cor, std::abs(q_cor[i] - 2.0));
+    if (c.y[i] < -(2.0 * k_lap + 1.0) * dr) quad_lattice = std::max(quad_lattice, std::abs(q_cor[i] - 2.0));
+  }
+  std::printf("graded cloud (dr 0.01 -> 0.04, %zu interior of %zu): max |lap(y)| dr_i raw %.3f, corrected %.2e; "
+              "max |lap(y^2) - 2| raw %.3f, corrected %.3f (on the fine lattice, (2 r_e + 1) dr below the graded rows, %.2e)\n",
+              m, n, lin_raw, lin_cor, quad_raw, quad_cor, quad_lattice);
+  EXPECT_GT(lin_raw, 0.1);        // the defect the correction removes is present
+  EXPECT_LT(lin_cor, 1e-10);      // exact for a linear field with its gradient
+  EXPECT_LT(quad_cor, quad_raw);  // y²: the first-moment part of the error is gone
+  EXPECT_LT(quad_lattice, 1e-9);  // and nothing changes where the first moment vanishes already
 }

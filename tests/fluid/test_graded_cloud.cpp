@@ -5,13 +5,16 @@
 //    solution within 1 % of the imposed step, energy balance 1e-6 (the tolerances of the uniform
 //    test in test_fluid_verification.cpp); the error is printed per row and per zone (fine,
 //    transition, coarse) to show whether the spacing transitions carry a spike.
-//  - Hydrostatic periodic layer (the resting scheme = the current defaults): dp/dy within 1 % of
-//    ρg, drift ≤ 0.1 Δr_i over 1 s after settling.
+//  - Hydrostatic periodic layer: dp/dy within 1 % of ρg, drift ≤ 0.1 Δr_i over 1 s after settling
+//    (the tolerances of the uniform test), with the graded-cloud pressure equation
+//    (laplacian = "conservative", first_moment = "hydrostatic") and γ = 0; with the default
+//    γ = 0.2 it still fails (disabled, figures in its comment).
 //  - The layout itself: rows of the graded spec, walls at the spacing of the fluid next to them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <map>
 #include <vector>
@@ -146,20 +149,15 @@ TEST(GradedCloud, ConductionNextToHeatedWallMatchesErf) {
 }
 
 // Resting layer, periodic in x over a bottom wall, as HydrostaticPeriodicLayerStaysAtRest (0.1 m
-// wide, 0.2 m deep, the resting scheme = the current defaults, settled for 0.3 s, then measured
-// over 1 s at a constant Δt), on a cloud graded from Δr = 2.5 mm at the wall to 10 mm (1:4).
-// NOT PASSING, disabled (run with --gtest_also_run_disabled_tests). Measured: a particle leaves the
-// domain at t = 0.016 s. After the first step P deviates from ρg(h − y) by 30 kPa (15 × the
-// hydrostatic 2 kPa there) in the wall row (y = 1.3 mm, Δr 2.5 mm), and |u| reaches 0.82 m/s at
-// the free surface; γ = 0 (26 kPa, leaves at 0.042 s), laplacian_normalisation = "local" (28 kPa,
-// 0.016 s) and both (24 kPa, 0.093 s) change little, so the defect is in the pressure equation's
-// Laplacian on the graded cloud, not the number-density source. Its first moment does not vanish
-// where the spacing changes: on the initial cloud the Laplacian of y (exact: 0) with the
-// reference normalisation, Σ ½(N_i + N_j) w_ij (y_j − y_i), is −0.36 … −0.43/Δr_i in every
-// transition row (y = 4–37 mm) against −0.006/Δr_i on the plateau (y = 56 mm), so the exact
-// hydrostatic field is not a discrete solution: a spurious source ρg·L(y) ≈ −1e6 Pa/m². A
-// first-moment-consistent Laplacian (in operators.hpp) would be needed; not attempted here.
-TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRest) {
+// wide, 0.2 m deep, the resting scheme, settled for 0.3 s, then measured over 1 s at a constant
+// Δt), on a cloud graded from Δr = 2.5 mm at the wall to 10 mm (1:4); `tweak` sets the scheme.
+// Prints dp/dy against ρg (least squares over the particles ≥ 4 Δr_i below the surface and
+// ≥ 3 Δr_i above the wall) and the worst drift in units of the particle's own spacing.
+namespace {
+struct LayerResult {
+  double slope = 1e9, drift = 1e9;
+};
+LayerResult graded_layer(const char* label, const std::function<void(FluidConfig&)>& tweak) {
   const double dr = 2.5e-3, w = 0.1, h = 0.2, g = 9.80665;
   FluidConfig c;
   c.domain = {0.0, 0.0, w, 0.3};
@@ -169,6 +167,7 @@ TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRest) {
   c.spacing_m = dr;
   c.threads = 1;
   make_graded(c, 4.0 * dr, 1.2);
+  tweak(c);
   FluidSolver s(c);
   const ParticleSet& p = s.particles();
   const double dt = s.max_dt();
@@ -179,12 +178,9 @@ TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRest) {
   run_for(0.3);
   const std::vector<double> x_set = p.x, y_set = p.y;
   run_for(1.0);
-  // Surface: the highest fluid particle's top edge.
-  double surface = 0.0;
+  double surface = 0.0;  // the highest fluid particle's top edge
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.kind[i] == Kind::fluid) surface = std::max(surface, p.y[i] + 0.5 * p.spacing[i]);
-  // dp/dy by least squares over particles at least 4 Δr_i below the surface and 3 Δr_i above the
-  // wall; drift in units of the particle's own spacing, worst particle and where it is.
   double sy = 0, sp = 0, syy = 0, syp = 0, drift = 0, drift_y = 0, drift_dr = 0, umax = 0;
   int m = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -202,10 +198,60 @@ TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRest) {
     sy += p.y[i]; sp += p.pressure[i]; syy += p.y[i] * p.y[i]; syp += p.y[i] * p.pressure[i]; ++m;
   }
   const double slope = -(m * syp - sy * sp) / (m * syy - sy * sy) / (c.liquid.density_kg_m3 * g) - 1.0;
-  std::printf("graded hydrostatic layer (dr 2.5 -> 10 mm, %zu fluid particles, dt %.3e s): dp/dy / (rho g) - 1 = "
-              "%+.5f (tol 0.01), drift over 1 s from t = 0.3 s %.3f dr_i (tol 0.1) at y = %.1f mm (dr_i %.2f mm), "
+  std::printf("graded hydrostatic layer, %s (dr 2.5 -> 10 mm, %zu fluid particles, dt %.3e s): dp/dy / (rho g) - 1 "
+              "= %+.5f (tol 0.01), drift over 1 s from t = 0.3 s %.3f dr_i (tol 0.1) at y = %.1f mm (dr_i %.2f mm), "
               "|u|max %.2e m/s, surface %.1f mm\n",
-              s.fluid_particle_count(), dt, slope, drift, drift_y * 1e3, drift_dr * 1e3, umax, surface * 1e3);
-  EXPECT_LT(std::abs(slope), 0.01);
-  EXPECT_LT(drift, 0.1);
+              label, s.fluid_particle_count(), dt, slope, drift, drift_y * 1e3, drift_dr * 1e3, umax, surface * 1e3);
+  return {slope, drift};
+}
+}  // namespace
+
+// The graded-cloud pressure equation, γ = 0. Two defects of the pair-averaged PPE on this cloud,
+// both measured on the first step (P − ρg(h − y), everywhere nearly the same offset):
+//  1. First moment. m_i = Σ a_ij r_ij is −0.36 … −0.43/Δr_i (in units of the Laplacian of y) in
+//     the transition rows (test_fluid_operators, FluidOperatorsGraded), so the hydrostatic field
+//     is no discrete solution; first_moment = "hydrostatic" moves −m_i·ρ_i g to the right-hand side.
+//     Defaults: +30 kPa after one step, a particle leaves at t = 0.022 s; with the correction
+//     alone +4.1 kPa, leaves at 0.029 s; with the correction and γ = 0 it passes (slope 0.00000,
+//     drift 0.006 Δr_i, |u| 4.9e-5 m/s).
+//  2. Conservation. The rows of the pair average balance Σ_i (source)_i, unweighted, against the
+//     boundary flux, so a number-density source in the 2.5 mm rows acts ~16 = (10/2.5)² times too
+//     strongly on the 10 mm rows: +4.1 kPa against +0.49 kPa for the same first step on a uniform
+//     2.5 mm cloud. laplacian = "conservative" (rows times Δr_i², pair weight ½(V_i N_i + V_j N_j))
+//     gives +0.53 kPa (with source_reference = "initial").
+// With both and γ = 0 (this test): slope 0.00000, drift 0.000 Δr_i, |u|max 1.4e-6 m/s; with
+// "conservative" and no first-moment correction, γ = 0, a particle leaves at 0.115 s.
+// γ = 0 as in the graded conduction test: the γ source needs a resting reference n⁰ that a graded
+// cloud does not have (see the disabled test below).
+TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRest) {
+  const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, gamma 0", [](FluidConfig& c) {
+    c.pressure_laplacian = "conservative";
+    c.pressure_first_moment = "hydrostatic";
+    c.source_relaxation = 0.0;
+  });
+  EXPECT_LT(std::abs(r.slope), 0.01);
+  EXPECT_LT(r.drift, 0.1);
+}
+
+// The same with the resting scheme's γ = 0.2 (and the per-particle reference n⁰_i = n_i of the
+// initial cloud). NOT PASSING, disabled (run with --gtest_also_run_disabled_tests). Measured: a
+// particle leaves through the bottom wall at t = 0.568 s. The pressure stays hydrostatic to a few
+// Pa (|P − ρg(h − y)| ≤ 3.5 Pa after 30 and 100 steps), but the particles of the finest rows
+// (y < 5 mm, Δr 2.5–3 mm) pick up velocities growing from 1e-3 m/s at step 30 to 5e-3 m/s at step
+// 160, with n/n⁰_i − 1 reaching ±1.8 % there: an arrangement instability of the wall rows, not a
+// pressure defect. What does not remove it (all measured, time of the first particle out): γ =
+// 0.05 (1.05 s), 0.1 (0.77 s); source_reference "lattice" (0.30 s); no first-moment correction
+// (0.74 s); laplacian_normalisation = "local" (0.55 s); no collisions (0.57 s); the corrected
+// gradient's repulsion term dropped (0.60 s, a temporary code change, not kept). On a uniform
+// 2.5 mm cloud the same scheme rests: slope −0.00000, drift 0.000 Δr, |u|max 9.6e-7 m/s (the
+// current defaults there: drift 0.009 Δr, |u|max 2.5e-4 m/s).
+TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRest) {
+  const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, n0_i initial, gamma 0.2",
+                                     [](FluidConfig& c) {
+                                       c.pressure_laplacian = "conservative";
+                                       c.pressure_first_moment = "hydrostatic";
+                                       c.source_reference = "initial";
+                                     });
+  EXPECT_LT(std::abs(r.slope), 0.01);
+  EXPECT_LT(r.drift, 0.1);
 }

@@ -199,7 +199,24 @@ struct FluidConfig {
   //  "hydrostatic": Σ a_ij (P_j − P_i) − m_i·ρ_i g, the first-moment-corrected Laplacian with
   //     the hydrostatic gradient as the estimate of ∇P; the term is known, so it goes to the
   //     right-hand side and the matrix stays the same (symmetric).
+  // Pair weights of the pressure equation's Laplacian:
+  //  "pair_average": a_ij = ½(N_i + N_j)·2/(ρ_i + ρ_j)·w_ij, row i as written above.
+  //  "conservative": row i multiplied by the particle's area V_i = Δr_i², with the pair weight
+  //     ½(V_i N_i + V_j N_j)·2/(ρ_i + ρ_j)·w_ij (the conduction's volume-weighted form): still
+  //     symmetric, and Σ_i V_i (source)_i is what crosses the boundary, as in ∫∇²P dA = ∮∂P/∂n.
+  //     With the pair average the unweighted Σ_i (source)_i does, so a source in the fine rows of
+  //     a 1:4 graded cloud acts (Δr_max/Δr_min)² = 16 times too strongly on the coarse rows
+  //     (graded hydrostatic layer, first step: 7.3 kPa against 0.49 kPa on a uniform 2.5 mm
+  //     cloud, measured). On a uniform cloud V_i is one constant: the same solution.
+  std::string pressure_laplacian = "pair_average";
   std::string pressure_first_moment = "none";
+  // Reference number density n⁰ of the γ source γ (n*_i − n⁰)/(n⁰ Δt²):
+  //  "lattice": the square-lattice n⁰ of the kernel, the same for every particle (standard MPS).
+  //  "initial": each particle's own n_i on the initial cloud. On a graded cloud n_i/n⁰ is
+  //     0.97–1.02 at rest (no lattice), so "lattice" makes a resting layer a source; "initial"
+  //     keeps the initial layout as the rest state. Not with point insertion or merging (a new
+  //     point has no initial cloud).
+  std::string source_reference = "lattice";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
   double collision_distance_ratio = 0.5;

@@ -37,6 +37,7 @@ struct ParticleSet {
   std::vector<double> spacing;               // Δr_i, m (area of the particle in 2-D = Δr_i²)
   std::vector<double> effective_radius;      // r_e,i = (largest kernel ratio) · Δr_i, m
   std::vector<double> number_density;        // n_i of eq. 7 (number-density kernel radius)
+  std::vector<double> reference_number_density;  // n⁰_i of the γ source (FluidConfig::source_reference)
   std::vector<std::uint8_t> free_surface;    // 1 where P = 0 is imposed
   std::vector<std::uint8_t> interface;       // 1 on a fluid particle with a neighbour of the other phase
   std::vector<double> curvature;             // κ of the liquid–vapour interface, 1/m (0 off its band)
@@ -55,7 +56,7 @@ struct ParticleSet {
   void for_each_array(F&& f) {
     f(x), f(y), f(u), f(v), f(pressure), f(temperature), f(density), f(viscosity), f(conductivity);
     f(specific_heat), f(sound_speed), f(phase), f(kind), f(spacing), f(effective_radius);
-    f(number_density), f(free_surface), f(interface), f(curvature), f(side), f(wall_thermal);
+    f(number_density), f(reference_number_density), f(free_surface), f(interface), f(curvature), f(side), f(wall_thermal);
     f(wall_normal_x), f(wall_normal_y), f(wall_depth), f(wall_u), f(wall_v);
   }
 };
