@@ -492,6 +492,11 @@ struct FluidSolver::Impl {
   //   a_ij = ½(N_i + N_j) · 2/(ρ_i + ρ_j) · w_ij over fluid and wall particles (dummies excluded:
   //   the wall condition enters through the wall velocity in ⟨∇·u*⟩),
   // written as the SPD system A P = b with A_ii = Σ_j a_ij + 1/(ρc²Δt²), A_ij = −a_ij.
+  // Graded clouds (FluidConfig::pressure_laplacian, pressure_first_moment, source_reference):
+  // "conservative" multiplies row i by V_i = Δr_i² and takes a_ij with ½(V_i N_i + V_j N_j) (A
+  // stays symmetric); "hydrostatic" subtracts m_i·ρ_i g, m_i = Σ_j a_ij r_ij (the first moment of
+  // operators.hpp, summed here in the assembly's own pair loop), on the right-hand side; n⁰ of
+  // the γ term is the particle's reference_number_density.
   void solve_pressure(double dt) {
     double t0 = now();
     const Cloud c = cloud();
