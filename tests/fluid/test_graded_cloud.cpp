@@ -242,7 +242,8 @@ TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRest) {
 // pressure defect. What does not remove it (all measured, time of the first particle out): γ =
 // 0.05 (1.05 s), 0.1 (0.77 s); source_reference "lattice" (0.30 s); no first-moment correction
 // (0.74 s); laplacian_normalisation = "local" (0.55 s); no collisions (0.57 s); the corrected
-// gradient's repulsion term dropped (0.60 s, a temporary code change, not kept). On a uniform
+// gradient's repulsion term dropped (0.60 s), the viscous term in the volume-weighted form
+// (0.57 s; both temporary code changes, not kept); μ × 10 (0.73 s) or ÷ 100 (0.56 s). On a uniform
 // 2.5 mm cloud the same scheme rests: slope −0.00000, drift 0.000 Δr, |u|max 9.6e-7 m/s (the
 // current defaults there: drift 0.009 Δr, |u|max 2.5e-4 m/s).
 TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRest) {
