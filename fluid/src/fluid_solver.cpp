@@ -112,6 +112,8 @@ struct FluidSolver::Impl {
     full_stress = two_phase && cfg.viscous_stress == "full";
     search();
     compute_number_density();
+    const bool initial = cfg.source_reference == "initial";
+    for (std::size_t i = 0; i < n; ++i) ps.reference_number_density[i] = initial ? ps.number_density[i] : lat_nd.n0;
     detect_free_surface();
     detect_interface();
   }
@@ -542,6 +544,11 @@ struct FluidSolver::Impl {
   //   a_ij = ½(N_i + N_j) · 2/(ρ_i + ρ_j) · w_ij over fluid and wall particles (dummies excluded:
   //   the wall condition enters through the wall velocity in ⟨∇·u*⟩),
   // written as the SPD system A P = b with A_ii = Σ_j a_ij + 1/(ρc²Δt²), A_ij = −a_ij.
+  // Graded clouds (FluidConfig::pressure_laplacian, pressure_first_moment, source_reference):
+  // "conservative" multiplies row i by V_i = Δr_i² and takes a_ij with ½(V_i N_i + V_j N_j) (A
+  // stays symmetric); "hydrostatic" subtracts m_i·ρ_i g, m_i = Σ_j a_ij r_ij (the first moment of
+  // operators.hpp, summed here in the assembly's own pair loop), on the right-hand side; n⁰ of
+  // the γ term is the particle's reference_number_density.
   void solve_pressure(double dt) {
     double t0 = now();
     const Cloud c = cloud();
@@ -581,22 +588,32 @@ struct FluidSolver::Impl {
     for (std::int32_t r = 0; r <= m; ++r) outer[r] = static_cast<int>(start[r]);
     rhs.resize(m);
     sol.resize(m);
-    const double gamma = cfg.source_relaxation, n0 = lat_nd.n0;
+    const double gamma = cfg.source_relaxation;
     const bool nd_source = cfg.pressure_source == "number_density";
+    const bool first_moment = cfg.pressure_first_moment == "hydrostatic";
+    const bool conservative = cfg.pressure_laplacian == "conservative";
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::int32_t r = unknown[i];
       if (r < 0) continue;
-      const double comp = 1.0 / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
+      // "conservative": row i times V_i = Δr_i², pair weight ½(V_i N_i + V_j N_j).
+      const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
+      const std::span<const double> pair_norm = conservative ? std::span<const double>(heat_norm)
+                                                             : std::span<const double>(norm);
+      const double comp = vol / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
       std::int64_t pos = start[r];
       std::int64_t diag_pos = -1;
       double diag = comp, ghost = 0.0;
       for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
-        const double a = 0.5 * (norm[i] + norm[p.j]) * 2.0 / pair_density_sum(i, p.j) * p.w;
-        if (ps.kind[p.j] == Kind::dummy) {  // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i)
-          ghost += a * ps.density[i] * (gx() * p.dx + gy() * p.dy);
+        const double a = 0.5 * (pair_norm[i] + pair_norm[p.j]) * 2.0 / pair_density_sum(i, p.j) * p.w;
+        const double hydro = a * ps.density[i] * (gx() * p.dx + gy() * p.dy);
+        // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i); "hydrostatic" first moment: − a r_ij·ρ_i g
+        // on every pair (the dummies' two terms cancel).
+        if (ps.kind[p.j] == Kind::dummy) {
+          if (!first_moment) ghost += hydro;
           return;
         }
+        if (first_moment) ghost -= hydro;
         diag += a;
         ghost -= a * capillary_jump(i, p.j);
         const std::int32_t col = unknown[p.j];
@@ -609,7 +626,8 @@ struct FluidSolver::Impl {
       if (diag_pos < 0) diag_pos = pos++;
       inner[diag_pos] = r;
       val[diag_pos] = diag;
-      rhs[r] = ghost - (nd_source ? 0.0 : div[i] / dt) + gamma * (ps.number_density[i] - n0) / (n0 * dt * dt) +
+      const double n0i = ps.reference_number_density[i];
+      rhs[r] = ghost + vol * (-(nd_source ? 0.0 : div[i] / dt) + gamma * (ps.number_density[i] - n0i) / (n0i * dt * dt)) +
                comp * ps.pressure[i];
       sol[r] = ps.pressure[i];  // warm start
     }
