@@ -186,6 +186,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       if (f.max_shift_ratio > f.mafl_max_courant)
         ale.fail("max_shift_ratio", fmt::format("must not exceed max_courant = {} (q of a shifted point is "
                                                 "|δr|/Δr)", f.mafl_max_courant));
+      f.near_wall = ale.text("near_wall", defaults.near_wall, {"fixed", "tangential", "shifted"});
+      f.surface_shift = ale.text("surface_shift", defaults.surface_shift, {"full", "tangential"});
       // Point insertion and merging (fluid/src/point_population.hpp): a square lattice of the
       // target spacing has diagonal gaps of √2 Δr_t, and the halves of a split point are Δr_t/√2
       // apart, so insertion needs a ratio above √2 and merging one below 1/√2.

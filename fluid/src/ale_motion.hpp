@@ -91,6 +91,13 @@ class AleMotion {
   void ghost_velocity(const ParticleSet& ps, std::span<const double> u, std::span<const double> v,
                       std::size_t j, bool reflect, double& gu, double& gv) const;
   double ghost_temperature(const ParticleSet& ps, std::size_t j) const;
+  // Phase R helpers (reconfiguration.cpp): the capped shift of point i, and the "tangential"
+  // near-wall rule applied to a candidate position (xn, yn) of a point that was at (xo, yo).
+  void shift(std::size_t i, double dr, double n0, double& sx, double& sy) const;
+  void along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
+                     double& sy) const;
+  void hold_wall_distance(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double xo,
+                          double yo, double& xn, double& yn) const;
   Cloud cloud(const ParticleSet& ps, const Periodicity& periodicity, const Kernel& kernel) const;
   // Fluid particle nearest to the mirror image of solid particle j (greedy walk over the
   // neighbour lists, which reaches images beyond one search radius); -1 if none.
@@ -99,6 +106,7 @@ class AleMotion {
 
   Motion motion_;
   double shift_coefficient_, max_shift_ratio_, max_courant_;
+  bool fixed_near_wall_, tangential_near_wall_, tangential_near_surface_;
   bool free_slip_;
   NeighbourList neighbours_;
   MaflConvection operator_;

@@ -14,6 +14,10 @@ Motion motion_mode(const FluidConfig& c) {
     throw ConfigError("fluid: shift_coefficient must be a finite value >= 0");
   if (!(c.max_shift_ratio >= 0.0 && c.max_shift_ratio <= c.mafl_max_courant))
     throw ConfigError("fluid: max_shift_ratio must lie in [0, mafl_max_courant] (q of a shifted point is |δr|/Δr)");
+  if (c.near_wall != "fixed" && c.near_wall != "tangential" && c.near_wall != "shifted")
+    throw ConfigError("fluid: near_wall must be \"fixed\", \"tangential\" or \"shifted\" (got \"" + c.near_wall + "\")");
+  if (c.surface_shift != "full" && c.surface_shift != "tangential")
+    throw ConfigError("fluid: surface_shift must be \"full\" or \"tangential\" (got \"" + c.surface_shift + "\")");
   if (c.motion == "lagrangian") return Motion::lagrangian;
   if (c.motion == "eulerian") return Motion::eulerian;
   if (c.motion == "ale") return Motion::ale;
@@ -25,6 +29,9 @@ AleMotion::AleMotion(const FluidConfig& c)
       shift_coefficient_(c.shift_coefficient),
       max_shift_ratio_(c.max_shift_ratio),
       max_courant_(c.mafl_max_courant),
+      fixed_near_wall_(c.near_wall == "fixed"),
+      tangential_near_wall_(c.near_wall == "tangential"),
+      tangential_near_surface_(c.surface_shift == "tangential"),
       free_slip_(c.wall_kind == WallKind::free_slip) {}
 
 void AleMotion::resize(std::size_t n) {
@@ -61,26 +68,19 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
   for (std::size_t i = 0; i < n; ++i) {
     double xn = ps.x[i], yn = ps.y[i];  // solids, and Lagrangian free-surface points: r^L
     if (ps.kind[i] == Kind::fluid) {
-      bool fixed = motion_ == Motion::eulerian;
+      bool fixed = motion_ == Motion::eulerian, near_wall = false;
       if (motion_ == Motion::ale && !ps.free_surface[i]) {
-        bool near_wall = false;
         for_each_pair(c, k_nd, i, is_solid, [&](const Pair&) { near_wall = true; });
-        if (near_wall) {
-          fixed = true;
-        } else {
-          // Shift toward uniform spacing (method.md §3 R; particle shifting, Xu et al. 2009):
-          // δr = −C Δr² ⟨∇n⟩/n⁰, capped so that q = |δr|/Δr ≤ max_shift_ratio.
+        fixed = near_wall && fixed_near_wall_;
+        if (!fixed) {
           const double dr = ps.spacing[i];
-          double sx = -shift_coefficient_ * dr * dr * gnx_[i] / n0;
-          double sy = -shift_coefficient_ * dr * dr * gny_[i] / n0;
-          const double s = std::hypot(sx, sy), cap = max_shift_ratio_ * dr;
-          if (s > cap) {
-            sx *= cap / s;
-            sy *= cap / s;
-          }
+          double sx = 0.0, sy = 0.0;
+          shift(i, dr, n0, sx, sy);
+          if (tangential_near_surface_) along_surface(ps, c, i, k_nd, sx, sy);
           xn = periodicity.wrap(ps.x[i] + sx);
           yn = ps.y[i] + sy;
         }
+        if (near_wall && tangential_near_wall_) hold_wall_distance(ps, c, i, k_nd, x_n[i], y_n[i], xn, yn);
       }
       if (fixed) {
         xn = x_n[i];
@@ -92,6 +92,56 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
     disp_x_[i] = periodicity.dx(ps.x[i], xn);
     disp_y_[i] = yn - ps.y[i];
   }
+}
+
+void AleMotion::shift(std::size_t i, double dr, double n0, double& sx, double& sy) const {
+  // Shift toward uniform spacing (method.md §3 R; particle shifting, Xu et al. 2009):
+  // δr = −C Δr² ⟨∇n⟩/n⁰, capped so that q = |δr|/Δr ≤ max_shift_ratio.
+  sx = -shift_coefficient_ * dr * dr * gnx_[i] / n0;
+  sy = -shift_coefficient_ * dr * dr * gny_[i] / n0;
+  const double s = std::hypot(sx, sy), cap = max_shift_ratio_ * dr;
+  if (s > cap) {
+    sx *= cap / s;
+    sy *= cap / s;
+  }
+}
+
+void AleMotion::along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
+                              double& sy) const {
+  // Next to the free surface ⟨∇n⟩ is the surface's own deficit, not a spacing error: the shift
+  // would push the row under the surface into the (Lagrangian) surface points and open a gap one
+  // row down. Its component along the surface normal is removed (Lind et al. 2012, method.md §8),
+  // the normal taken toward the free-surface neighbours, Σ (r_j − r_i) w_ij.
+  double ex = 0.0, ey = 0.0;
+  auto on_surface = [&](std::size_t j) { return ps.kind[j] == Kind::fluid && ps.free_surface[j] != 0; };
+  for_each_pair(c, k_nd, i, on_surface, [&](const Pair& p) {
+    ex += p.dx * p.w;
+    ey += p.dy * p.w;
+  });
+  const double e = std::hypot(ex, ey);
+  if (!(e > 0.0)) return;
+  const double d = (sx * ex + sy * ey) / (e * e);
+  sx -= d * ex;
+  sy -= d * ey;
+}
+
+void AleMotion::hold_wall_distance(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double xo,
+                                   double yo, double& xn, double& yn) const {
+  // "tangential" near-wall rule: the displacement from r^n loses its component along the normal of
+  // every wall particle in reach (two walls at a corner: fixed). The point keeps its distance
+  // from the wall, as the "fixed boundaries in Eulerian coordinates" of method.md §3 R ask in the
+  // normal direction, but follows the flow along the wall, so that no volume opens between it
+  // and the bulk points that do follow the flow.
+  double dx = c.periodicity.dx(xo, xn), dy = yn - yo;
+  auto is_solid = [&](std::size_t j) { return ps.kind[j] != Kind::fluid; };
+  for_each_pair(c, k_nd, i, is_solid, [&](const Pair& p) {
+    const double nx = ps.wall_normal_x[p.j], ny = ps.wall_normal_y[p.j];
+    const double d = dx * nx + dy * ny;  // n is a unit vector, or 0 at a corner particle
+    dx -= d * nx;
+    dy -= d * ny;
+  });
+  xn = c.periodicity.wrap(xo + dx);
+  yn = yo + dy;
 }
 
 }  // namespace boilcht::fluid

@@ -49,3 +49,6 @@ boilcht_fluid_test(test_graded_cloud verification)
 # Wall contact angle (issue [two-phase]): a steam bubble resting on the bottom wall settles to the
 # prescribed angle (Brackbill wall adhesion, method.md §4).
 boilcht_fluid_test(test_contact_angle verification)
+
+# ALE particle quality: the dam break in "ale" against pure Lagrangian MPS (issue 5).
+boilcht_fluid_test(test_ale_particle_quality verification)

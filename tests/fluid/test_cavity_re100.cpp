@@ -22,8 +22,8 @@ namespace cavity = boilcht::fluid::testing;
 
 namespace {
 
-cavity::CavityError run_cavity(int n_per_side) {
-  FluidConfig c = cavity::lid_driven_cavity(n_per_side, 100.0, "eulerian");
+cavity::CavityError run_cavity(FluidConfig c, int n_per_side) {
+  std::printf("motion %s\n", c.motion.c_str());
   c.liquid.sound_speed_m_s = 1.0;
   const cavity::GhiaProfiles ghia = cavity::read_ghia(std::string(BOILCHT_REFERENCE_DIR) + "/ghia1982_cavity_re100.csv");
   FluidSolver s(c);
@@ -52,7 +52,7 @@ cavity::CavityError run_cavity(int n_per_side) {
 
 // 20 × 20 particles (~30 s at one thread).
 TEST(CavityRe100, EulerianCentrelinesMatchGhia) {
-  const cavity::CavityError e = run_cavity(20);
+  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(20, 100.0, "eulerian"), 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
 }
@@ -60,7 +60,19 @@ TEST(CavityRe100, EulerianCentrelinesMatchGhia) {
 // 40 × 40 particles, the resolution of cases/cavity_re100.toml (~2 min at one thread): run with
 // --gtest_also_run_disabled_tests --gtest_filter='*Fine*'.
 TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
-  const cavity::CavityError e = run_cavity(40);
+  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(40, 100.0, "eulerian"), 40);
+  EXPECT_LT(e.u, 0.03);
+  EXPECT_LT(e.v, 0.03);
+}
+
+// ALE motion at 20 × 20: no free surface, so every point is shifted from r^L (near_wall "shifted").
+TEST(CavityRe100, AleCentrelinesMatchGhia) {
+  FluidConfig c = cavity::lid_driven_cavity(20, 100.0, "ale");
+  c.near_wall = "shifted";
+  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.wall_pressure = "neumann";
+  c.source_relaxation = 0.2;
+  const cavity::CavityError e = run_cavity(c, 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
 }

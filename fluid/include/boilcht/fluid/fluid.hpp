@@ -213,6 +213,14 @@ struct FluidConfig {
   std::string motion = "lagrangian";
   double shift_coefficient = 0.05;
   double max_shift_ratio = 0.2;
+  // "ale" rule for fluid points within the number-density radius of a wall (reconfiguration.cpp):
+  // "fixed" (r^{n+1} = r^n), or "tangential" (the displacement from r^n has its components along
+  // the normals of the walls in reach removed: held at their distance from the wall, Lagrangian
+  // plus shift along it).
+  std::string near_wall = "fixed";
+  // "ale" shift of bulk points next to the free surface: "full", or "tangential" (its component
+  // along the direction to the free-surface neighbours removed, Lind et al. 2012).
+  std::string surface_shift = "full";
   // Courant number of the convection phase, q = |u^a|Δt/Δr ≤ this (≤ 1: one upstream cell); the
   // time step keeps q ≤ it for u^a = u, and a step that exceeds it fails.
   double mafl_max_courant = 0.5;
