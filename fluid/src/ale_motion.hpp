@@ -7,10 +7,16 @@
 // Motion modes (FluidConfig::motion):
 //   "lagrangian": u^c = u; neither phase runs (pure MPS, bit-for-bit the Lagrangian solver);
 //   "eulerian":   u^c = 0 for every fluid point, r^{n+1} = r^n;
-//   "ale":        free-surface points Lagrangian (r^{n+1} = r^L); points within the number-density
-//                 radius of a wall fixed (r^{n+1} = r^n, the "fixed boundaries in Eulerian
-//                 coordinates" of the NSE 1999 abstract); bulk points shifted from r^L down the
-//                 number-density gradient, δr = −C Δr² ⟨∇n⟩/n⁰, |δr| ≤ max_shift_ratio·Δr.
+//   "ale":        free-surface points Lagrangian (r^{n+1} = r^L); the others shifted from r^L down
+//                 the number-density gradient, δr = −C Δr² ⟨∇n⟩/n⁰, |δr| ≤ max_shift_ratio·Δr,
+//                 next to the free surface along it only (surface_shift), and not at all where the
+//                 shift would close a pair below the collision distance. Points within the
+//                 number-density radius of a wall (near_wall): "shifted" like the bulk (default),
+//                 "fixed" (r^{n+1} = r^n, the "fixed boundaries in Eulerian coordinates" of the
+//                 NSE 1999 abstract) or "tangential" (normal part of r^{n+1} − r^n removed). The
+//                 held rules leave the points behind that the fluid leaves (the dam break stopped,
+//                 particles through a wall): in a flow that is not through-flow the wall layer
+//                 must follow the fluid.
 // Wall and dummy particles never move. Work arrays are sized once (first step); the per-step
 // phases do not allocate except inside MaflConvection::build.
 #pragma once
@@ -94,6 +100,7 @@ class AleMotion {
   // Phase R helpers (reconfiguration.cpp): the capped shift of point i, and the "tangential"
   // near-wall rule applied to a candidate position (xn, yn) of a point that was at (xo, yo).
   void shift(std::size_t i, double dr, double n0, double& sx, double& sy) const;
+  bool closes_a_pair(const Cloud& c, std::size_t i, double sx, double sy) const;
   void along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
                      double& sy) const;
   void hold_wall_distance(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double xo,
@@ -105,7 +112,7 @@ class AleMotion {
                                std::size_t j) const;
 
   Motion motion_;
-  double shift_coefficient_, max_shift_ratio_, max_courant_;
+  double shift_coefficient_, max_shift_ratio_, max_courant_, guard_ratio_;
   bool fixed_near_wall_, tangential_near_wall_, tangential_near_surface_;
   bool free_slip_;
   NeighbourList neighbours_;

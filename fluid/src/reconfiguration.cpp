@@ -29,6 +29,7 @@ AleMotion::AleMotion(const FluidConfig& c)
       shift_coefficient_(c.shift_coefficient),
       max_shift_ratio_(c.max_shift_ratio),
       max_courant_(c.mafl_max_courant),
+      guard_ratio_(c.collision_distance_ratio),
       fixed_near_wall_(c.near_wall == "fixed"),
       tangential_near_wall_(c.near_wall == "tangential"),
       tangential_near_surface_(c.surface_shift == "tangential"),
@@ -77,6 +78,7 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
           double sx = 0.0, sy = 0.0;
           shift(i, dr, n0, sx, sy);
           if (tangential_near_surface_) along_surface(ps, c, i, k_nd, sx, sy);
+          if (closes_a_pair(c, i, sx, sy)) sx = sy = 0.0;
           xn = periodicity.wrap(ps.x[i] + sx);
           yn = ps.y[i] + sy;
         }
@@ -104,6 +106,19 @@ void AleMotion::shift(std::size_t i, double dr, double n0, double& sx, double& s
     sx *= cap / s;
     sy *= cap / s;
   }
+}
+
+bool AleMotion::closes_a_pair(const Cloud& c, std::size_t i, double sx, double sy) const {
+  // The shift must not undo the collision model of the Lagrangian phase (pairs kept beyond
+  // collision_distance_ratio Δr, method.md §8 "collision or anti-clustering"): a shift that brings
+  // i closer than that to a neighbour at r^L, and closer than it was, is not made.
+  bool closes = false;
+  for_each_pair(c, 2.0 * guard_ratio_, i, all_neighbours, [&](const Pair& p) {
+    const double lim = guard_ratio_ * 0.5 * (c.spacing[i] + c.spacing[p.j]);
+    const double ex = p.dx - sx, ey = p.dy - sy, r2 = ex * ex + ey * ey;
+    if (r2 < lim * lim && r2 < p.r2) closes = true;
+  });
+  return closes;
 }
 
 void AleMotion::along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,

@@ -95,7 +95,7 @@ inline QualityTrace dam_break_quality(const FluidConfig& c) {
   }
   q.t_reached = s.time_s() * scale;
   q.mass_change = std::abs(s.fluid_mass_kg_m() - mass0) / mass0;
-  std::printf("dam break, motion %s: reached T = %.3f%s; min distance %.3f Δr_t, n/n0 - 1 in [%.3f, %.3f] off the "
+  std::printf("dam break, motion %s: reached T = %.3f%s; min distance %.4f Δr_t, n/n0 - 1 in [%.3f, %.3f] off the "
               "surface; %zu inserted, %zu merged, mass change %.2e\n",
               c.motion.c_str(), q.t_reached, q.failure.empty() ? "" : (" (" + q.failure + ")").c_str(), q.min_distance,
               q.nd_low, q.nd_high, q.inserted, q.merged, q.mass_change);

@@ -296,17 +296,13 @@ TEST(PointPopulation, TargetSpacingFollowsTheSpacingField) {
 }
 
 // Dam break (Martin & Moyce: a = 57.15 mm, column a × 2a in a 4a tank, a/Δr = 20, as
-// cases/dam_break.toml) in "ale" motion to T = t sqrt(2g/a) = 3: the run should go through with
-// the fluid mass conserved to 1e-12 through the insertions and merges. It does not (measured,
-// OMP_NUM_THREADS=1, `boilcht run cases/dam_break.toml --set 'fluid.motion="ale"'`): with insertion
-// and merging the run stops at t = 0.0590 s, a particle through the left wall at y = 117 mm,
-// after 1263 insertions and 686 merges (800 → 1377 fluid points by t = 0.055 s; the splits sit
-// where bulk points leave the fixed near-wall points behind and one row under the free surface);
-// without them (both ratios 0) it stops at t = 0.115 s, the kinetic energy having grown from
-// 1.6 J/m at 0.09 s to 8e4 J/m. This test (its own steps, max_dt each) stops at t = 0.0572 s, a
-// particle through the left wall at y = 94.5 mm. The ALE motion itself is the open defect (see
-// cases/README.md).
-TEST(PointPopulation, DISABLED_DamBreakInAleRunsThroughConservingMass) {
+// cases/dam_break.toml) in "ale" motion to T = t sqrt(2g/a) = 3: the run goes through with the fluid
+// mass conserved to 1e-12 through the insertions and merges. Measured (OMP_NUM_THREADS=1), with the
+// ALE defaults (near_wall "shifted", surface_shift "tangential"; the shift guard): through T = 3,
+// thousands of splits and merges, mass to ~1e-16. With near_wall "fixed" (the former rule) it
+// stopped at t = 0.057 s, a particle through the left wall: held near-wall points are left
+// behind by the fluid, which opens volume next to them (reconfiguration.cpp).
+TEST(PointPopulation, DamBreakInAleRunsThroughConservingMass) {
   constexpr double a = 0.05715;
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * a, 4.0 * a};

@@ -208,19 +208,21 @@ struct FluidConfig {
   // Computing-point motion (method.md §1, §3 steps R and C): "lagrangian" (u^c = u, pure MPS: the
   // re-configuration and convection phases do not run), "eulerian" (u^c = 0: every fluid point
   // returns to r^n and MAFL convects u, v, T from r^L), "ale" (free-surface points Lagrangian,
-  // points within the number-density radius of a wall fixed, bulk points shifted from r^L by
-  // δr = −shift_coefficient Δr² ⟨∇n⟩/n⁰, |δr| ≤ max_shift_ratio Δr).
+  // the others shifted from r^L by δr = −shift_coefficient Δr² ⟨∇n⟩/n⁰, |δr| ≤ max_shift_ratio Δr;
+  // near_wall and surface_shift below; no shift that brings a pair within collision_distance_ratio).
   std::string motion = "lagrangian";
   double shift_coefficient = 0.05;
   double max_shift_ratio = 0.2;
-  // "ale" rule for fluid points within the number-density radius of a wall (reconfiguration.cpp):
-  // "fixed" (r^{n+1} = r^n), or "tangential" (the displacement from r^n has its components along
-  // the normals of the walls in reach removed: held at their distance from the wall, Lagrangian
-  // plus shift along it).
-  std::string near_wall = "fixed";
-  // "ale" shift of bulk points next to the free surface: "full", or "tangential" (its component
-  // along the direction to the free-surface neighbours removed, Lind et al. 2012).
-  std::string surface_shift = "full";
+  // "ale" rule for the fluid points within the number-density radius of a wall (reconfiguration.cpp):
+  // "shifted" (default: like the bulk, shifted from r^L), "fixed" (r^{n+1} = r^n) or "tangential"
+  // (the displacement from r^n loses its components along the normals of the walls in reach).
+  // "fixed" and "tangential" hold points the fluid leaves behind: the ALE dam break stopped at
+  // T = 1.30 ("fixed", particle through the floor) and T = 2.70 ("tangential", population off,
+  // KE 19 J/m against 2.4 J/m in Lagrangian MPS at the same time), measured.
+  std::string near_wall = "shifted";
+  // "ale" shift of bulk points next to the free surface: "tangential" (default: its component
+  // toward the free-surface neighbours removed, Lind et al. 2012) or "full".
+  std::string surface_shift = "tangential";
   // Courant number of the convection phase, q = |u^a|Δt/Δr ≤ this (≤ 1: one upstream cell); the
   // time step keeps q ≤ it for u^a = u, and a step that exceeds it fails.
   double mafl_max_courant = 0.5;
