@@ -34,9 +34,9 @@ TEST(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
 
 // The particle-quality target: ALE keeps the smallest distance above 0.5 Δr_t and the
 // number-density spread below that of Lagrangian MPS. Not met (measured, OMP_NUM_THREADS=1):
-//   lagrangian:            min 0.500 Δr_t (the collision model's distance), n/n⁰ − 1 in [-0.001, 0.453]
-//   ale, population off:   min 0.500 Δr_t, n/n⁰ − 1 in [-0.087, 0.470]
-//   ale, default population (4931 splits, 4378 merges): min 0.167 Δr_t, n/n⁰ − 1 in [-0.123, 2.692]
+//   lagrangian:            min 0.5001 Δr_t (the collision model's distance), n/n⁰ − 1 in [-0.001, 0.453]
+//   ale, population off:   min 0.5002 Δr_t, n/n⁰ − 1 in [-0.087, 0.470] (spread 0.557 > 0.454)
+//   ale, default population (4931 splits, 4378 merges): min 0.1673 Δr_t, n/n⁰ − 1 in [-0.123, 2.692]
 // Without population the smallest distance is that of the Lagrangian collision model on a
 // free-surface pair (the shift guard keeps the shift from closing pairs further) and the largest n
 // (T ≈ 1.7 near the lower-left corner) is as high as Lagrangian MPS's; with population the split
