@@ -66,8 +66,8 @@ TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
 
 // ALE motion at 20 × 20 (no free surface: every point is shifted from r^L; population off, the
 // resting pressure scheme, neumann walls with γ = 0.2, because the points are not returned to
-// r^n; shift C = 0.2). Runs to t = 12 L/U (it stopped at t ≈ 0.22 s with the former near-wall
-// "fixed" rule) but misses Ghia, measured (OMP_NUM_THREADS=1; max |u − u_Ghia|/U, |v − v_Ghia|/U,
+// r^n; shift C = 0.2). Runs to t = 12 L/U (reported stopping at t ≈ 0.22 s with the former
+// near-wall "fixed" rule) but misses Ghia, measured (OMP_NUM_THREADS=1; max |u − u_Ghia|/U, |v − v_Ghia|/U,
 // KE(12)/KE(10) − 1): C = 0.2: 4.4 %, 6.0 %, −5.9e-4; C = 0.05: 19.9 %, 12.1 %, 7.5e-2 (not
 // steady); C = 0.5: 23.1 %, 9.3 %, 5.0e-3. With truncated walls and γ = 0 (the Eulerian scheme)
 // and C = 0.05, before the shift guard, a particle left through the lid corner at t = 3.2 s.

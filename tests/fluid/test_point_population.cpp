@@ -299,8 +299,8 @@ TEST(PointPopulation, TargetSpacingFollowsTheSpacingField) {
 // cases/dam_break.toml) in "ale" motion to T = t sqrt(2g/a) = 3: the run goes through with the fluid
 // mass conserved to 1e-12 through the insertions and merges. Measured (OMP_NUM_THREADS=1), with the
 // ALE defaults (near_wall "shifted", surface_shift "tangential"; the shift guard): through T = 3,
-// 4931 splits and 4378 merges, mass change 4.1e-16. With near_wall "fixed" (the former rule) it
-// stopped at t = 0.057 s, a particle through the left wall: held near-wall points are left
+// 4931 splits and 4378 merges, mass change 4.1e-16. With near_wall "fixed" (the former rule) this
+// test stopped at t = 0.0572 s, a particle through the left wall: held near-wall points are left
 // behind by the fluid, which opens volume next to them (reconfiguration.cpp).
 TEST(PointPopulation, DamBreakInAleRunsThroughConservingMass) {
   constexpr double a = 0.05715;
