@@ -111,7 +111,10 @@ void AleMotion::shift(std::size_t i, double dr, double n0, double& sx, double& s
 bool AleMotion::closes_a_pair(const Cloud& c, std::size_t i, double sx, double sy) const {
   // The shift must not undo the collision model of the Lagrangian phase (pairs kept beyond
   // collision_distance_ratio Δr, method.md §8 "collision or anti-clustering"): a shift that brings
-  // i closer than that to a neighbour at r^L, and closer than it was, is not made.
+  // i closer than that to a neighbour at r^L, and closer than it was, is not made. Measured: the
+  // ALE dam break with the default population stopped at T = 1.35 without it and runs through
+  // T = 3 with it; without population the smallest distance went 0.424 → 0.5002 Δr_t; the ALE
+  // cavity (20 × 20, C = 0.2) 11.6 % / 6.6 % → 4.4 % / 6.0 % against Ghia.
   bool closes = false;
   for_each_pair(c, 2.0 * guard_ratio_, i, all_neighbours, [&](const Pair& p) {
     const double lim = guard_ratio_ * 0.5 * (c.spacing[i] + c.spacing[p.j]);
@@ -124,9 +127,11 @@ bool AleMotion::closes_a_pair(const Cloud& c, std::size_t i, double sx, double s
 void AleMotion::along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
                               double& sy) const {
   // Next to the free surface ⟨∇n⟩ is the surface's own deficit, not a spacing error: the shift
-  // would push the row under the surface into the (Lagrangian) surface points and open a gap one
-  // row down. Its component along the surface normal is removed (Lind et al. 2012, method.md §8),
-  // the normal taken toward the free-surface neighbours, Σ (r_j − r_i) w_ij.
+  // pushes the row under the surface into the (Lagrangian) surface points. Its component along
+  // the surface normal is removed (Lind et al. 2012, method.md §8), the normal taken toward the
+  // free-surface neighbours, Σ (r_j − r_i) w_ij. Measured (ALE dam break to T = 3, population
+  // off, before the pair guard): smallest distance 0.270 → 0.424 Δr_t, largest n/n⁰ − 1 off the
+  // surface 0.861 → 0.470.
   double ex = 0.0, ey = 0.0;
   auto on_surface = [&](std::size_t j) { return ps.kind[j] == Kind::fluid && ps.free_surface[j] != 0; };
   for_each_pair(c, k_nd, i, on_surface, [&](const Pair& p) {
@@ -145,8 +150,9 @@ void AleMotion::hold_wall_distance(const ParticleSet& ps, const Cloud& c, std::s
   // "tangential" near-wall rule: the displacement from r^n loses its component along the normal of
   // every wall particle in reach (two walls at a corner: fixed). The point keeps its distance
   // from the wall, as the "fixed boundaries in Eulerian coordinates" of method.md §3 R ask in the
-  // normal direction, but follows the flow along the wall, so that no volume opens between it
-  // and the bulk points that do follow the flow.
+  // normal direction, but follows the flow along the wall. Not enough, measured: the ALE dam
+  // break still stopped, at T = 1.56 with the population (a particle through the left wall) and
+  // at T = 2.70 without (KE 19 J/m against 2.4 J/m in Lagrangian MPS).
   double dx = c.periodicity.dx(xo, xn), dy = yn - yo;
   auto is_solid = [&](std::size_t j) { return ps.kind[j] != Kind::fluid; };
   for_each_pair(c, k_nd, i, is_solid, [&](const Pair& p) {
