@@ -21,7 +21,10 @@ void expect_better_than_lagrangian(const dam::QualityTrace& ale, const dam::Qual
 }  // namespace
 
 // The ALE dam break runs through T = 3 (with the default population and without it); the fluid
-// mass is conserved to 1e-12 through the insertions and merges.
+// mass is conserved to 1e-12 through the insertions and merges. Fragile with the population,
+// measured: the same dam break with insert_spacing_ratio = 2 stops at T = 1.86 here, and
+// `boilcht run cases/dam_break.toml --set 'fluid.motion="ale"'` (steps clipped to output frames)
+// stops at t = 0.116 s (T = 2.15) with the defaults; without population both run through.
 TEST(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
   FluidConfig c = dam::dam_break_config("ale");
   const dam::QualityTrace ale = dam::dam_break_quality(c);
