@@ -14,6 +14,10 @@ Motion motion_mode(const FluidConfig& c) {
     throw ConfigError("fluid: shift_coefficient must be a finite value >= 0");
   if (!(c.max_shift_ratio >= 0.0 && c.max_shift_ratio <= c.mafl_max_courant))
     throw ConfigError("fluid: max_shift_ratio must lie in [0, mafl_max_courant] (q of a shifted point is |δr|/Δr)");
+  if (c.near_wall != "fixed" && c.near_wall != "tangential" && c.near_wall != "shifted")
+    throw ConfigError("fluid: near_wall must be \"fixed\", \"tangential\" or \"shifted\" (got \"" + c.near_wall + "\")");
+  if (c.surface_shift != "full" && c.surface_shift != "tangential")
+    throw ConfigError("fluid: surface_shift must be \"full\" or \"tangential\" (got \"" + c.surface_shift + "\")");
   if (c.motion == "lagrangian") return Motion::lagrangian;
   if (c.motion == "eulerian") return Motion::eulerian;
   if (c.motion == "ale") return Motion::ale;
@@ -25,6 +29,10 @@ AleMotion::AleMotion(const FluidConfig& c)
       shift_coefficient_(c.shift_coefficient),
       max_shift_ratio_(c.max_shift_ratio),
       max_courant_(c.mafl_max_courant),
+      guard_ratio_(c.collision_distance_ratio),
+      fixed_near_wall_(c.near_wall == "fixed"),
+      tangential_near_wall_(c.near_wall == "tangential"),
+      tangential_near_surface_(c.surface_shift == "tangential"),
       free_slip_(free_slip_sides(c)) {}
 
 void AleMotion::resize(std::size_t n) {
@@ -61,26 +69,20 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
   for (std::size_t i = 0; i < n; ++i) {
     double xn = ps.x[i], yn = ps.y[i];  // solids, and Lagrangian free-surface points: r^L
     if (ps.kind[i] == Kind::fluid) {
-      bool fixed = motion_ == Motion::eulerian;
+      bool fixed = motion_ == Motion::eulerian, near_wall = false;
       if (motion_ == Motion::ale && !ps.free_surface[i]) {
-        bool near_wall = false;
         for_each_pair(c, k_nd, i, is_solid, [&](const Pair&) { near_wall = true; });
-        if (near_wall) {
-          fixed = true;
-        } else {
-          // Shift toward uniform spacing (method.md §3 R; particle shifting, Xu et al. 2009):
-          // δr = −C Δr² ⟨∇n⟩/n⁰, capped so that q = |δr|/Δr ≤ max_shift_ratio.
+        fixed = near_wall && fixed_near_wall_;
+        if (!fixed) {
           const double dr = ps.spacing[i];
-          double sx = -shift_coefficient_ * dr * dr * gnx_[i] / n0;
-          double sy = -shift_coefficient_ * dr * dr * gny_[i] / n0;
-          const double s = std::hypot(sx, sy), cap = max_shift_ratio_ * dr;
-          if (s > cap) {
-            sx *= cap / s;
-            sy *= cap / s;
-          }
+          double sx = 0.0, sy = 0.0;
+          shift(i, dr, n0, sx, sy);
+          if (tangential_near_surface_) along_surface(ps, c, i, k_nd, sx, sy);
+          if (closes_a_pair(c, i, sx, sy)) sx = sy = 0.0;
           xn = periodicity.wrap(ps.x[i] + sx);
           yn = ps.y[i] + sy;
         }
+        if (near_wall && tangential_near_wall_) hold_wall_distance(ps, c, i, k_nd, x_n[i], y_n[i], xn, yn);
       }
       if (fixed) {
         xn = x_n[i];
@@ -92,6 +94,75 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
     disp_x_[i] = periodicity.dx(ps.x[i], xn);
     disp_y_[i] = yn - ps.y[i];
   }
+}
+
+void AleMotion::shift(std::size_t i, double dr, double n0, double& sx, double& sy) const {
+  // Shift toward uniform spacing (method.md §3 R; particle shifting, Xu et al. 2009):
+  // δr = −C Δr² ⟨∇n⟩/n⁰, capped so that q = |δr|/Δr ≤ max_shift_ratio.
+  sx = -shift_coefficient_ * dr * dr * gnx_[i] / n0;
+  sy = -shift_coefficient_ * dr * dr * gny_[i] / n0;
+  const double s = std::hypot(sx, sy), cap = max_shift_ratio_ * dr;
+  if (s > cap) {
+    sx *= cap / s;
+    sy *= cap / s;
+  }
+}
+
+bool AleMotion::closes_a_pair(const Cloud& c, std::size_t i, double sx, double sy) const {
+  // The shift must not undo the collision model of the Lagrangian phase (pairs kept beyond
+  // collision_distance_ratio Δr, method.md §8 "collision or anti-clustering"): a shift that brings
+  // i closer than that to a neighbour at r^L, and closer than it was, is not made. Measured: the
+  // ALE dam break with the default population stopped at T = 1.35 without it and runs through
+  // T = 3 with it; without population the smallest distance went 0.424 → 0.5002 Δr_t; the ALE
+  // cavity (20 × 20, C = 0.2) 11.6 % / 6.6 % → 4.4 % / 6.0 % against Ghia.
+  bool closes = false;
+  for_each_pair(c, 2.0 * guard_ratio_, i, all_neighbours, [&](const Pair& p) {
+    const double lim = guard_ratio_ * 0.5 * (c.spacing[i] + c.spacing[p.j]);
+    const double ex = p.dx - sx, ey = p.dy - sy, r2 = ex * ex + ey * ey;
+    if (r2 < lim * lim && r2 < p.r2) closes = true;
+  });
+  return closes;
+}
+
+void AleMotion::along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
+                              double& sy) const {
+  // Next to the free surface ⟨∇n⟩ is the surface's own deficit, not a spacing error: the shift
+  // pushes the row under the surface into the (Lagrangian) surface points. Its component along
+  // the surface normal is removed (Lind et al. 2012, method.md §8), the normal taken toward the
+  // free-surface neighbours, Σ (r_j − r_i) w_ij. Measured (ALE dam break to T = 3, population
+  // off, before the pair guard): smallest distance 0.270 → 0.424 Δr_t, largest n/n⁰ − 1 off the
+  // surface 0.861 → 0.470.
+  double ex = 0.0, ey = 0.0;
+  auto on_surface = [&](std::size_t j) { return ps.kind[j] == Kind::fluid && ps.free_surface[j] != 0; };
+  for_each_pair(c, k_nd, i, on_surface, [&](const Pair& p) {
+    ex += p.dx * p.w;
+    ey += p.dy * p.w;
+  });
+  const double e = std::hypot(ex, ey);
+  if (!(e > 0.0)) return;
+  const double d = (sx * ex + sy * ey) / (e * e);
+  sx -= d * ex;
+  sy -= d * ey;
+}
+
+void AleMotion::hold_wall_distance(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double xo,
+                                   double yo, double& xn, double& yn) const {
+  // "tangential" near-wall rule: the displacement from r^n loses its component along the normal of
+  // every wall particle in reach (two walls at a corner: fixed). The point keeps its distance
+  // from the wall, as the "fixed boundaries in Eulerian coordinates" of method.md §3 R ask in the
+  // normal direction, but follows the flow along the wall. Not enough, measured: the ALE dam
+  // break still stopped, at T = 1.56 with the population (a particle through the left wall) and
+  // at T = 2.70 without (KE 19 J/m against 2.4 J/m in Lagrangian MPS).
+  double dx = c.periodicity.dx(xo, xn), dy = yn - yo;
+  auto is_solid = [&](std::size_t j) { return ps.kind[j] != Kind::fluid; };
+  for_each_pair(c, k_nd, i, is_solid, [&](const Pair& p) {
+    const double nx = ps.wall_normal_x[p.j], ny = ps.wall_normal_y[p.j];
+    const double d = dx * nx + dy * ny;  // n is a unit vector, or 0 at a corner particle
+    dx -= d * nx;
+    dy -= d * ny;
+  });
+  xn = c.periodicity.wrap(xo + dx);
+  yn = yo + dy;
 }
 
 }  // namespace boilcht::fluid

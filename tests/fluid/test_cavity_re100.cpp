@@ -22,8 +22,7 @@ namespace cavity = boilcht::fluid::testing;
 
 namespace {
 
-cavity::CavityError run_cavity(int n_per_side) {
-  FluidConfig c = cavity::lid_driven_cavity(n_per_side, 100.0, "eulerian");
+cavity::CavityError run_cavity(FluidConfig c, int n_per_side) {
   c.liquid.sound_speed_m_s = 1.0;
   const cavity::GhiaProfiles ghia = cavity::read_ghia(std::string(BOILCHT_REFERENCE_DIR) + "/ghia1982_cavity_re100.csv");
   FluidSolver s(c);
@@ -40,9 +39,9 @@ cavity::CavityError run_cavity(int n_per_side) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const cavity::CavityError e = cavity::cavity_error(s.particles(), ghia, true);
-  std::printf("cavity Re = 100, %d x %d = %zu fluid particles (%zu in all), %ld steps to t = 12 L/U, %.1f s wall: "
+  std::printf("cavity Re = 100, motion %s, %d x %d = %zu fluid particles (%zu in all), %ld steps to t = 12 L/U, %.1f s wall: "
               "max |u - u_Ghia|/U = %.4f, max |v - v_Ghia|/U = %.4f, KE(12)/KE(10) - 1 = %.1e\n",
-              n_per_side, n_per_side, s.fluid_particle_count(), s.particles().size(), steps, wall, e.u, e.v,
+              c.motion.c_str(), n_per_side, n_per_side, s.fluid_particle_count(), s.particles().size(), steps, wall, e.u, e.v,
               s.kinetic_energy_J_m() / ke10 - 1.0);
   EXPECT_LT(std::abs(s.kinetic_energy_J_m() / ke10 - 1.0), 1e-2);  // steady
   return e;
@@ -52,7 +51,7 @@ cavity::CavityError run_cavity(int n_per_side) {
 
 // 20 × 20 particles (~30 s at one thread).
 TEST(CavityRe100, EulerianCentrelinesMatchGhia) {
-  const cavity::CavityError e = run_cavity(20);
+  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(20, 100.0, "eulerian"), 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
 }
@@ -60,7 +59,25 @@ TEST(CavityRe100, EulerianCentrelinesMatchGhia) {
 // 40 × 40 particles, the resolution of cases/cavity_re100.toml (~2 min at one thread): run with
 // --gtest_also_run_disabled_tests --gtest_filter='*Fine*'.
 TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
-  const cavity::CavityError e = run_cavity(40);
+  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(40, 100.0, "eulerian"), 40);
+  EXPECT_LT(e.u, 0.03);
+  EXPECT_LT(e.v, 0.03);
+}
+
+// ALE motion at 20 × 20 (no free surface: every point is shifted from r^L; population off, the
+// resting pressure scheme, neumann walls with γ = 0.2, because the points are not returned to
+// r^n; shift C = 0.2). Runs to t = 12 L/U (reported stopping at t ≈ 0.22 s with the former
+// near-wall "fixed" rule) but misses Ghia, measured (OMP_NUM_THREADS=1; max |u − u_Ghia|/U, |v − v_Ghia|/U,
+// KE(12)/KE(10) − 1): C = 0.2: 4.4 %, 6.0 %, −5.9e-4; C = 0.05: 19.9 %, 12.1 %, 7.5e-2 (not
+// steady); C = 0.5: 23.1 %, 9.3 %, 5.0e-3. With truncated walls and γ = 0 (the Eulerian scheme)
+// and C = 0.05, before the shift guard, a particle left through the lid corner at t = 3.2 s.
+TEST(CavityRe100, DISABLED_AleCentrelinesMatchGhia) {
+  FluidConfig c = cavity::lid_driven_cavity(20, 100.0, "ale");
+  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.wall_pressure = "neumann";
+  c.source_relaxation = 0.2;
+  c.shift_coefficient = 0.2;
+  const cavity::CavityError e = run_cavity(c, 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
 }
