@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,15 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw ConfigError("fluid: " + what);
 }
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+// A model chosen by name: `value` must be one of `names`; the message lists them.
+void require_one_of(const std::string& value, std::initializer_list<const char*> names, const char* key) {
+  std::string list;
+  for (const char* n : names) {
+    if (value == n) return;
+    list += (list.empty() ? "\"" : " or \"") + std::string(n) + "\"";
+  }
+  throw ConfigError("fluid: " + std::string(key) + " must be " + list + " (got \"" + value + "\")");
+}
 
 bool graded(const FluidConfig& c) { return c.spacing_field.kind == "graded"; }
 GradedSpacing graded_spec(const FluidConfig& c) {
@@ -37,28 +47,19 @@ void validate(const FluidConfig& c) {
               c.re_laplacian < 10.0,
           "kernel radius ratios must lie in (1, 10)");
   (void)make_kernel(c.kernel);
-  require(c.viscous_stress == "laplacian" || c.viscous_stress == "full",
-          "viscous_stress must be \"laplacian\" or \"full\"");
-  require(c.laplacian_normalisation == "reference" || c.laplacian_normalisation == "local",
-          "laplacian_normalisation must be \"reference\" or \"local\"");
-  require(c.pressure_source == "mixed" || c.pressure_source == "number_density",
-          "pressure_source must be \"mixed\" or \"number_density\"");
-  require(c.wall_pressure == "truncated" || c.wall_pressure == "neumann",
-          "wall_pressure must be \"truncated\" or \"neumann\"");
-  require(c.pressure_gradient == "stabilised" || c.pressure_gradient == "corrected",
-          "pressure_gradient must be \"stabilised\" or \"corrected\"");
-  require(c.pressure_laplacian == "pair_average" || c.pressure_laplacian == "conservative",
-          "pressure_laplacian must be \"pair_average\" or \"conservative\"");
-  require(c.pressure_first_moment == "none" || c.pressure_first_moment == "hydrostatic",
-          "pressure_first_moment must be \"none\" or \"hydrostatic\"");
-  require(c.source_reference == "lattice" || c.source_reference == "initial",
-          "source_reference must be \"lattice\" or \"initial\"");
+  require_one_of(c.viscous_stress, {"laplacian", "full"}, "viscous_stress");
+  require_one_of(c.laplacian_normalisation, {"reference", "local"}, "laplacian_normalisation");
+  require_one_of(c.pressure_source, {"mixed", "number_density"}, "pressure_source");
+  require_one_of(c.wall_pressure, {"truncated", "neumann"}, "wall_pressure");
+  require_one_of(c.pressure_gradient, {"stabilised", "corrected"}, "pressure_gradient");
+  require_one_of(c.pressure_laplacian, {"pair_average", "conservative"}, "pressure_laplacian");
+  require_one_of(c.pressure_first_moment, {"none", "hydrostatic"}, "pressure_first_moment");
+  require_one_of(c.source_reference, {"lattice", "initial"}, "source_reference");
   require(c.source_reference == "lattice" || c.motion != "ale" ||
               (c.insert_spacing_ratio == 0.0 && c.merge_spacing_ratio == 0.0),
           "source_reference = \"initial\" with motion = \"ale\" needs insert_spacing_ratio = merge_spacing_ratio = 0 "
           "(an inserted or merged point has no initial number density)");
-  require(c.surface_rule == "either" || c.surface_rule == "both",
-          "surface_rule must be \"either\" or \"both\"");
+  require_one_of(c.surface_rule, {"either", "both"}, "surface_rule");
   require(c.surface_asymmetry_min >= 0.0 && c.surface_beta_isolated >= 0.0 &&
               c.surface_beta_isolated <= c.surface_beta,
           "surface_asymmetry_min must be >= 0 and surface_beta_isolated lie in [0, surface_beta]");
