@@ -71,6 +71,8 @@ TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
 // KE(12)/KE(10) − 1): C = 0.2: 4.4 %, 6.0 %, −5.9e-4; C = 0.05: 19.9 %, 12.1 %, 7.5e-2 (not
 // steady); C = 0.5: 23.1 %, 9.3 %, 5.0e-3. With truncated walls and γ = 0 (the Eulerian scheme)
 // and C = 0.05, before the shift guard, a particle left through the lid corner at t = 3.2 s.
+// At 40 × 40 (C = 0.2, same scheme, scratch driver, 97 s): 9.8 %, 5.5 %, KE(12)/KE(10) − 1 =
+// −1.9e-2 — worse than 20 × 20 and not steady, so the ALE error does not converge with resolution.
 TEST(CavityRe100, DISABLED_AleCentrelinesMatchGhia) {
   FluidConfig c = cavity::lid_driven_cavity(20, 100.0, "ale");
   c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
