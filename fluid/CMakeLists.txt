@@ -13,7 +13,20 @@ add_library(boilcht_fluid
   src/reconfiguration.cpp
   src/convection_phase.cpp
   src/point_population.cpp
-  src/fluid_solver.cpp)
+  src/fluid_solver.cpp
+  src/neighbour_update.cpp
+  src/number_density.cpp
+  src/free_surface.cpp
+  src/interface_particles.cpp
+  src/capillary_jump.cpp
+  src/conduction.cpp
+  src/viscous_prediction.cpp
+  src/pressure_equation.cpp
+  src/pressure_correction.cpp
+  src/collisions.cpp
+  src/ale_phases.cpp
+  src/state_check.cpp
+  src/time_step_limits.cpp)
 add_library(boilcht::fluid ALIAS boilcht_fluid)
 target_include_directories(boilcht_fluid
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,6 +1,6 @@
 // Interface geometry for surface tension (seed eq. 14, method.md §4): the solver applies σκ as a
-// ghost-fluid pressure jump across liquid–vapour pairs (fluid_solver.cpp, capillary_jump), with κ
-// from here. Stand-alone operator on a Cloud:
+// ghost-fluid pressure jump across liquid–vapour pairs (fluid_solver_impl.hpp, capillary_jump),
+// with κ from here. Stand-alone operator on a Cloud:
 //   colour      C_i = 1 for liquid, 0 for vapour (fluid particles only; solids carry no colour),
 //               optionally kernel-averaged
 //   gradient    ∇C_i by the corrected gradient (operators.hpp), the operator of the pressure

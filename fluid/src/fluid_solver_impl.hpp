@@ -1,0 +1,155 @@
+// FluidSolver::Impl: the state of one MPS-MAFL fluid and the phases of its step (method.md §3,
+// step L). Private to the fluid module; each phase is defined in the file named for it.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Sparse>
+
+#include "ale_motion.hpp"
+#include "boilcht/fluid/fluid.hpp"
+#include "kernel.hpp"
+#include "neighbour_search.hpp"
+#include "operators.hpp"
+#include "point_population.hpp"
+#include "pressure_poisson.hpp"
+#include "setup.hpp"
+#include "surface_tension.hpp"
+
+namespace boilcht::fluid {
+
+struct FluidSolver::Impl {
+  FluidConfig cfg;
+  Kernel kernel;
+  ParticleSet ps;
+  Periodicity periodicity;
+  NeighbourList neighbours;
+  std::unique_ptr<PressureLinearSolver> linear_solver;
+  double k_nd, k_lap, skin_ratio = 0.5;
+  LatticeValues lat_nd, lat_lap;
+  double time = 0.0;
+  StepStats stats;
+  bool neumann_walls = false;  // cfg.wall_pressure == "neumann"
+  bool corrected_gradient = false;  // cfg.pressure_gradient == "corrected"
+  bool surface_both = false;  // cfg.surface_rule == "both"
+  bool two_phase = false;     // vapour particles present: interface, surface tension, pair densities
+  std::array<bool, 5> free_slip_side{};  // by Side: the wall is left out of the viscous sum
+  bool full_stress = false;   // cfg.viscous_stress == "full" and two phases present
+  InterfaceGeometry interface_geometry_;
+  SurfaceTensionOptions surface_tension_options;
+
+  // Work arrays (length N).
+  std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
+  std::vector<double> x0, y0, u_star, v_star, div, asym;
+  std::vector<double> wall_heat, du, dv, jump_curvature;
+  std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
+  std::vector<std::int32_t> unknown;
+  // Fluid particle off the free surface or next to one that is: part of a liquid body, not a
+  // splash (detect_free_surface).
+  std::vector<std::uint8_t> attached;
+  // Phase on either side of a capillary jump: a fluid particle's own; a wall particle's, the
+  // phase of the fluid over it (capillary_curvature).
+  std::vector<Phase> jump_phase;
+  std::vector<double> built_x, built_y;  // positions of the last neighbour build
+  Eigen::VectorXd rhs, sol;
+  SparseMatrixR matrix;
+  AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
+  PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
+
+  explicit Impl(const FluidConfig& c);
+
+  // Set-up and bookkeeping (fluid_solver.cpp).
+  void size_work_arrays();
+  void put_solids_first();
+  void step(double dt);
+
+  static double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+  static double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+  Cloud cloud() const { return Cloud{ps.x, ps.y, ps.spacing, &neighbours, periodicity, kernel}; }
+  bool is_solid(std::size_t j) const { return ps.kind[j] != Kind::fluid; }
+  double gx() const { return cfg.gravity_x_m_s2; }
+  double gy() const { return cfg.gravity_y_m_s2; }
+
+  // ---- The phases of the step, one file each ----
+  // neighbour_update.cpp
+  void search();
+  void refresh_neighbours_if_needed(double dt);
+  // number_density.cpp
+  void compute_number_density();
+  // free_surface.cpp
+  void detect_free_surface();
+  // interface_particles.cpp
+  void detect_interface();
+  // capillary_jump.cpp
+  void capillary_curvature();
+  // conduction.cpp
+  double pair_heat_rate(std::size_t i_fluid, std::size_t j, double w) const;
+  bool conducts(std::size_t j) const;
+  void conduct_heat(double dt);
+  // viscous_prediction.cpp
+  void interface_viscous_stress();
+  void predict(double dt);
+  // pressure_equation.cpp
+  double pair_density_sum(std::size_t i, std::size_t j) const;
+  void solve_pressure(double dt);
+  // pressure_correction.cpp
+  double pair_density_weight(std::size_t i, std::size_t j) const;
+  double pressure_seen_by(std::size_t i, std::size_t j) const;
+  static constexpr double kSurfaceRepulsionRange = 0.9;  // see corrected_pressure_gradient
+  void corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin, double& gpx,
+                                   double& gpy) const;
+  void correct(double dt);
+  // collisions.cpp
+  void collide(double dt);
+  // ale_phases.cpp
+  void mirror_wall_velocity();
+  void reconfigure_and_convect(double dt);
+  void populate();
+  // state_check.cpp
+  void check_state() const;
+  // time_step_limits.cpp
+  void check_time_step(double dt) const;
+  double capillary_limit() const;
+  double max_dt() const;
+
+  // Shared by several phases (capillary jump: pressure equation and correction; wall mirror:
+  // conduction, prediction, convection).
+  // J_ij = P_j − P_i of a resting interface between fluid particles i and j (0 within a phase,
+  // for solids and without surface tension); antisymmetric, so the pressure matrix stays symmetric.
+  // Wall particles take part with the phase of the fluid over them (jump_phase), in their own
+  // rows and as seen by fluid particles alike, so J stays antisymmetric; dummies never. (With the
+  // walls' stored phase, liquid, tested on j only, a wall row under a bubble saw its vapour
+  // neighbours across a jump that the vapour rows did not see, took the liquid's pressure, and
+  // sucked the vapour into the wall at ~20 m/s in the first step; ρ_l/ρ_v = 1604, measured.)
+  double capillary_jump(std::size_t i, std::size_t j) const {
+    if (!two_phase || ps.kind[i] == Kind::dummy || ps.kind[j] == Kind::dummy ||
+        jump_phase[j] == jump_phase[i] || cfg.surface_tension_N_m <= 0.0)
+      return 0.0;
+    const double ki = jump_curvature[i], kj = jump_curvature[j];
+    const double kappa = ki != 0.0 && kj != 0.0 ? 0.5 * (ki + kj) : ki + kj;
+    return cfg.surface_tension_N_m * kappa * (jump_phase[j] == Phase::liquid ? 1.0 : -1.0);
+  }
+
+  // Velocity a solid particle j shows to fluid particle i in the viscous term: no-slip mirrors
+  // the fluid velocity about the wall surface (u_j = u_w − (d_j/d_i)(u_i − u_w), Morris et al.
+  // 1997, ratio capped), free-slip drops the wall from the viscous sum.
+  static constexpr double kMirrorCap = 4.0;
+  double mirror_ratio(std::size_t i, std::size_t j) const {
+    const double nxw = ps.wall_normal_x[j], nyw = ps.wall_normal_y[j];
+    if (nxw == 0.0 && nyw == 0.0) return 0.0;
+    const double di = periodicity.dx(ps.x[j], ps.x[i]) * nxw + (ps.y[i] - ps.y[j]) * nyw - ps.wall_depth[j];
+    const double floor_d = 0.25 * ps.spacing[i];
+    return std::min(ps.wall_depth[j] / std::max(di, floor_d), kMirrorCap);
+  }
+};
+
+}  // namespace boilcht::fluid

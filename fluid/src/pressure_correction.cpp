@@ -1,0 +1,128 @@
+// FluidSolver, pressure-gradient correction: u^{n+1} = u* − (Δt/ρ)⟨∇P⟩, r^{n+1}.
+#include <algorithm>
+#include <cmath>
+
+#include "fluid_solver_impl.hpp"
+
+namespace boilcht::fluid {
+
+// Pair weight of a pressure or capillary difference seen by particle i: 2ρ_i/(ρ_i + ρ_j), so
+// that ⟨(1/ρ)∇P⟩_i uses the pair density (ρ_i + ρ_j)/2 of the pressure equation's coefficient
+// 2/(ρ_i + ρ_j); exactly 1 within one phase and for solids.
+double FluidSolver::Impl::pair_density_weight(std::size_t i, std::size_t j) const {
+  if (ps.kind[j] != Kind::fluid || ps.density[j] == ps.density[i]) return 1.0;
+  return 2.0 * ps.density[i] / (ps.density[i] + ps.density[j]);
+}
+
+// Pressure that particle i sees on neighbour j in the gradient: a dummy carries i's pressure
+// extrapolated hydrostatically, P_d = P_i + ρ_i g·(r_d − r_i) (the Neumann condition
+// ∂P/∂n = ρ g·n of a fixed wall); so does a P = 0 wall particle above the liquid when i belongs
+// to a liquid body ("neumann" walls): its stored 0 next to the dummies' extrapolation bent the
+// linear fit of the contact-line particle and pushed it off the wall, the start of the tank's
+// surface motion (hydrostatic tank, Δr = 5 mm: KE 2e-4 → 2e-6 J/m with the surface-particle
+// rule of corrected_pressure_gradient, measured). A splash particle keeps the stored 0: with
+// only ghosts around it, it floated on their hydrostatic field and slid into the wall (dam
+// break a/Δr = 40, t = 0.06 s). A particle of the other phase: its pressure less the capillary
+// jump (ghost fluid, capillary_jump).
+double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
+  const bool ghost = ps.kind[j] == Kind::dummy ||
+                     (ps.kind[j] == Kind::wall && neumann_walls && ps.free_surface[j] && attached[i]);
+  if (!ghost) return ps.pressure[j] - capillary_jump(i, j);
+  const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+  return ps.pressure[i] + ps.density[i] * (gx() * dx + gy() * dy);
+}
+
+// "corrected" pressure gradient at fluid particle i (neighbours as in the stabilised form,
+// dummies carrying the hydrostatic extrapolation of pressure_seen_by):
+//   ⟨∇P⟩_i = C_i Σ (P_j − P_i) r_ij/r_ij² w_ij + (d/n⁰)(P_i − P̌_i) Σ r_ij/r_ij² w_ij,
+//   C_i = [Σ r_ij⊗r_ij/r_ij² w_ij]⁻¹ (Khayyer & Gotoh 2011),  P̌_i = min(P_i, min_j [P_j − ρ_i g·(r_j − r_i)]).
+// The first term is exact for a linear field on any arrangement, so a hydrostatic pressure
+// balances gravity exactly; the second is the repulsion of the stabilised form built from the
+// deviation from hydrostatic only: it vanishes at hydrostatic rest, where the full P_i − min_j P_j
+// (≈ 2ρ|g|Δr) gives the square lattice a negative shear stiffness (adjacent columns slide
+// vertically against each other, growth rate ≈ 0.7 sqrt(|g|/Δr), measured), and keeps particles
+// apart in flow.
+// On a free-surface particle of a liquid body the repulsion acts only through the neighbours
+// closer than kSurfaceRepulsionRange ½(Δr_i + Δr_j) (0.9: below the lattice distance, which at
+// exactly 1 switched pairs in and out with round-off): its P_i = 0 is imposed, so Σ r_ij/r_ij² w_ij over
+// the one-sided neighbourhood measures that one-sidedness, not a compression; at the contact
+// line it pushed the particle off the wall and lifted the surface row (hydrostatic tank). With
+// no repulsion at all, surface points closing up in a straining flow blew up (ALE stretching
+// block, t = 0.053 s). A splash particle keeps the full form: it is what keeps it off the walls.
+// Falls back to the stabilised form where C_i is singular.
+void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin,
+                                                    double& gpx, double& gpy) const {
+  const double pi = ps.pressure[i];
+  double axx = 0.0, axy = 0.0, ayy = 0.0, bx = 0.0, by = 0.0, sx = 0.0, sy = 0.0, pdev = pi;
+  const bool close_only = ps.free_surface[i] && attached[i];
+  for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+    const double pj = pressure_seen_by(i, p.j);
+    const double hydro = pj - ps.density[i] * (gx() * p.dx + gy() * p.dy);
+    // Across the interface pj is the ghost pressure (capillary jump removed), and the
+    // deviation carries the pair-density weight of the gradient term, so that a vapour
+    // particle is pushed by ~(P_i − P_j)/ρ̄_ij, not /ρ_v. Without cross-phase repulsion the two
+    // phases interpenetrated at ρ_l/ρ_v = 10 (Ca 1.25e-3, drift 0.62 Δr after 1000 steps);
+    // unweighted, a vapour particle left the domain within 3 steps at 1604 (static bubble,
+    // R = 10 Δr, measured).
+    const double wr = pair_density_weight(i, p.j);
+    pdev = std::min(pdev, wr == 1.0 ? hydro : pi - wr * (pi - hydro));
+    const double f = p.w / p.r2;
+    axx += f * p.dx * p.dx;
+    axy += f * p.dx * p.dy;
+    ayy += f * p.dy * p.dy;
+    const double dp = pair_density_weight(i, p.j) * (pj - pi);
+    bx += dp * f * p.dx;
+    by += dp * f * p.dy;
+    const double sij = kSurfaceRepulsionRange * 0.5 * (ps.spacing[i] + ps.spacing[p.j]);
+    if (!close_only || p.r2 < sij * sij) {
+      sx += f * p.dx;
+      sy += f * p.dy;
+    }
+  });
+  const double det = axx * ayy - axy * axy;
+  if (!(det > 1e-12 * axx * ayy)) {
+    auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
+    gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
+    return;
+  }
+  const double rep = kDim / lat_nd.n0 * (pi - pdev);
+  gpx = (ayy * bx - axy * by) / det + rep * sx;
+  gpy = (axx * by - axy * bx) / det + rep * sy;
+}
+
+// ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
+//      r^{n+1} = r^n + Δt u^{n+1} -----------------------------------------------------------
+void FluidSolver::Impl::correct(double dt) {
+  const double t0 = now();
+  const Cloud c = cloud();
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
+    double pmin = ps.pressure[i];
+    for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+      if (neumann_walls && ps.kind[p.j] == Kind::dummy) return;
+      pmin = std::min(pmin, pressure_seen_by(i, p.j));
+    });
+    double gpx = 0.0, gpy = 0.0;
+    if (corrected_gradient) {
+      corrected_pressure_gradient(c, i, pmin, gpx, gpy);
+    } else {
+      gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
+    }
+    du[i] = u_star[i] - dt / ps.density[i] * gpx;
+    dv[i] = v_star[i] - dt / ps.density[i] * gpy;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    ps.u[i] = du[i];
+    ps.v[i] = dv[i];
+    ps.x[i] = periodicity.wrap(x0[i] + dt * du[i]);
+    ps.y[i] = y0[i] + dt * dv[i];
+  }
+  stats.t_operators += now() - t0;
+}
+
+}  // namespace boilcht::fluid

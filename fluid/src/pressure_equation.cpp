@@ -1,0 +1,141 @@
+// FluidSolver, the pressure Poisson equation: assembly of A P = b, and its solve for P^{n+1}.
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <sstream>
+#include <vector>
+
+#include "fluid_solver_impl.hpp"
+
+namespace boilcht::fluid {
+
+// ρ_i + ρ_j of the pressure equation's coefficient 2/(ρ_i + ρ_j). A solid takes the density of
+// the fluid particle it pairs with (walls carry no phase of their own): with the liquid density
+// stored on walls, vapour next to a wall saw a liquid-like coefficient in the pressure equation
+// but a vapour gradient, and a drop in steam blew up in two steps (measured). Symmetric in i, j,
+// and exactly ρ_i + ρ_j within one phase.
+double FluidSolver::Impl::pair_density_sum(std::size_t i, std::size_t j) const {
+  if (ps.kind[i] != Kind::fluid && ps.kind[j] == Kind::fluid) return 2.0 * ps.density[j];
+  if (ps.kind[j] != Kind::fluid && ps.kind[i] == Kind::fluid) return 2.0 * ps.density[i];
+  return ps.density[i] + ps.density[j];
+}
+
+// ---- Phase: pressure Poisson equation (eq. 12 + compressibility, method.md §3) --------------
+//   Σ_j a_ij (P_j − P_i) − P_i/(ρ_i c_i²Δt²) = ⟨∇·u*⟩_i/Δt − γ (n*_i − n⁰)/(n⁰Δt²) − P_i^n/(ρ_i c_i²Δt²),
+//   a_ij = ½(N_i + N_j) · 2/(ρ_i + ρ_j) · w_ij over fluid and wall particles (dummies excluded:
+//   the wall condition enters through the wall velocity in ⟨∇·u*⟩),
+// written as the SPD system A P = b with A_ii = Σ_j a_ij + 1/(ρc²Δt²), A_ij = −a_ij.
+// Graded clouds (FluidConfig::pressure_laplacian, pressure_first_moment, source_reference):
+// "conservative" multiplies row i by V_i = Δr_i² and takes a_ij with ½(V_i N_i + V_j N_j) (A
+// stays symmetric); "hydrostatic" subtracts m_i·ρ_i g, m_i = Σ_j a_ij r_ij (the first moment of
+// operators.hpp, summed here in the assembly's own pair loop), on the right-hand side; n⁰ of
+// the γ term is the particle's reference_number_density.
+void FluidSolver::Impl::solve_pressure(double dt) {
+  double t0 = now();
+  const Cloud c = cloud();
+  const std::size_t n = ps.size();
+  // Unknowns: fluid and wall particles off the free surface, numbered in particle order.
+  std::int32_t m = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    unknown[i] = (ps.kind[i] != Kind::dummy && !ps.free_surface[i]) ? m++ : -1;
+  stats.pressure_unknowns = static_cast<std::size_t>(m);
+  // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
+  auto uu = [&](std::size_t j) { return u_star[j]; };
+  auto vv = [&](std::size_t j) { return v_star[j]; };
+  const bool neu = neumann_walls;
+  auto div_from = [&](std::size_t j) { return !neu || ps.kind[j] == Kind::fluid; };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    div[i] = unknown[i] >= 0 && !(neu && ps.kind[i] == Kind::wall)
+                 ? divergence_at(c, k_nd, i, u_star[i], v_star[i], ps.number_density[i], div_from,
+                                 uu, vv)
+                 : 0.0;
+  auto in_ppe = [&](std::size_t j) { return neu || ps.kind[j] != Kind::dummy; };
+  std::vector<std::int32_t> row_nnz(static_cast<std::size_t>(m), 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (unknown[i] < 0) continue;
+    std::int32_t k = 1;
+    for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) { k += unknown[p.j] >= 0 ? 1 : 0; });
+    row_nnz[static_cast<std::size_t>(unknown[i])] = k;
+  }
+  matrix.resize(m, m);
+  std::vector<std::int64_t> start(static_cast<std::size_t>(m) + 1, 0);
+  for (std::int32_t r = 0; r < m; ++r) start[r + 1] = start[r] + row_nnz[r];
+  matrix.resizeNonZeros(static_cast<Eigen::Index>(start[m]));
+  int* outer = matrix.outerIndexPtr();
+  int* inner = matrix.innerIndexPtr();
+  double* val = matrix.valuePtr();
+  for (std::int32_t r = 0; r <= m; ++r) outer[r] = static_cast<int>(start[r]);
+  rhs.resize(m);
+  sol.resize(m);
+  const double gamma = cfg.source_relaxation;
+  const bool nd_source = cfg.pressure_source == "number_density";
+  const bool first_moment = cfg.pressure_first_moment == "hydrostatic";
+  const bool conservative = cfg.pressure_laplacian == "conservative";
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t r = unknown[i];
+    if (r < 0) continue;
+    // "conservative": row i times V_i = Δr_i², pair weight ½(V_i N_i + V_j N_j).
+    const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
+    const std::span<const double> pair_norm = conservative ? std::span<const double>(heat_norm)
+                                                           : std::span<const double>(norm);
+    const double comp = vol / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
+    std::int64_t pos = start[r];
+    std::int64_t diag_pos = -1;
+    double diag = comp, ghost = 0.0;
+    for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
+      const double a = 0.5 * (pair_norm[i] + pair_norm[p.j]) * 2.0 / pair_density_sum(i, p.j) * p.w;
+      const double hydro = a * ps.density[i] * (gx() * p.dx + gy() * p.dy);
+      // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i); "hydrostatic" first moment: − a r_ij·ρ_i g
+      // on every pair (the dummies' two terms cancel).
+      if (ps.kind[p.j] == Kind::dummy) {
+        if (!first_moment) ghost += hydro;
+        return;
+      }
+      if (first_moment) ghost -= hydro;
+      diag += a;
+      ghost -= a * capillary_jump(i, p.j);
+      const std::int32_t col = unknown[p.j];
+      if (col < 0) return;
+      if (diag_pos < 0 && col > r) diag_pos = pos++;
+      inner[pos] = col;
+      val[pos] = -a;
+      ++pos;
+    });
+    if (diag_pos < 0) diag_pos = pos++;
+    inner[diag_pos] = r;
+    val[diag_pos] = diag;
+    const double n0i = ps.reference_number_density[i];
+    rhs[r] = ghost + vol * (-(nd_source ? 0.0 : div[i] / dt) + gamma * (ps.number_density[i] - n0i) / (n0i * dt * dt)) +
+             comp * ps.pressure[i];
+    sol[r] = ps.pressure[i];  // warm start
+  }
+  stats.t_assembly += now() - t0;
+  t0 = now();
+  const LinearSolveResult res = linear_solver->solve(matrix, rhs, sol);
+  stats.t_solve += now() - t0;
+  stats.pressure_iterations = res.iterations;
+  stats.pressure_residual = res.relative_residual;
+  if (!res.converged || !sol.allFinite()) {
+    // Report the particle with the largest residual.
+    const Eigen::VectorXd rr = rhs - matrix * sol;
+    Eigen::Index worst = 0;
+    if (m > 0) rr.cwiseAbs().maxCoeff(&worst);
+    std::ptrdiff_t pi = -1;
+    for (std::size_t i = 0; i < n; ++i)
+      if (unknown[i] == worst) pi = static_cast<std::ptrdiff_t>(i);
+    std::ostringstream s;
+    s << "pressure solve (" << linear_solver->name() << ") did not converge: " << res.iterations
+      << " iterations, relative residual " << res.relative_residual;
+    throw FluidFailure(s.str(), pi, pi >= 0 ? ps.x[static_cast<std::size_t>(pi)] : 0.0,
+                       pi >= 0 ? ps.y[static_cast<std::size_t>(pi)] : 0.0, time);
+  }
+  const bool clamp = cfg.clamp_negative_pressure;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    ps.pressure[i] = unknown[i] >= 0 ? (clamp ? std::max(sol[unknown[i]], 0.0) : sol[unknown[i]]) : 0.0;
+}
+
+}  // namespace boilcht::fluid

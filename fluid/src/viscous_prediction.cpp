@@ -1,0 +1,96 @@
+// FluidSolver, viscosity and gravity prediction: u*, r*.
+#include <cmath>
+
+#include "fluid_solver_impl.hpp"
+
+namespace boilcht::fluid {
+
+// Viscous stress of two phases: ∇·[μ(∇u + ∇uᵀ)] = ∇·(μ∇u) + (∇u)ᵀ·∇μ + μ∇(∇·u), and the last
+// term vanishes for an incompressible flow. The Laplacian of the predictor is the first term only;
+// within one phase the second is zero, but across the interface it carries the part of the
+// tangential-stress balance that the Laplacian form misses. Measured on Hysing case 1 (40 per
+// unit): without it the bubble over-deforms, circularity 0.816 against 0.866 with it (the C = ½
+// contour estimate that reads 0.963 on the initial lattice disc and TP2D's 0.9013 as ≈ 0.868),
+// and the rise velocity at t = 0.92 is 0.255 against 0.237 with it (TP2D 0.2417).
+// Gradients by the corrected operator over fluid neighbours (Khayyer & Gotoh 2011), ∇μ non-zero
+// on interface particles only (same radius as the interface flag).
+void FluidSolver::Impl::interface_viscous_stress() {
+  const Cloud c = cloud();
+  const std::size_t n = ps.size();
+  auto fluid_only = [&](std::size_t j) { return !is_solid(j); };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    stress_x[i] = stress_y[i] = 0.0;
+    if (ps.kind[i] != Kind::fluid || !ps.interface[i]) continue;
+    double axx = 0.0, axy = 0.0, ayy = 0.0, bu[2] = {0.0, 0.0}, bv[2] = {0.0, 0.0}, bm[2] = {0.0, 0.0};
+    for_each_pair(c, k_nd, i, fluid_only, [&](const Pair& p) {
+      const double f = p.w / p.r2;
+      axx += f * p.dx * p.dx;
+      axy += f * p.dx * p.dy;
+      ayy += f * p.dy * p.dy;
+      const double du_ = (ps.u[p.j] - ps.u[i]) * f, dv_ = (ps.v[p.j] - ps.v[i]) * f;
+      const double dm = (ps.viscosity[p.j] - ps.viscosity[i]) * f;
+      bu[0] += du_ * p.dx, bu[1] += du_ * p.dy;
+      bv[0] += dv_ * p.dx, bv[1] += dv_ * p.dy;
+      bm[0] += dm * p.dx, bm[1] += dm * p.dy;
+    });
+    const double det = axx * ayy - axy * axy;
+    if (!(std::abs(det) > 1e-14 * (axx * ayy + 1e-300))) continue;
+    auto solve = [&](const double* b, double& gx_, double& gy_) {
+      gx_ = (ayy * b[0] - axy * b[1]) / det;
+      gy_ = (axx * b[1] - axy * b[0]) / det;
+    };
+    double ux, uy, vx, vy, mx, my;
+    solve(bu, ux, uy);
+    solve(bv, vx, vy);
+    solve(bm, mx, my);
+    stress_x[i] = ux * mx + vx * my;
+    stress_y[i] = uy * mx + vy * my;
+  }
+}
+
+// ---- Phase: explicit predictor u* = u + Δt[(1/ρ)(⟨∇·(μ∇u)⟩ + (∇u)ᵀ·∇μ) + g], r* = r + Δt u* --
+void FluidSolver::Impl::predict(double dt) {
+  const double t0 = now();
+  if (full_stress) interface_viscous_stress();
+  const Cloud c = cloud();
+  const std::size_t n = ps.size();
+  auto include = [&](std::size_t j) {
+    return !is_solid(j) || !free_slip_side[static_cast<std::size_t>(ps.side[j])];
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    x0[i] = ps.x[i];
+    y0[i] = ps.y[i];
+    if (ps.kind[i] != Kind::fluid) {
+      u_star[i] = ps.u[i];
+      v_star[i] = ps.v[i];
+      continue;
+    }
+    const double ui = ps.u[i], vi = ps.v[i];
+    double lu = 0.0, lv = 0.0;
+    for_each_pair(c, k_lap, i, include, [&](const Pair& p) {
+      const std::size_t j = p.j;
+      double uj = ps.u[j], vj = ps.v[j];
+      if (is_solid(j)) {
+        const double m = mirror_ratio(i, j);
+        uj = ps.wall_u[j] - m * (ui - ps.wall_u[j]);
+        vj = ps.wall_v[j] - m * (vi - ps.wall_v[j]);
+      }
+      const double coef = harmonic(ps.viscosity[i], ps.viscosity[j]) * 0.5 * (norm[i] + norm[j]) * p.w;
+      lu += coef * (uj - ui);
+      lv += coef * (vj - vi);
+    });
+    u_star[i] = ui + dt * ((lu + stress_x[i]) / ps.density[i] + gx());
+    v_star[i] = vi + dt * ((lv + stress_y[i]) / ps.density[i] + gy());
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (ps.kind[i] == Kind::fluid) {
+      ps.x[i] = periodicity.wrap(x0[i] + dt * u_star[i]);
+      ps.y[i] = y0[i] + dt * v_star[i];
+    }
+  stats.t_operators += now() - t0;
+}
+
+}  // namespace boilcht::fluid
