@@ -209,7 +209,9 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
 // drift at 2.2–2.5 Δr. The figure is sensitive to that threshold (0.8: 0.175 Δr; 0.95:
 // 0.095 Δr, but the a/Δr = 10 dam break then loses a particle through the far wall; no
 // repulsion at all: 0.180 Δr, and a free block in a straining flow blows up), so it is not
-// tuned to pass.
+// tuned to pass. At Δr = 2.5 mm (same tank, scratch driver) the drift is 0.398 Δr and KE 4.9e-5
+// J/m at 1.3 s with 44 surface-flag switches: the fix does not hold at finer resolution (the
+// corner motion grows faster at the smaller Δt, as before).
 // Earlier history: the column-sliding mode of the stabilised gradient (see
 // FluidConfig::pressure_gradient and HydrostaticPeriodicLayerStaysAtRest), wall particles above
 // the liquid at P < 0 and the flicker of the row under the surface (surface_rule "both") were
