@@ -135,28 +135,38 @@ inline void laplacian_first_moment_at(const Cloud& c, double ratio, std::size_t 
 // Corrected gradient at i over the neighbours with include(j) (Khayyer & Gotoh 2011): exact for a
 // linear field on any arrangement. Returns false (and 0) where the moment matrix is singular
 // (fewer than two independent directions among the included neighbours).
-template <class Include, class Value>
-inline bool corrected_gradient_at(const Cloud& c, double ratio, std::size_t i, double phi_i,
-                                  Include&& include, Value&& value, double& gx, double& gy) {
+// Moment matrix Σ r_ij⊗r_ij/r_ij² w_ij and sum Σ Δφ_ij r_ij/r_ij² w_ij of the corrected gradient,
+// accumulated pair by pair (the pressure gradient adds its repulsion over the same loop);
+// solve() gives C_i Σ …, false (and 0) where the matrix is singular. The 1/n_i factors cancel.
+struct CorrectedGradientSums {
   double axx = 0.0, axy = 0.0, ayy = 0.0, bx = 0.0, by = 0.0;
-  for_each_pair(c, ratio, i, include, [&](const Pair& p) {
+  void add(const Pair& p, double dphi) {
     const double f = p.w / p.r2;
     axx += f * p.dx * p.dx;
     axy += f * p.dx * p.dy;
     ayy += f * p.dy * p.dy;
-    const double g = (value(p.j) - phi_i) * f;
+    const double g = dphi * f;
     bx += g * p.dx;
     by += g * p.dy;
-  });
-  // The 1/n_i factors of the matrix and the sum cancel.
-  const double det = axx * ayy - axy * axy;
-  if (!(std::abs(det) > 1e-14 * (axx * ayy + 1e-300))) {
-    gx = gy = 0.0;
-    return false;
   }
-  gx = (ayy * bx - axy * by) / det;
-  gy = (axx * by - axy * bx) / det;
-  return true;
+  bool solve(double& gx, double& gy) const {
+    const double det = axx * ayy - axy * axy;
+    if (!(std::abs(det) > 1e-14 * (axx * ayy + 1e-300))) {
+      gx = gy = 0.0;
+      return false;
+    }
+    gx = (ayy * bx - axy * by) / det;
+    gy = (axx * by - axy * bx) / det;
+    return true;
+  }
+};
+
+template <class Include, class Value>
+inline bool corrected_gradient_at(const Cloud& c, double ratio, std::size_t i, double phi_i,
+                                  Include&& include, Value&& value, double& gx, double& gy) {
+  CorrectedGradientSums sums;
+  for_each_pair(c, ratio, i, include, [&](const Pair& p) { sums.add(p, value(p.j) - phi_i); });
+  return sums.solve(gx, gy);
 }
 
 // Whole-cloud versions (OpenMP loops), all neighbours included.

@@ -53,7 +53,8 @@ double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
 void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin,
                                                     double& gpx, double& gpy) const {
   const double pi = ps.pressure[i];
-  double axx = 0.0, axy = 0.0, ayy = 0.0, bx = 0.0, by = 0.0, sx = 0.0, sy = 0.0, pdev = pi;
+  CorrectedGradientSums sums;
+  double sx = 0.0, sy = 0.0, pdev = pi;
   const bool close_only = ps.free_surface[i] && attached[i];
   for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
     const double pj = pressure_seen_by(i, p.j);
@@ -66,28 +67,23 @@ void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t 
     // R = 10 Δr, measured).
     const double wr = pair_density_weight(i, p.j);
     pdev = std::min(pdev, wr == 1.0 ? hydro : pi - wr * (pi - hydro));
+    sums.add(p, wr * (pj - pi));
     const double f = p.w / p.r2;
-    axx += f * p.dx * p.dx;
-    axy += f * p.dx * p.dy;
-    ayy += f * p.dy * p.dy;
-    const double dp = pair_density_weight(i, p.j) * (pj - pi);
-    bx += dp * f * p.dx;
-    by += dp * f * p.dy;
     const double sij = kSurfaceRepulsionRange * 0.5 * (ps.spacing[i] + ps.spacing[p.j]);
     if (!close_only || p.r2 < sij * sij) {
       sx += f * p.dx;
       sy += f * p.dy;
     }
   });
-  const double det = axx * ayy - axy * axy;
-  if (!(det > 1e-12 * axx * ayy)) {
+  double lin_x = 0.0, lin_y = 0.0;
+  if (!sums.solve(lin_x, lin_y)) {
     auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
     gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
     return;
   }
   const double rep = kDim / lat_nd.n0 * (pi - pdev);
-  gpx = (ayy * bx - axy * by) / det + rep * sx;
-  gpy = (axx * by - axy * bx) / det + rep * sy;
+  gpx = lin_x + rep * sx;
+  gpy = lin_y + rep * sy;
 }
 
 // ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),

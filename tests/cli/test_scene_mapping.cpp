@@ -28,6 +28,8 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
        "fluid.blocks[0].velocity_x_m_s=0.01", "fluid.blocks[0].velocity_y_m_s=-0.02", "fluid.motion=\"ale\"",
        "fluid.ale.max_courant=0.7", "fluid.ale.shift_coefficient=0.02", "fluid.ale.max_shift_ratio=0.15",
        "fluid.ale.insert_spacing_ratio=1.8", "fluid.ale.merge_spacing_ratio=0.4",
+       "fluid.ale.near_wall=\"tangential\"", "fluid.ale.surface_shift=\"full\"",
+       "fluid.pressure.laplacian=\"conservative\"", "fluid.pressure.first_moment=\"hydrostatic\"",
        "fluid.spacing.kind=\"graded\"", "fluid.spacing.wall=\"top\"", "fluid.spacing.spacing_max_m=1e-5",
        "fluid.spacing.growth_ratio=1.3"});
   ASSERT_TRUE(s.fluid.has_value());
@@ -81,6 +83,10 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.max_shift_ratio, 0.15);
   EXPECT_EQ(f.insert_spacing_ratio, 1.8);
   EXPECT_EQ(f.merge_spacing_ratio, 0.4);
+  EXPECT_EQ(f.near_wall, "tangential");
+  EXPECT_EQ(f.surface_shift, "full");
+  EXPECT_EQ(f.pressure_laplacian, "conservative");
+  EXPECT_EQ(f.pressure_first_moment, "hydrostatic");
   EXPECT_EQ(f.spacing_field.kind, "graded");
   EXPECT_EQ(f.spacing_field.wall, "top");
   EXPECT_EQ(f.spacing_field.spacing_max_m, 1e-5);
@@ -133,12 +139,14 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
        "fluid.vapour.conductivity_W_mK=0.03", "fluid.vapour.specific_heat_J_kgK=2100.0",
        "fluid.vapour.sound_speed_m_s=400.0", "fluid.blocks[0].centre_x_m=9e-4", "fluid.blocks[0].centre_y_m=1.1e-3",
        "fluid.blocks[0].radius_m=4e-4", "fluid.blocks[1].phase=\"liquid\"", "fluid.blocks[1].shape=\"rectangle\"",
-       "fluid.contact_angle_deg=45.0", "fluid.viscous_stress=\"full\""});
+       "fluid.contact_angle_deg=45.0", "fluid.viscous_stress=\"full\"",
+       "fluid.pressure.source_reference=\"initial\""});
   ASSERT_TRUE(s.fluid.has_value());
   const boilcht::fluid::FluidConfig& f = *s.fluid;
   EXPECT_EQ(f.surface_tension_N_m, 0.07);
   EXPECT_EQ(f.contact_angle_deg, 45.0);
   EXPECT_EQ(f.viscous_stress, "full");
+  EXPECT_EQ(f.source_reference, "initial");
   EXPECT_EQ(f.vapour.density_kg_m3, 1.5);
   EXPECT_EQ(f.vapour.viscosity_Pa_s, 2e-5);
   EXPECT_EQ(f.vapour.conductivity_W_mK, 0.03);
