@@ -20,6 +20,28 @@ double FluidSolver::Impl::pair_density_sum(std::size_t i, std::size_t j) const {
   return ps.density[i] + ps.density[j];
 }
 
+// FluidConfig::pressure_compatibility "mean_free": removes from every row the share w_r S/Σw of the
+// net source S = Σ_r (b_r − comp_r P_r^n) (w_r = 1, or the area Δr² of the "conservative" rows),
+// so that Σ_r comp_r (P_r^{n+1} − P_r^n) = 0: the level no longer integrates the net source.
+void FluidSolver::Impl::make_sources_mean_free(double dt, bool conservative) {
+  double net = 0.0, weights = 0.0;
+  const std::size_t n = ps.size();
+  for (std::size_t i = 0; i < n; ++i) {  // serial: the same sum for any thread count
+    const std::int32_t r = unknown[i];
+    if (r < 0) continue;
+    const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
+    net += rhs[r] - vol / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt) * ps.pressure[i];
+    weights += vol;
+  }
+  if (weights <= 0.0) return;
+  const double per_area = net / weights;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t r = unknown[i];
+    if (r >= 0) rhs[r] -= (conservative ? ps.spacing[i] * ps.spacing[i] : 1.0) * per_area;
+  }
+}
+
 // ---- Phase: pressure Poisson equation (eq. 12 + compressibility, method.md §3) --------------
 //   Σ_j a_ij (P_j − P_i) − P_i/(ρ_i c_i²Δt²) = ⟨∇·u*⟩_i/Δt − γ (n*_i − n⁰)/(n⁰Δt²) − P_i^n/(ρ_i c_i²Δt²),
 //   a_ij = ½(N_i + N_j) · 2/(ρ_i + ρ_j) · w_ij over fluid and wall particles (dummies excluded:
@@ -36,8 +58,11 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   const std::size_t n = ps.size();
   // Unknowns: fluid and wall particles off the free surface, numbered in particle order.
   std::int32_t m = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  bool closed = true;  // no P = 0 particle fixes the level
+  for (std::size_t i = 0; i < n; ++i) {
     unknown[i] = (ps.kind[i] != Kind::dummy && !ps.free_surface[i]) ? m++ : -1;
+    if (ps.kind[i] != Kind::dummy && ps.free_surface[i]) closed = false;
+  }
   stats.pressure_unknowns = static_cast<std::size_t>(m);
   // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
   auto uu = [&](std::size_t j) { return u_star[j]; };
@@ -112,6 +137,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
              comp * ps.pressure[i];
     sol[r] = ps.pressure[i];  // warm start
   }
+  if (cfg.pressure_compatibility == "mean_free" && closed) make_sources_mean_free(dt, conservative);
   stats.t_assembly += now() - t0;
   t0 = now();
   const LinearSolveResult res = linear_solver->solve(matrix, rhs, sol);

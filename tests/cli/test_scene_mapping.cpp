@@ -30,6 +30,7 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
        "fluid.ale.insert_spacing_ratio=1.8", "fluid.ale.merge_spacing_ratio=0.4",
        "fluid.ale.near_wall=\"tangential\"", "fluid.ale.surface_shift=\"full\"",
        "fluid.pressure.laplacian=\"conservative\"", "fluid.pressure.first_moment=\"hydrostatic\"",
+       "fluid.pressure.compatibility=\"mean_free\"",
        "fluid.spacing.kind=\"graded\"", "fluid.spacing.wall=\"top\"", "fluid.spacing.spacing_max_m=1e-5",
        "fluid.spacing.growth_ratio=1.3"});
   ASSERT_TRUE(s.fluid.has_value());
@@ -87,6 +88,7 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.surface_shift, "full");
   EXPECT_EQ(f.pressure_laplacian, "conservative");
   EXPECT_EQ(f.pressure_first_moment, "hydrostatic");
+  EXPECT_EQ(f.pressure_compatibility, "mean_free");
   EXPECT_EQ(f.spacing_field.kind, "graded");
   EXPECT_EQ(f.spacing_field.wall, "top");
   EXPECT_EQ(f.spacing_field.spacing_max_m, 1e-5);

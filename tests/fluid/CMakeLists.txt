@@ -28,10 +28,19 @@ if(BOILCHT_BUILD_BENCH)
     add_test(NAME bench_mps_dam_break COMMAND bench_fluid)
     set_tests_properties(bench_mps_dam_break PROPERTIES LABELS bench)
   endif()
+  # Accuracy against cost (dam break: a/Δr × pressure tolerance; conduction: Δr × Δt factor).
+  add_executable(bench_fluid_tradeoff bench_fluid_tradeoff.cpp)
+  target_link_libraries(bench_fluid_tradeoff PRIVATE boilcht_fluid_internal)
+  target_compile_definitions(bench_fluid_tradeoff PRIVATE BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference")
+  boilcht_warnings(bench_fluid_tradeoff)
+  add_test(NAME bench_mps_tradeoff COMMAND bench_fluid_tradeoff)
+  set_tests_properties(bench_mps_tradeoff PROPERTIES LABELS bench ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 # Static steam bubble (issue [two-phase], Laplace law).
 boilcht_fluid_test(test_static_bubble verification)
+# The pressure level of a closed domain (pressure_compatibility).
+boilcht_fluid_test(test_pressure_level verification)
 boilcht_fluid_test(test_oscillating_drop verification)
 # Hysing et al. (2009) rising bubble, case 1 (40 particles per unit length, t = 3).
 boilcht_fluid_test(test_rising_bubble verification)

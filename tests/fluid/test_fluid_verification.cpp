@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "advance_to.hpp"
+#include "conduction_erf.hpp"
+#include "dam_break_front.hpp"
 #include "boilcht/fluid/fluid.hpp"
 #include "periodic_channel.hpp"
 
@@ -30,39 +32,13 @@ FluidConfig channel(double dr, int nx, int ny) { return boilcht::fluid::testing:
 class ConductionErf : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ConductionErf, SuddenlyHeatedWallMatchesErf) {
-  const double dr = 1.0e-3, t_wall = 353.15, t0 = 293.15;
-  FluidConfig c = channel(dr, 8, 60);
-  c.laplacian_normalisation = GetParam();
-  c.bottom.thermal = WallThermal::temperature;
-  c.bottom.temperature_K = t_wall;
-  c.top.thermal = WallThermal::adiabatic;
-  c.blocks[0].temperature_K = t0;
-  c.dt_max_s = 1.0e3;  // stagnant: the viscous and thermal limits of method.md §7 set Δt
-  FluidSolver s(c);
-  const ParticleSet& p = s.particles();
-  const double alpha = c.liquid.conductivity_W_mK / (c.liquid.density_kg_m3 * c.liquid.specific_heat_J_kgK);
-  const double e0 = s.thermal_energy_J_m();
-  const double t_end = 64.0 * dr * dr / alpha;  // diffusion length 2 sqrt(alpha t) = 16 dr
-  const int steps = boilcht::fluid::testing::advance_to(s, t_end);
-  const double t = s.time_s();
-  double err = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid) continue;
-    const double y = p.y[i] - c.domain.y_min;  // wall surface at y_min
-    const double ref = t_wall + (t0 - t_wall) * std::erf(y / (2.0 * std::sqrt(alpha * t)));
-    err = std::max(err, std::abs(p.temperature[i] - ref) / (t_wall - t0));
-  }
-  const double stored = s.thermal_energy_J_m() - e0;
-  const double wall = s.total_wall_heat_J_m();
-  const double balance = std::abs(stored - wall) / std::abs(wall);
-  double umax = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) umax = std::max(umax, std::hypot(p.u[i], p.v[i]));
+  const boilcht::fluid::testing::ConductionResult r = boilcht::fluid::testing::conduction_erf(1.0e-3, GetParam());
   std::printf("conduction (%s): %d steps to t = %.1f s, max |T - T_erf|/(Tw - T0) = %.4f (tol 0.01), "
               "stored %.6e J/m, wall pair fluxes %.6e J/m, balance %.2e (tol 1e-6), |u|max %.1e\n",
-              GetParam().c_str(), steps, t, err, stored, wall, balance, umax);
-  EXPECT_LT(err, 0.01);
-  EXPECT_LT(balance, 1e-6);
-  EXPECT_GT(wall, 0.0);
+              GetParam().c_str(), r.steps, r.t_end, r.error, r.stored_J_m, r.wall_J_m, r.balance, r.u_max);
+  EXPECT_LT(r.error, 0.01);
+  EXPECT_LT(r.balance, 1e-6);
+  EXPECT_GT(r.wall_J_m, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(FluidVerification, ConductionErf, ::testing::Values("reference", "local"));
@@ -235,52 +211,14 @@ TEST(FluidVerification, DISABLED_HydrostaticColumn) {
 // dambreak_front_position.csv, both Martin–Moyce series (linear interpolation of the simulated
 // front at the reference times). a = 5 cm at Δr = a/10 and a/20 (200 and 800 particles, < 3 s).
 namespace {
-struct FrontPoint {
-  double T, Z;
-};
+using boilcht::fluid::testing::FrontPoint;
 std::vector<FrontPoint> martin_moyce(double t_max) {
-  const std::string path = std::string(BOILCHT_REFERENCE_DIR) + "/dambreak_front_position.csv";
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot open " + path);
-  std::vector<FrontPoint> out;
-  std::string line;
-  while (std::getline(f, line)) {
-    if (line.rfind("Martin-Moyce n2=2", 0) != 0) continue;
-    const auto c2 = line.rfind(','), c1 = line.rfind(',', c2 - 1);
-    const double T = std::stod(line.substr(c1 + 1, c2 - c1 - 1)), Z = std::stod(line.substr(c2 + 1));
-    if (T <= t_max) out.push_back({T, Z});
-  }
-  std::sort(out.begin(), out.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.T < b.T; });
-  return out;
+  return boilcht::fluid::testing::martin_moyce(BOILCHT_REFERENCE_DIR, t_max);
 }
 // Simulated front Z at the reference times (default scheme).
 std::vector<double> dam_break_front(double a, int per_a, const std::vector<FrontPoint>& ref) {
-  FluidConfig c;
-  const double dr = a / per_a;
-  c.domain = {0.0, 0.0, 4.0 * a, 3.0 * a};
-  c.bottom.present = c.left.present = c.right.present = true;
-  c.blocks.push_back({{0.0, 0.0, a, 2.0 * a}, 293.15, 0.0, 0.0});
-  c.spacing_m = dr;
-  c.threads = 1;  // small problem: threads only add contention on a shared machine
-  FluidSolver s(c);
-  const ParticleSet& p = s.particles();
-  const double scale = std::sqrt(2.0 * 9.80665 / a);
-  std::vector<double> front;
-  double t_prev = 0.0, z_prev = 1.0;
-  while (front.size() < ref.size()) {
-    s.step(s.max_dt());
-    double xf = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.kind[i] == Kind::fluid) xf = std::max(xf, p.x[i]);
-    const double T = s.time_s() * scale, Z = (xf + 0.5 * dr) / a;
-    while (front.size() < ref.size() && T >= ref[front.size()].T) {
-      const FrontPoint& r = ref[front.size()];
-      front.push_back(z_prev + (Z - z_prev) * (r.T - t_prev) / (T - t_prev));
-    }
-    t_prev = T;
-    z_prev = Z;
-  }
-  return front;
+  namespace dam = boilcht::fluid::testing;
+  return dam::dam_break_front(dam::dam_break_tank(a, per_a), a, ref).Z;
 }
 }  // namespace
 

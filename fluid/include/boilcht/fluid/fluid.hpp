@@ -236,6 +236,21 @@ struct FluidConfig {
   //     keeps the initial layout as the rest state. Not with point insertion or merging (a new
   //     point has no initial cloud).
   std::string source_reference = "lattice";
+  // Compatibility of the pressure equation in a closed domain (no P = 0 particle, e.g. a full box
+  // with free_surface_detection = false): summed over all rows, the pair terms cancel and
+  // Σ_i (P_i^{n+1} − P_i^n)/(ρ_i c_i² Δt²) = Σ_i (source_i), so any net source — the γ term of a
+  // disordered cloud, whose n_i sits below the lattice n⁰ everywhere — moves the pressure level
+  // step after step, and the level change acts on each row through its compressibility term, most
+  // on the most compressible phase: the vapour takes up what the liquid's sources leave over.
+  //  "none": as written above (the level is free).
+  //  "mean_free": the mean of the sources (ghost, divergence and γ terms; per area with the
+  //     "conservative" Laplacian) is removed before the solve, the discrete form of the
+  //     compatibility condition ∫ source dA = ∮ ∂P/∂n ds of the pure Neumann problem, so the
+  //     level Σ P_i/(ρ_i c_i²) stays where it starts. No effect where a P = 0 particle exists (it
+  //     fixes the level).
+  // Measured (fluid report): Hysing case 2 (ratio 1000, closed box) mean P −3e7 Pa by t = 1.2
+  // with "none", runs through t = 3 with "mean_free" (with "none" a particle leaves at t = 2.82).
+  std::string pressure_compatibility = "none";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
   double collision_distance_ratio = 0.5;

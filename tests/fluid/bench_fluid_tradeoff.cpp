@@ -1,0 +1,79 @@
+// Accuracy against cost for the fluid (the MPS core's speed/accuracy trade; label "bench", not
+// run by default). Prints two tables:
+//  1. Dam break (Martin & Moyce geometry, a = 5 cm) over resolution a/Δr × pressure tolerance:
+//     the largest front difference from the finest run (a/Δr = 80, tolerance 1e-8) and from the
+//     experiment over its reference times T ≤ 3, steps, PCG iterations per step, CPU time and
+//     particle-steps per second (all particles, one thread).
+//  2. Conduction next to a suddenly heated wall over Δr × the thermal time-step factor: the
+//     largest error against the erf solution, the observed order between successive Δr, the
+//     energy balance, steps and CPU time.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "conduction_erf.hpp"
+#include "dam_break_front.hpp"
+
+namespace dam = boilcht::fluid::testing;
+
+namespace {
+
+void dam_break_table() {
+  const double a = 0.05;
+  const std::vector<dam::FrontPoint> ref = dam::martin_moyce(BOILCHT_REFERENCE_DIR, 3.0);
+  std::vector<double> experiment;
+  for (const dam::FrontPoint& r : ref) experiment.push_back(r.Z);
+  // The reference: the finest resolution that runs through (a/Δr = 80 loses a particle through
+  // the right wall at the impact, T ≈ 2.6; printed below).
+  boilcht::fluid::FluidConfig finest = dam::dam_break_tank(a, 40);
+  finest.pressure_tolerance = 1e-10;
+  const dam::FrontRun best = dam::dam_break_front(finest, a, ref);
+  std::printf("dam break, reference a/dr = 40, tolerance 1e-10: %zu particles, %ld steps, %.1f CPU s; "
+              "max |Z/Z_MM - 1| = %.4f\n\n", best.particles, best.steps, best.cpu_s,
+              dam::max_relative_difference(best.Z, experiment));
+  std::printf("| a/dr | tolerance | max front diff. from the reference | max front diff. from Martin-Moyce | "
+              "steps | PCG iterations/step | CPU s | particle-steps per CPU s |\n|---|---|---|---|---|---|---|---|\n");
+  for (const int per_a : {10, 20, 40, 80}) {
+    for (const double tol : {1e-4, 1e-6, 1e-8}) {
+      if (per_a == 80 && tol != 1e-8) continue;
+      boilcht::fluid::FluidConfig c = dam::dam_break_tank(a, per_a);
+      c.pressure_tolerance = tol;
+      try {
+        const dam::FrontRun r = dam::dam_break_front(c, a, ref);
+        std::printf("| %d | %.0e | %.4f | %.4f | %ld | %.1f | %.2f | %.3g |\n", per_a, tol,
+                    dam::max_relative_difference(r.Z, best.Z), dam::max_relative_difference(r.Z, experiment),
+                    r.steps, static_cast<double>(r.pressure_iterations) / r.steps, r.cpu_s,
+                    static_cast<double>(r.particles) * r.steps / r.cpu_s);
+      } catch (const boilcht::fluid::FluidFailure& e) {
+        std::printf("| %d | %.0e | failed: %s | | | | | |\n", per_a, tol, e.what());
+      }
+      std::fflush(stdout);
+    }
+  }
+}
+
+void conduction_table() {
+  std::printf("\n| dr mm | diffusion factor | max error vs erf | observed order | energy balance | steps | CPU s |\n"
+              "|---|---|---|---|---|---|---|\n");
+  for (const double factor : {0.5, 0.25}) {
+    double previous = 0.0;
+    for (const double dr : {2e-3, 1e-3, 0.5e-3}) {
+      const dam::ConductionResult r = dam::conduction_erf(dr, "reference", factor);
+      const std::string order = previous > 0.0 ? std::to_string(std::log2(previous / r.error)).substr(0, 5) : "-";
+      std::printf("| %.1f | %.2f | %.2e | %s | %.1e | %d | %.2f |\n", 1e3 * dr, factor, r.error, order.c_str(),
+                  r.balance, r.steps, r.cpu_s);
+      std::fflush(stdout);
+      previous = r.error;
+    }
+  }
+}
+
+}  // namespace
+
+int main() {
+  conduction_table();
+  std::printf("\n");
+  dam_break_table();
+  return 0;
+}

@@ -1,0 +1,95 @@
+// Test support: the Martin & Moyce (1952) dam break, n² = 2 — a column a wide and 2a high
+// collapsing into a tank 4a wide — and its surge front Z = x_front/a at the reference times
+// T = t sqrt(2g/a) of shared/reference/dambreak_front_position.csv (both Martin–Moyce series,
+// linear interpolation of the simulated front between steps). Used by the verification tests
+// and by the speed/accuracy table of bench_fluid_tradeoff.
+#pragma once
+
+#include <algorithm>
+#include <ctime>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "boilcht/fluid/fluid.hpp"
+
+namespace boilcht::fluid::testing {
+
+struct FrontPoint {
+  double T, Z;
+};
+
+// The Martin–Moyce n² = 2 points with T ≤ t_max, sorted by T.
+inline std::vector<FrontPoint> martin_moyce(const std::string& reference_dir, double t_max) {
+  const std::string path = reference_dir + "/dambreak_front_position.csv";
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open " + path);
+  std::vector<FrontPoint> out;
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("Martin-Moyce n2=2", 0) != 0) continue;
+    const auto c2 = line.rfind(','), c1 = line.rfind(',', c2 - 1);
+    const double T = std::stod(line.substr(c1 + 1, c2 - c1 - 1)), Z = std::stod(line.substr(c2 + 1));
+    if (T <= t_max) out.push_back({T, Z});
+  }
+  std::sort(out.begin(), out.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.T < b.T; });
+  return out;
+}
+
+// The default scheme at Δr = a/per_a, one thread, the solver's own stable step.
+inline FluidConfig dam_break_tank(double a, int per_a) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 4.0 * a, 3.0 * a};
+  c.bottom.present = c.left.present = c.right.present = true;
+  c.blocks.push_back({{0.0, 0.0, a, 2.0 * a}, 293.15, 0.0, 0.0});
+  c.spacing_m = a / per_a;
+  c.threads = 1;  // small problem: threads only add contention on a shared machine
+  return c;
+}
+
+struct FrontRun {
+  std::vector<double> Z;           // at the reference times
+  long steps = 0;
+  long pressure_iterations = 0;    // summed over the steps
+  std::size_t particles = 0;       // all kinds
+  double cpu_s = 0.0;  // process CPU time (one thread: robust on a shared machine)
+};
+
+// Runs `c` (a dam_break_tank configuration, column width a) until the last reference time.
+inline FrontRun dam_break_front(const FluidConfig& c, double a, const std::vector<FrontPoint>& ref) {
+  const std::clock_t cpu0 = std::clock();
+  FluidSolver s(c);
+  const ParticleSet& p = s.particles();
+  const double scale = std::sqrt(2.0 * 9.80665 / a), dr = c.spacing_m;
+  FrontRun run;
+  run.particles = p.size();
+  double t_prev = 0.0, z_prev = 1.0;
+  while (run.Z.size() < ref.size()) {
+    s.step(s.max_dt());
+    ++run.steps;
+    run.pressure_iterations += s.last_step().pressure_iterations;
+    double xf = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::fluid) xf = std::max(xf, p.x[i]);
+    const double T = s.time_s() * scale, Z = (xf + 0.5 * dr) / a;
+    while (run.Z.size() < ref.size() && T >= ref[run.Z.size()].T) {
+      const FrontPoint& r = ref[run.Z.size()];
+      run.Z.push_back(z_prev + (Z - z_prev) * (r.T - t_prev) / (T - t_prev));
+    }
+    t_prev = T;
+    z_prev = Z;
+  }
+  run.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  return run;
+}
+
+// Largest |z_k/ref_k − 1| over the reference times.
+inline double max_relative_difference(const std::vector<double>& z, const std::vector<double>& ref) {
+  double w = 0.0;
+  for (std::size_t k = 0; k < ref.size(); ++k) w = std::max(w, std::abs(z[k] / ref[k] - 1.0));
+  return w;
+}
+
+}  // namespace boilcht::fluid::testing

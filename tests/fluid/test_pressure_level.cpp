@@ -1,0 +1,102 @@
+// The pressure level of a closed domain (FluidConfig::pressure_compatibility): a bubble rising in
+// a full, closed box (Hysing et al. 2009 case 2: ratio 1000, no P = 0 particle) at 20 particles
+// per unit (R/Δr = 5) to t = 0.5. Measured each run: the level L = Σ P_i/(ρ_i c_i²) / Σ 1/(ρ_i c_i²)
+// over the unknowns, and the bubble's area (the part of the box nearer to a vapour particle than to
+// a liquid one; the particle count × Δr² cannot change).
+//  - "mean_free": L stays at its initial value (to the solver tolerance: the row sum of the
+//    pressure equation is then exactly Σ comp_i (P^{n+1} − P^n) = 0), and the bubble area stays
+//    within 1 % (the area tolerance);
+//  - "none" (default): printed only, the drift this option removes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "boilcht/fluid/fluid.hpp"
+#include "two_phase_blocks.hpp"
+
+using namespace boilcht::fluid;
+
+namespace {
+
+FluidConfig closed_box_bubble(const std::string& compatibility) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 1.0, 2.0};
+  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
+  c.left.kind = c.right.kind = WallKind::free_slip;
+  c.gravity_y_m_s2 = -0.98;
+  c.free_surface_detection = false;  // the box is full: no P = 0 particle
+  c.threads = 1;
+  c.liquid.density_kg_m3 = 1000.0;
+  c.liquid.viscosity_Pa_s = 10.0;
+  c.liquid.sound_speed_m_s = 500.0;
+  c.vapour.density_kg_m3 = 1.0;
+  c.vapour.viscosity_Pa_s = 0.1;
+  c.vapour.sound_speed_m_s = 500.0;
+  c.surface_tension_N_m = 1.96;
+  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5, 0.5, 0.25, c.domain, 293.15);
+  c.spacing_m = 1.0 / 20.0;
+  c.pressure_compatibility = compatibility;
+  return c;
+}
+
+double level(const ParticleSet& p) {
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::dummy) continue;
+    const double w = 1.0 / (p.density[i] * p.sound_speed[i] * p.sound_speed[i]);
+    num += w * p.pressure[i];
+    den += w;
+  }
+  return num / den;
+}
+
+// The area closer to a vapour than to a liquid particle (nearest-particle partition of the box on
+// a grid of Δr/5): the bubble's area, independent of the particle arrangement's number density.
+double vapour_area(const ParticleSet& p, const Rect& box, double dr) {
+  const double h = dr / 5.0;
+  double area = 0.0;
+  for (double x = box.x_min + 0.5 * h; x < box.x_max; x += h)
+    for (double y = box.y_min + 0.5 * h; y < box.y_max; y += h) {
+      double best = INFINITY;
+      bool vapour = false;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != Kind::fluid) continue;
+        const double d = (p.x[i] - x) * (p.x[i] - x) + (p.y[i] - y) * (p.y[i] - y);
+        if (d < best) best = d, vapour = p.phase[i] == Phase::vapour;
+      }
+      if (vapour) area += h * h;
+    }
+  return area;
+}
+
+struct LevelRun {
+  double level0, level1, area_change, hydrostatic;
+};
+
+LevelRun run(const std::string& compatibility) {
+  const FluidConfig c = closed_box_bubble(compatibility);
+  FluidSolver s(c);
+  const double area0 = vapour_area(s.particles(), c.domain, c.spacing_m);
+  // The level after the first step: the initial pressure field is not the solution.
+  s.step(s.max_dt());
+  LevelRun r{level(s.particles()), 0.0, 0.0, c.liquid.density_kg_m3 * 0.98 * 2.0};
+  while (s.time_s() < 0.5) s.step(std::min(s.max_dt(), 0.5 - s.time_s() + 1e-12));
+  r.level1 = level(s.particles());
+  r.area_change = vapour_area(s.particles(), c.domain, c.spacing_m) / area0 - 1.0;
+  std::printf("compatibility %s: level after step 1 %.6g Pa, at t = 0.5 %.6g Pa (change %.3g of rho_l g H); "
+              "vapour area change %+.4f\n", compatibility.c_str(), r.level0, r.level1,
+              (r.level1 - r.level0) / r.hydrostatic, r.area_change);
+  return r;
+}
+
+}  // namespace
+
+TEST(PressureLevel, MeanFreeSourcesHoldTheLevelOfAClosedBox) {
+  const LevelRun free_level = run("none");
+  const LevelRun fixed = run("mean_free");
+  EXPECT_LT(std::abs(fixed.level1 - fixed.level0), 1e-6 * fixed.hydrostatic);
+  EXPECT_LT(std::abs(fixed.area_change), 0.01);
+  EXPECT_GT(std::abs(free_level.level1 - free_level.level0), std::abs(fixed.level1 - fixed.level0));
+}
