@@ -6,7 +6,8 @@
 namespace boilcht::fluid {
 
 // ---- Phase: collision (Koshizuka): approaching pairs closer than α Δr exchange the normal
-//      relative velocity with restitution e (equal masses; walls are immovable). -------------
+//      relative velocity with restitution e (equal masses; walls are immovable), and a particle
+//      beyond a wall surface moving outward rebounds from it. -------------------------------
 void FluidSolver::Impl::collide(double dt) {
   if (cfg.collision_distance_ratio <= 0.0) return;
   const double t0 = now();
@@ -33,11 +34,27 @@ void FluidSolver::Impl::collide(double dt) {
       dv[i] -= f * vn * dy / r;
     }
   }
+  // The wall surface (the domain's side, Δr/2 before the wall layer) as the limit of the pair
+  // collision with a wall particle right opposite: a particle beyond it and still moving out
+  // rebounds with e. Needed where the pairs miss: between two wall particles the nearest one is
+  // 0.5 Δr away exactly at the wall layer, so the surge tip of the a/Δr = 80 dam break (2 m/s,
+  // a free-surface particle with P = 0) passed between them and through the dummies (T = 2.95).
+  const Rect& d = cfg.domain;
+  const bool left = cfg.left.present, right = cfg.right.present, bottom = cfg.bottom.present, top = cfg.top.present;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    ps.u[i] += du[i];
-    ps.v[i] += dv[i];
+    double u = ps.u[i] + du[i], v = ps.v[i] + dv[i];
+    if ((left && ps.x[i] < d.x_min && u < 0.0) || (right && ps.x[i] > d.x_max && u > 0.0)) {
+      du[i] -= (1.0 + e) * u;
+      u = -e * u;
+    }
+    if ((bottom && ps.y[i] < d.y_min && v < 0.0) || (top && ps.y[i] > d.y_max && v > 0.0)) {
+      dv[i] -= (1.0 + e) * v;
+      v = -e * v;
+    }
+    ps.u[i] = u;
+    ps.v[i] = v;
     ps.x[i] = periodicity.wrap(ps.x[i] + dt * du[i]);
     ps.y[i] += dt * dv[i];
   }

@@ -24,19 +24,16 @@ void dam_break_table() {
   const std::vector<dam::FrontPoint> ref = dam::martin_moyce(BOILCHT_REFERENCE_DIR, 3.0);
   std::vector<double> experiment;
   for (const dam::FrontPoint& r : ref) experiment.push_back(r.Z);
-  // The reference: the finest resolution that runs through (a/Δr = 80 loses a particle through
-  // the right wall at the impact, T ≈ 2.6; printed below).
-  boilcht::fluid::FluidConfig finest = dam::dam_break_tank(a, 40);
-  finest.pressure_tolerance = 1e-10;
+  boilcht::fluid::FluidConfig finest = dam::dam_break_tank(a, 80);
+  finest.pressure_tolerance = 1e-8;
   const dam::FrontRun best = dam::dam_break_front(finest, a, ref);
-  std::printf("dam break, reference a/dr = 40, tolerance 1e-10: %zu particles, %ld steps, %.1f CPU s; "
+  std::printf("dam break, reference a/dr = 80, tolerance 1e-8: %zu particles, %ld steps, %.1f CPU s; "
               "max |Z/Z_MM - 1| = %.4f\n\n", best.particles, best.steps, best.cpu_s,
               dam::max_relative_difference(best.Z, experiment));
   std::printf("| a/dr | tolerance | max front diff. from the reference | max front diff. from Martin-Moyce | "
               "steps | PCG iterations/step | CPU s | particle-steps per CPU s |\n|---|---|---|---|---|---|---|---|\n");
-  for (const int per_a : {10, 20, 40, 80}) {
+  for (const int per_a : {10, 20, 40}) {
     for (const double tol : {1e-4, 1e-6, 1e-8}) {
-      if (per_a == 80 && tol != 1e-8) continue;
       boilcht::fluid::FluidConfig c = dam::dam_break_tank(a, per_a);
       c.pressure_tolerance = tol;
       try {
