@@ -168,6 +168,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.pressure_first_moment =
       pressure.text("first_moment", defaults.pressure_first_moment, {"none", "hydrostatic"});
   f.source_reference = pressure.text("source_reference", defaults.source_reference, {"lattice", "initial"});
+  f.closed_source = pressure.text("closed_source", defaults.closed_source, {"as_is", "compatible"});
 
   const SceneTable surface = t.table("free_surface");
   f.free_surface_detection = surface.boolean("detect", defaults.free_surface_detection);

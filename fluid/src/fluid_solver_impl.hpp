@@ -101,6 +101,7 @@ struct FluidSolver::Impl {
   // pressure_equation.cpp
   double pair_density_sum(std::size_t i, std::size_t j) const;
   void solve_pressure(double dt);
+  void remove_net_source(double dt, bool conservative);
   // pressure_correction.cpp
   double pair_density_weight(std::size_t i, std::size_t j) const;
   double pressure_seen_by(std::size_t i, std::size_t j) const;

@@ -112,6 +112,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
              comp * ps.pressure[i];
     sol[r] = ps.pressure[i];  // warm start
   }
+  if (cfg.closed_source == "compatible") remove_net_source(dt, conservative);
   stats.t_assembly += now() - t0;
   t0 = now();
   const LinearSolveResult res = linear_solver->solve(matrix, rhs, sol);
@@ -136,6 +137,35 @@ void FluidSolver::Impl::solve_pressure(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     ps.pressure[i] = unknown[i] >= 0 ? (clamp ? std::max(sol[unknown[i]], 0.0) : sol[unknown[i]]) : 0.0;
+}
+
+// "compatible" (FluidConfig::closed_source): in a closed domain (every non-dummy particle an
+// unknown) the sum of the rows of A P is Σ_r comp_r P_r (the Laplacian pairs cancel), so the
+// net source S = Σ_r (b_r − comp_r P_r^n) moves only the compressibility-weighted level; remove
+// it as V_r S/Σ V from each row (V_r = Δr_r² in "conservative" rows, else 1). Serial sums: the
+// result does not depend on the thread count. Spread over every row (fluid and wall): spread
+// over the fluid rows only, or the liquid rows only, the rising steam bubble of
+// tests/fluid/test_rising_bubble.cpp stopped sooner (t = 21.5 ms, 28.2 ms against 33 ms; measured).
+void FluidSolver::Impl::remove_net_source(double dt, bool conservative) {
+  const std::size_t n = ps.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (ps.kind[i] != Kind::dummy && unknown[i] < 0) return;  // a P = 0 row: not closed
+  double net = 0.0, volume = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t r = unknown[i];
+    if (r < 0) continue;
+    const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
+    const double comp = vol / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
+    net += rhs[r] - comp * ps.pressure[i];
+    volume += vol;
+  }
+  if (!(volume > 0.0)) return;
+  const double per_volume = net / volume;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t r = unknown[i];
+    if (r < 0) continue;
+    rhs[r] -= (conservative ? ps.spacing[i] * ps.spacing[i] : 1.0) * per_volume;
+  }
 }
 
 }  // namespace boilcht::fluid

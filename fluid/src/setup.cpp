@@ -55,6 +55,7 @@ void validate(const FluidConfig& c) {
   require_one_of(c.pressure_laplacian, {"pair_average", "conservative"}, "pressure_laplacian");
   require_one_of(c.pressure_first_moment, {"none", "hydrostatic"}, "pressure_first_moment");
   require_one_of(c.source_reference, {"lattice", "initial"}, "source_reference");
+  require_one_of(c.closed_source, {"as_is", "compatible"}, "closed_source");
   require(c.source_reference == "lattice" || c.motion != "ale" ||
               (c.insert_spacing_ratio == 0.0 && c.merge_spacing_ratio == 0.0),
           "source_reference = \"initial\" with motion = \"ale\" needs insert_spacing_ratio = merge_spacing_ratio = 0 "

@@ -140,13 +140,14 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
        "fluid.vapour.sound_speed_m_s=400.0", "fluid.blocks[0].centre_x_m=9e-4", "fluid.blocks[0].centre_y_m=1.1e-3",
        "fluid.blocks[0].radius_m=4e-4", "fluid.blocks[1].phase=\"liquid\"", "fluid.blocks[1].shape=\"rectangle\"",
        "fluid.contact_angle_deg=45.0", "fluid.viscous_stress=\"full\"",
-       "fluid.pressure.source_reference=\"initial\""});
+       "fluid.pressure.source_reference=\"initial\"", "fluid.pressure.closed_source=\"compatible\""});
   ASSERT_TRUE(s.fluid.has_value());
   const boilcht::fluid::FluidConfig& f = *s.fluid;
   EXPECT_EQ(f.surface_tension_N_m, 0.07);
   EXPECT_EQ(f.contact_angle_deg, 45.0);
   EXPECT_EQ(f.viscous_stress, "full");
   EXPECT_EQ(f.source_reference, "initial");
+  EXPECT_EQ(f.closed_source, "compatible");
   EXPECT_EQ(f.vapour.density_kg_m3, 1.5);
   EXPECT_EQ(f.vapour.viscosity_Pa_s, 2e-5);
   EXPECT_EQ(f.vapour.conductivity_W_mK, 0.03);

@@ -39,7 +39,24 @@
 // wrong angle: 24.9° (sd 1.8°; 8° at step 300, back to 22–28° by step 450), and it biased the
 // others towards wetting (ratio 100, 45°: 40.8°; 1603.5, 120°: 115.3°); not kept. Nor a ramp of the
 // imposed normal over two rows (weight 1 on the first row, ½ on the second): stopped at 0.27 ms,
-// and 40.8° at ratio 100. Tolerance 5°
+// and 40.8° at ratio 100.
+// What blows up first (re-measured, scratch driver of this set-up, 1 thread): at step 1 (t = 12.7 µs)
+// the first-row vapour particle at the left contact line, (0.79, 0.04) mm, has κR0 = −6.70 (the
+// imposed 45° normal against the 90° start) and reaches |u| = 1.54 m/s in one step; at ratio 100
+// the same particle, with the same κR0 = −6.70, reaches 0.16 m/s (0.16–0.29 m/s over steps 1–40),
+// so it is the light vapour under the contact-line jump σκ (≈ 790 Pa). At 120° the contact-line κR0
+// is +1.9 (2.9 m/s at step 4, 0.2–0.3 m/s by step 40). At 45° and 1604 the vapour rows 1–3 at both
+// contact lines keep spiking (3.6–6.0 m/s at steps 6–7, 13 m/s at step 101, 37 m/s at step 250),
+// each spike cutting Δt by the velocity limit (1.27e-5 → 5e-7 s); several coincide with the wall
+// particle under the contact line switching its jump phase back and forth (its fluid neighbours'
+// liquid fraction crossing ½: at x = 0.925 mm at steps 83, 93, 94, 101, 106, while the vapour there
+// went 0.2 → 1.7 → 3.7 → 13 m/s). From step 335 (t = 1.679 ms) the left contact line runs away:
+// vapour at (0.82, 0.14) mm 39 m/s, then 143 m/s in the first row (κR0 −6.6), 10³ m/s within 100
+// steps, and a liquid particle leaves through the left wall at step 518 (t = 1.688 ms). The closed
+// box's pressure level also drifts here (vapour P −180 kPa at 1.6 ms; the rising steam bubble's
+// mechanism, test_rising_bubble.cpp), but it is not the cause: with the net source removed
+// (closed_source = "compatible") the level stays near 0 and the run stops sooner, at t = 1.11 ms
+// (step 138, a vapour particle through the bottom wall at x = 1.46 mm). Tolerance 5°
 // (the issue's), not widened.
 #include <gtest/gtest.h>
 

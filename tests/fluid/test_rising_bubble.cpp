@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
@@ -123,36 +124,115 @@ TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) 
   EXPECT_NEAR(t_max, 0.921, 0.03 * 0.921);
 }
 
+namespace {
+
+// Area of the vapour particles' Voronoi cells (each point of a grid of spacing Δr/8 over the
+// bubble's bounding box ± 3 Δr belongs to its nearest fluid particle): parameter-free, exactly
+// the particle count × Δr² on the lattice, and it grows when the vapour particles move apart.
+double vapour_voronoi_area(const ParticleSet& p, double dr) {
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid && p.phase[i] == Phase::vapour)
+      x0 = std::min(x0, p.x[i]), x1 = std::max(x1, p.x[i]), y0 = std::min(y0, p.y[i]), y1 = std::max(y1, p.y[i]);
+  const double pad = 3.0 * dr, cell = 2.0 * dr;
+  x0 -= pad, y0 -= pad, x1 += pad, y1 += pad;
+  const int nx = static_cast<int>((x1 - x0) / cell) + 1, ny = static_cast<int>((y1 - y0) / cell) + 1;
+  std::vector<std::vector<std::size_t>> bucket(static_cast<std::size_t>(nx * ny));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const int cx = static_cast<int>(std::floor((p.x[i] - x0) / cell)), cy = static_cast<int>(std::floor((p.y[i] - y0) / cell));
+    if (cx >= 0 && cy >= 0 && cx < nx && cy < ny) bucket[static_cast<std::size_t>(cy * nx + cx)].push_back(i);
+  }
+  const double h = dr / 8.0;
+  long vapour_points = 0;
+  for (double y = y0 + 0.5 * h; y < y1; y += h)
+    for (double x = x0 + 0.5 * h; x < x1; x += h) {
+      const int cx = static_cast<int>((x - x0) / cell), cy = static_cast<int>((y - y0) / cell);
+      double best = 1e30;
+      bool vapour = false;
+      for (int b = std::max(cy - 1, 0); b <= std::min(cy + 1, ny - 1); ++b)
+        for (int a = std::max(cx - 1, 0); a <= std::min(cx + 1, nx - 1); ++a)
+          for (const std::size_t j : bucket[static_cast<std::size_t>(b * nx + a)]) {
+            const double d2 = (p.x[j] - x) * (p.x[j] - x) + (p.y[j] - y) * (p.y[j] - y);
+            if (d2 < best) best = d2, vapour = p.phase[j] == Phase::vapour;
+          }
+      vapour_points += vapour ? 1 : 0;
+    }
+  return static_cast<double>(vapour_points) * h * h;
+}
+
+struct SteamRise {
+  FluidSolver::PhaseSummary v0, v1;
+  double voronoi0 = 0.0, voronoi1 = 0.0;
+};
+
 // Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
-// 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml. The issue asks
-// for a stable run with the area within 1 %: this test shows the run completes and the bubble
-// rises. The area it checks is the vapour particle count × Δr², which cannot change without phase
-// change (a guard that no particle changes phase, not the issue's figure); the area inside the
-// C = ½ contour of the smoothed colour grows by 7.6 % (contour script outside the repository), so
-// the 1 % area target is NOT shown. Measured (1 thread, 1400 steps, 44 s CPU): centroid 2.00 → 6.26 mm,
-// rise velocity 0.099 m/s at 50 ms (boilcht run of the scene: 6.24 mm, 0.027 m/s; not traced why).
-TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
+// 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml.
+SteamRise steam_rise(const std::string& closed_source) {
   const double radius = 1.0e-3, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.free_surface_detection = false;  // the box is full
   c.threads = 1;
+  c.closed_source = closed_source;
   // Saturated water and steam at 1 atm (IAPWS-95); σ: the default.
   c.liquid = saturated_water_1atm();
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);
   c.spacing_m = radius / 10.0;
   FluidSolver s(c);
-  const FluidSolver::PhaseSummary v0 = s.vapour_summary();
+  SteamRise r;
+  r.v0 = s.vapour_summary();
+  r.voronoi0 = vapour_voronoi_area(s.particles(), c.spacing_m);
   const double frame = 5.0e-4;
   for (int f = 1; f <= 100; ++f) {
     const double span = f * frame - s.time_s();
     const int k = static_cast<int>(std::ceil(span / s.max_dt() - 1e-9));
-    for (int i = 0; i < k; ++i) ASSERT_NO_THROW(s.step(span / k)) << "t = " << s.time_s();
+    for (int i = 0; i < k; ++i) s.step(span / k);
   }
-  const FluidSolver::PhaseSummary v1 = s.vapour_summary();
-  std::printf("50 ms: centroid y %.4g -> %.4g m, area %.6g -> %.6g m2, rise velocity %.3g m/s\n", v0.centroid_y_m,
-              v1.centroid_y_m, v0.area_m2, v1.area_m2, v1.mean_v_m_s);
-  EXPECT_EQ(v1.area_m2, v0.area_m2);
-  EXPECT_GT(v1.centroid_y_m, v0.centroid_y_m + radius);
+  r.v1 = s.vapour_summary();
+  r.voronoi1 = vapour_voronoi_area(s.particles(), c.spacing_m);
+  std::printf("50 ms (closed_source %s): centroid y %.4g -> %.4g m, particle area %.6g -> %.6g m2, Voronoi area "
+              "%.6g -> %.6g m2 (%+.2f %%), rise velocity %.3g m/s\n",
+              closed_source.c_str(), r.v0.centroid_y_m, r.v1.centroid_y_m, r.v0.area_m2, r.v1.area_m2, r.voronoi0,
+              r.voronoi1, 100.0 * (r.voronoi1 / r.voronoi0 - 1.0), r.v1.mean_v_m_s);
+  return r;
+}
+
+}  // namespace
+
+// The issue asks for a stable run with the area within 1 %: this test shows the run completes and
+// the bubble rises. The area it checks is the vapour particle count × Δr², which cannot change
+// without phase change (a guard that no particle changes phase, not the issue's figure); the
+// issue's figure is the disabled test below. Measured (1 thread, 1400 steps, 44 s CPU alone, 71 s
+// on the shared machine): centroid 2.00 → 6.26 mm, particle-mean rise velocity 0.102 m/s at 50 ms
+// (boilcht run of the scene: 6.24 mm, 0.027 m/s; not traced why).
+TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
+  SteamRise r;
+  ASSERT_NO_THROW(r = steam_rise("as_is"));
+  EXPECT_EQ(r.v1.area_m2, r.v0.area_m2);
+  EXPECT_GT(r.v1.centroid_y_m, r.v0.centroid_y_m + 1.0e-3);
+}
+
+// NOT met; disabled with the measured figures. The issue's area target, measured as the vapour
+// particles' Voronoi area (vapour_voronoi_area; the C = ½ contour of the kernel-smoothed colour,
+// the earlier estimate, gives +6.4 % with r_e = 2.1 Δr and is biased by the shape: −2.4 % at
+// 20 ms with the Voronoi area at −0.4 %). Measured (1 thread; scratch driver of this set-up):
+//  closed_source "as_is" (default): Voronoi area +7.4 % at 50 ms (+1.6 % at 7.5 ms, +5.2 % at
+//   15 ms, then 1.07–1.08). Cause: the closed box's pressure equation has a net source (the γ term
+//   of a disordered liquid: n_i < n⁰ at the lattice's area per particle), which only the
+//   compressibility diagonal can take, and the vapour's 1/(ρ_v c_v²) is 1.7e4 × the liquid's,
+//   so the vapour rows take it: the pressure level falls (−24 kPa at 5 ms, −395 kPa at 15 ms,
+//   −2.97 MPa at 50 ms; σ = 0 or g = 0 alike), the vapour's n/n⁰ drops to 0.90 (its γ term
+//   γ(1 − n/n⁰)/Δt = 556 /s balances the compressibility term −(dP/dt)/(ρ_v c_v²) = 560 /s at
+//   40–45 ms), i.e. the bubble expands and the liquid (n/n⁰ 0.998) is compressed by ~1.5 %.
+//  closed_source "compatible" (the net source removed): level steady (vapour P ≈ 0, liquid
+//   −50…−100 Pa), Voronoi area within 0.75 % (0.9925–1.0000 of the count) up to 32.5 ms, but the
+//   run stops at t = 33.0 ms (a liquid particle through the right wall at y = 5.2 mm): with no
+//   net compression the liquid's n/n⁰ drifts to 0.99 and the interface mixes (up to 16 vapour
+//   particles outside the C = ½ contour, 20 liquid inside; 0 and 0 with "as_is").
+// Tolerance 1 % (the issue's), not widened.
+TEST(RisingSteamBubble, DISABLED_VoronoiAreaWithinOnePercentFor50ms) {
+  const SteamRise r = steam_rise("as_is");
+  EXPECT_NEAR(r.voronoi1 / r.voronoi0, 1.0, 0.01);
 }

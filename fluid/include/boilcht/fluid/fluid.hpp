@@ -236,6 +236,19 @@ struct FluidConfig {
   //     keeps the initial layout as the rest state. Not with point insertion or merging (a new
   //     point has no initial cloud).
   std::string source_reference = "lattice";
+  // Net source of a closed domain (every fluid and wall particle an unknown, no P = 0 row):
+  //  "as_is": the rows' sources as above. Their sum is not zero (the γ term of a disordered
+  //     cloud, n_i < n⁰ at the lattice's area per particle), and in a closed box nothing but the
+  //     compressibility diagonal can take it: the pressure level moves by −Σ source/Σ 1/(ρc²Δt²)
+  //     per step. With one phase that is a uniform shift and changes no velocity; with vapour in
+  //     the box, 1/(ρ_v c_v²) is 1.7e4 × the liquid's, so the vapour rows take the whole net
+  //     source: the bubble expands (steam bubble R = 1 mm at ρ_l/ρ_v = 1604: the level at
+  //     −2.6 MPa and the vapour's n/n⁰ at 0.90 after 45 ms, contour area +7.6 % at 50 ms).
+  //  "compatible": the volume-weighted mean of the rows' sources (all but the P^n term) is
+  //     subtracted from every row, Σ_i V_i source_i = 0 (the compatibility condition of the
+  //     Neumann problem), so the compressibility-weighted pressure level stays put and the net
+  //     drift of the liquid is not dumped into the bubble. A domain with a P = 0 row is left as is.
+  std::string closed_source = "as_is";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
   double collision_distance_ratio = 0.5;
