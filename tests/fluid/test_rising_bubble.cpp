@@ -228,9 +228,13 @@ TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
 //   40–45 ms), i.e. the bubble expands and the liquid (n/n⁰ 0.998) is compressed by ~1.5 %.
 //  closed_source "compatible" (the net source removed): level steady (vapour P ≈ 0, liquid
 //   −50…−100 Pa), Voronoi area within 0.75 % (0.9925–1.0000 of the count) up to 32.5 ms, but the
-//   run stops at t = 33.0 ms (a liquid particle through the right wall at y = 5.2 mm): with no
-//   net compression the liquid's n/n⁰ drifts to 0.99 and the interface mixes (up to 16 vapour
-//   particles outside the C = ½ contour, 20 liquid inside; 0 and 0 with "as_is").
+//   run stops at t = 33.0 ms. It starts in the vapour: the fastest particle is a vapour one inside
+//   the bubble from 5 ms on (0.1 → 0.46 m/s by 32.5 ms; with "as_is" a liquid one, 0.26–0.28 m/s at
+//   30–33 ms), 8.8 m/s at the bubble's right rim at 33.0 ms, then 10³ m/s and a liquid particle
+//   through the right wall; the liquid's n/n⁰ drifts to 0.99 (no net compression) and the
+//   interface mixes (up to 16 vapour particles outside the C = ½ contour, 20 liquid inside; 0 and
+//   0 with "as_is"). Not a time-step limit: with Δt halved (dt_max 1.8e-5 s) it stops at 24.8 ms,
+//   with γ = 0.1 at 32.2 ms.
 // Tolerance 1 % (the issue's), not widened.
 TEST(RisingSteamBubble, DISABLED_VoronoiAreaWithinOnePercentFor50ms) {
   const SteamRise r = steam_rise("as_is");

@@ -248,6 +248,8 @@ struct FluidConfig {
   //     subtracted from every row, Σ_i V_i source_i = 0 (the compatibility condition of the
   //     Neumann problem), so the compressibility-weighted pressure level stays put and the net
   //     drift of the liquid is not dumped into the bubble. A domain with a P = 0 row is left as is.
+  //     Measured on that bubble: area within 0.75 % up to 32.5 ms, then the vapour inside the
+  //     bubble runs away at 33 ms (tests/fluid/test_rising_bubble.cpp); not the default.
   std::string closed_source = "as_is";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
