@@ -217,15 +217,17 @@ TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
 // NOT met; disabled with the measured figures. The area target, measured as the vapour
 // particles' Voronoi area (vapour_voronoi_area; the C = ½ contour of the kernel-smoothed colour,
 // the earlier estimate, gives +6.4 % with r_e = 2.1 Δr and is biased by the shape: −2.4 % at
-// 20 ms with the Voronoi area at −0.4 %). Measured (1 thread; scratch driver of this set-up):
+// 30 ms with "compatible" below, where the Voronoi area is at 0.0 %). Measured (1 thread; scratch driver of this set-up):
 //  closed_source "as_is" (default): Voronoi area +7.4 % at 50 ms (+1.6 % at 7.5 ms, +5.2 % at
-//   15 ms, then 1.07–1.08). Cause: the closed box's pressure equation has a net source (the γ term
+//   15 ms, then 1.06–1.08 of the count). Cause: the closed box's pressure equation has a net source (the γ term
 //   of a disordered liquid: n_i < n⁰ at the lattice's area per particle), which only the
 //   compressibility diagonal can take, and the vapour's 1/(ρ_v c_v²) is 1.7e4 × the liquid's,
 //   so the vapour rows take it: the pressure level falls (−24 kPa at 5 ms, −395 kPa at 15 ms,
-//   −2.97 MPa at 50 ms; σ = 0 or g = 0 alike), the vapour's n/n⁰ drops to 0.90 (its γ term
-//   γ(1 − n/n⁰)/Δt = 556 /s balances the compressibility term −(dP/dt)/(ρ_v c_v²) = 560 /s at
-//   40–45 ms), i.e. the bubble expands and the liquid (n/n⁰ 0.998) is compressed by ~1.5 %.
+//   −2.97 MPa at 50 ms; at 10 ms −137 kPa, −54 kPa with σ = 0, −70 kPa with g = 0), the vapour's
+//   n/n⁰ drops to 0.90 (its γ term γ(1 − n/n⁰)/Δt ≈ 545 /s, n/n⁰ = 0.903 and Δt = 3.57e-5 s,
+//   balances the compressibility term −(dP/dt)/(ρ_v c_v²) ≈ 560 /s over 42.5–45 ms), i.e. the
+//   bubble expands and the liquid (n/n⁰ 0.998) is compressed by ~0.8 % (7.4 % of 316 particles
+//   over 2884).
 //  closed_source "compatible" (the net source removed): level steady (vapour P ≈ 0, liquid
 //   −50…−100 Pa), Voronoi area within 0.75 % (0.9925–1.0000 of the count) up to 32.5 ms, but the
 //   run stops at t = 33.0 ms. It starts in the vapour: the fastest particle is a vapour one inside
