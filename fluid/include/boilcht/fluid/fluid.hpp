@@ -248,8 +248,11 @@ struct FluidConfig {
   //     compatibility condition ∫ source dA = ∮ ∂P/∂n ds of the pure Neumann problem, so the
   //     level Σ P_i/(ρ_i c_i²) stays where it starts. No effect where a P = 0 particle exists (it
   //     fixes the level).
-  // Measured (fluid report): Hysing case 2 (ratio 1000, closed box) mean P −3e7 Pa by t = 1.2
-  // with "none", runs through t = 3 with "mean_free" (with "none" a particle leaves at t = 2.82).
+  // Measured: Hysing case 2 (ratio 1000, closed box) runs through t = 3 with "mean_free" (with
+  // "none" a particle leaves at t = 2.82; cases/rising_bubble_hysing2.toml); its bubble area at
+  // t = 0.5 −0.85 % against +4.3 % (test_pressure_level); case 1 (ratio 10) unchanged, y_c(3)
+  // +1.88 % against +1.98 %. The steam bubble at 1604 (test_rising_bubble) keeps its area within
+  // 0.75 % up to 32.5 ms but then blows up in the vapour at 33 ms (+7.4 % and stable with "none").
   std::string pressure_compatibility = "none";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
