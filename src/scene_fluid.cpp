@@ -158,6 +158,9 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.pressure_tolerance = pressure.real("tolerance", defaults.pressure_tolerance, Range{1e-14, 1e-2, false, false});
   f.pressure_max_iterations =
       static_cast<int>(pressure.integer("max_iterations", defaults.pressure_max_iterations, Range::between(1, 1e7)));
+  if (f.pressure_solver == "amg_cg")  // the only solver that keeps anything between solves
+    f.amg_setup_interval =
+        static_cast<int>(pressure.integer("amg_setup_interval", defaults.amg_setup_interval, Range::between(1, 1e6)));
   f.source_relaxation = pressure.real("source_relaxation", defaults.source_relaxation, Range::between(0.0, 1.0));
 
   f.wall_pressure = pressure.text("wall_pressure", defaults.wall_pressure, {"truncated", "neumann"});

@@ -47,6 +47,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
     periodicity.length = std::round(periodicity.length / cfg.spacing_m) * cfg.spacing_m;
   linear_solver = make_pressure_solver(cfg.pressure_solver, cfg.pressure_tolerance,
                                        cfg.pressure_max_iterations);
+  linear_solver->set_setup_interval(cfg.amg_setup_interval);
   lat_nd = lattice_values(kernel, k_nd);
   lat_lap = lattice_values(kernel, k_lap);
   const std::size_t n = ps.size();
@@ -179,7 +180,8 @@ double FluidSolver::thermal_energy_J_m() const {
 }
 
 FluidCheckpoint FluidSolver::checkpoint() const {
-  return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats};
+  return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats,
+                         impl_->linear_solver->kept_state()};
 }
 
 void FluidSolver::restore(const FluidCheckpoint& cp) {
@@ -197,6 +199,7 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   m.time = cp.time_s;
   m.wall_heat = cp.wall_heat_J_m;
   m.stats = cp.last_step;
+  m.linear_solver->adopt_state(cp.pressure_solver_state);
   if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
     m.size_work_arrays();
     if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points

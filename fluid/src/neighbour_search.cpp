@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace boilcht::fluid {
 
 void NeighbourList::build(std::span<const double> x, std::span<const double> y,
@@ -53,9 +57,19 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
     for (std::size_t i = 0; i < n; ++i)
       sorted_[fill[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);
   }
+  // The candidates' positions and radii in cell order: a cell's candidates are read contiguously.
+  cell_x_.resize(n);
+  cell_y_.resize(n);
+  cell_s_.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto j = static_cast<std::size_t>(sorted_[p]);
+    cell_x_[p] = x[j];
+    cell_y_[p] = y[j];
+    cell_s_[p] = search_radius[j];
+  }
 
   // Distinct x-cell offsets (a periodic strip of one or two cells must not visit a cell twice).
-  auto visit = [&](std::size_t i, auto&& on_neighbour) {
+  auto visit = [&](std::size_t i, std::vector<std::int32_t>& out) {
     const std::int64_t cx = cell_of_[i] % ncx, cy = cell_of_[i] / ncx;
     std::int64_t xs[3];
     int nxs = 0;
@@ -70,36 +84,53 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
       for (int k = 0; k < nxs; ++k) seen = seen || xs[k] == c;
       if (!seen) xs[nxs++] = c;
     }
+    const double xi = x[i], yi = y[i], si = search_radius[i];
     for (std::int64_t ry = std::max<std::int64_t>(0, cy - 1); ry <= std::min(ncy - 1, cy + 1); ++ry) {
       for (int k = 0; k < nxs; ++k) {
         const std::size_t c = static_cast<std::size_t>(ry * ncx + xs[k]);
         for (std::size_t p = cell_start_[c]; p < cell_start_[c + 1]; ++p) {
-          const auto j = static_cast<std::size_t>(sorted_[p]);
-          if (j == i) continue;
-          const double dx = periodicity.dx(x[i], x[j]);
-          const double dy = y[j] - y[i];
-          const double s = 0.5 * (search_radius[i] + search_radius[j]);
-          if (dx * dx + dy * dy < s * s) on_neighbour(j);
+          const double dx = periodicity.dx(xi, cell_x_[p]);
+          const double dy = cell_y_[p] - yi;
+          const double s = 0.5 * (si + cell_s_[p]);
+          if (dx * dx + dy * dy < s * s && static_cast<std::size_t>(sorted_[p]) != i)
+            out.push_back(sorted_[p]);
         }
       }
     }
   };
 
+  // One pass: each thread lists its static block of particles into its own buffer (kept between
+  // builds), each list sorted; the buffers are then joined in order.
+  int threads = 1;
+#ifdef _OPENMP
+  threads = omp_get_max_threads();
+#endif
+  if (chunk_.size() < static_cast<std::size_t>(threads)) chunk_.resize(static_cast<std::size_t>(threads));
   count_.assign(n, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t c = 0;
-    visit(i, [&](std::size_t) { ++c; });
-    count_[i] = c;
-  }
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + count_[i];
-  index_.resize(offset_[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t p = offset_[i];
-    visit(i, [&](std::size_t j) { index_[p++] = static_cast<std::int32_t>(j); });
-    std::sort(index_.begin() + static_cast<std::ptrdiff_t>(offset_[i]),
-              index_.begin() + static_cast<std::ptrdiff_t>(offset_[i + 1]));
+#pragma omp parallel num_threads(threads)
+  {
+    int t = 0, nt = 1;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+    nt = omp_get_num_threads();
+#endif
+    const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    std::vector<std::int32_t>& out = chunk_[static_cast<std::size_t>(t)];
+    out.clear();
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t b = out.size();
+      visit(i, out);
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(b), out.end());
+      count_[i] = out.size() - b;
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + count_[i];
+      index_.resize(offset_[n]);
+    }
+    std::copy(out.begin(), out.end(), index_.begin() + static_cast<std::ptrdiff_t>(offset_[lo]));
   }
 }
 

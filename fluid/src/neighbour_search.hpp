@@ -53,6 +53,8 @@ class NeighbourList {
   std::vector<std::size_t> cell_start_;
   std::vector<std::int32_t> sorted_;
   std::vector<std::size_t> count_;
+  std::vector<double> cell_x_, cell_y_, cell_s_;     // candidates in cell order
+  std::vector<std::vector<std::int32_t>> chunk_;     // one list buffer per thread
 };
 
 // O(N²) oracle with the same criterion, for tests.

@@ -11,19 +11,38 @@ void FluidSolver::Impl::compute_number_density() {
   const bool local = cfg.laplacian_normalisation == "local";
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double nd = 0.0, ax = 0.0, ay = 0.0;
-    for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
-      nd += p.w;
-      ax += p.dx * p.w;
-      ay += p.dy * p.w;
-    });
+    // n (ratio k_nd) and the Laplacian's n, λ sums (ratio k_lap) in one pass over the list:
+    // per pair as for_each_pair computes them, in the same order, so the same sums.
+    double nd = 0.0, ax = 0.0, ay = 0.0, nl = 0.0, num = 0.0;
+    const double xi = c.x[i], yi = c.y[i], si = c.spacing[i];
+    for (const auto jj : neighbours.of(i)) {
+      const auto j = static_cast<std::size_t>(jj);
+      const double dx = c.periodicity.dx(xi, c.x[j]);
+      const double dy = c.y[j] - yi;
+      const double r2 = dx * dx + dy * dy;
+      const double sum = si + c.spacing[j];
+      const double re_nd = k_nd * 0.5 * sum, re_lap = k_lap * 0.5 * sum;  // as for_each_pair rounds
+      const bool in_nd = r2 < re_nd * re_nd, in_lap = r2 < re_lap * re_lap;
+      if (!in_nd && !in_lap) continue;
+      const double r = std::sqrt(r2);
+      if (in_nd) {
+        const double w = c.kernel(r, re_nd);
+        if (w > 0.0) {
+          nd += w;
+          ax += dx * w;
+          ay += dy * w;
+        }
+      }
+      if (in_lap) {
+        const double w = c.kernel(r, re_lap);
+        if (w > 0.0) {
+          nl += w;
+          num += r2 * w;
+        }
+      }
+    }
     ps.number_density[i] = nd;
     asym[i] = std::sqrt(ax * ax + ay * ay) / (lat_nd.n0 * ps.spacing[i]);
-    double nl = 0.0, num = 0.0;
-    for_each_pair(c, k_lap, i, all_neighbours, [&](const Pair& p) {
-      nl += p.w;
-      num += p.r2 * p.w;
-    });
     n_lap[i] = nl;
     lam[i] = nl > 0.0 ? num / nl : 0.0;
     const double dr2 = ps.spacing[i] * ps.spacing[i];

@@ -30,6 +30,13 @@ class PressureLinearSolver {
   virtual LinearSolveResult solve(const SparseMatrixR& a, const Eigen::VectorXd& b,
                                   Eigen::VectorXd& x) = 0;
   virtual std::string name() const = 0;
+  // "amg_cg" only (the others keep nothing between solves): one AMG hierarchy serves up to
+  // `solves` solves of the same unknown count (1: a new one every solve).
+  virtual void set_setup_interval(int /*solves*/) {}
+  // What the solver keeps between solves (null if nothing), for a checkpoint; adopt_state(null)
+  // forgets it. A restored solver that adopts its checkpoint's state repeats the step bit for bit.
+  virtual std::shared_ptr<const void> kept_state() const { return nullptr; }
+  virtual void adopt_state(const std::shared_ptr<const void>& /*state*/) {}
 };
 
 // BoomerAMG settings of "amg_cg" (Hypre's codes). The defaults had the lowest solve time per

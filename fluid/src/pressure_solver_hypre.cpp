@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <memory>
 #include <mutex>
 #include <numeric>
 #include <type_traits>
@@ -85,6 +86,27 @@ using IJVector = Handle<HYPRE_IJVector, HYPRE_IJVectorDestroy>;
 using PcgSolver = Handle<HYPRE_Solver, HYPRE_ParCSRPCGDestroy>;
 using AmgSolver = Handle<HYPRE_Solver, HYPRE_BoomerAMGDestroy>;
 
+
+// An AMG hierarchy with the matrix it was set up from (kept alive with it), and the number of
+// solves it has preconditioned. Shared, immutable between solves, by the solver and the
+// checkpoints that saved it (BoomerAMGSolve overwrites only the finest level's matrix and
+// vectors, and its work vectors, at the start of each solve).
+struct Hierarchy {
+  IJMatrix matrix;
+  AmgSolver amg;
+  int size = 0;
+};
+struct KeptHierarchy {
+  std::shared_ptr<Hierarchy> hierarchy;
+  int solves = 0;
+};
+
+// The preconditioner's set-up is done by us (explicitly, or not at all when the hierarchy is
+// kept), not by PCG's set-up.
+HYPRE_Int keep_hierarchy(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) {
+  return 0;
+}
+
 class HypreAmgCg final : public PressureLinearSolver {
  public:
   HypreAmgCg(double tol, int maxit, const AmgOptions& opt) : tol_(tol), maxit_(maxit), opt_(opt) {
@@ -114,26 +136,52 @@ class HypreAmgCg final : public PressureLinearSolver {
     HYPRE_IJVectorGetObject(b_.get(), reinterpret_cast<void**>(&par_b));
     HYPRE_IJVectorGetObject(x_.get(), reinterpret_cast<void**>(&par_x));
 
-    // A new hierarchy every solve: one kept over steps of the same unknown count would make
-    // the result depend on the history, and a restored solver would no longer repeat its step.
-    const Solvers sv = make_solvers();
+    // amg_setup_interval = 1: a new hierarchy every solve, so that the result depends on this
+    // matrix only. Above 1 a hierarchy serves up to that many solves of the same unknown count:
+    // the V-cycle of a nearby matrix (its finest level smooths with this one) is still an SPD
+    // preconditioner, so PCG meets the same tolerance, in a few more iterations.
+    const bool fresh = !kept_.hierarchy || kept_.hierarchy->size != m || kept_.solves >= interval_;
+    if (fresh) kept_ = {set_up(std::move(ij), par_b, par_x), 0};
+    const Eigen::VectorXd x0 = fresh ? Eigen::VectorXd() : x;
+    LinearSolveResult r = pcg(par_a, par_b, par_x, x);
+    if (!r.converged && !fresh) {  // an old hierarchy is no excuse: retry with a new one
+      x = x0;
+      set_vector(x_, x.data());
+      kept_ = {set_up(std::move(ij), par_b, par_x), 0};
+      r = pcg(par_a, par_b, par_x, x);
+    }
+    ++kept_.solves;
+    if (interval_ == 1) kept_ = {};  // nothing kept: the next solve starts afresh anyway
+    return r;
+  }
+  std::string name() const override { return "amg_cg"; }
+  void set_setup_interval(int solves) override { interval_ = solves; }
+  std::shared_ptr<const void> kept_state() const override {
+    return kept_.hierarchy ? std::make_shared<const KeptHierarchy>(kept_) : nullptr;
+  }
+  void adopt_state(const std::shared_ptr<const void>& state) override {
+    kept_ = state ? *static_cast<const KeptHierarchy*>(state.get()) : KeptHierarchy{};
+  }
+
+ private:
+  LinearSolveResult pcg(HYPRE_ParCSRMatrix par_a, HYPRE_ParVector par_b, HYPRE_ParVector par_x,
+                        Eigen::VectorXd& x) {
+    const PcgSolver pcg = make_pcg(kept_.hierarchy->amg.get());
     HYPRE_ClearAllErrors();  // Hypre's error flag is process-wide and sticky
-    HYPRE_ParCSRPCGSetup(sv.pcg.get(), par_a, par_b, par_x);
+    HYPRE_ParCSRPCGSetup(pcg.get(), par_a, par_b, par_x);
     // Converged and residual as the Eigen CG reports them: PCG's own test on its recurred
     // |r|/|b|. Testing the true residual instead failed on the shear channel, where it stays at
     // 1.7e-8 for a tolerance of 1e-8 (round-off floor) through 2000 iterations.
-    const HYPRE_Int err = HYPRE_ParCSRPCGSolve(sv.pcg.get(), par_a, par_b, par_x);
+    const HYPRE_Int err = HYPRE_ParCSRPCGSolve(pcg.get(), par_a, par_b, par_x);
     HYPRE_ClearAllErrors();
     HYPRE_Int iterations = 0;
     double res = 0.0;
-    HYPRE_ParCSRPCGGetNumIterations(sv.pcg.get(), &iterations);
-    HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(sv.pcg.get(), &res);
-    HYPRE_IJVectorGetValues(x_.get(), m, rows_.data(), x.data());
+    HYPRE_ParCSRPCGGetNumIterations(pcg.get(), &iterations);
+    HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(pcg.get(), &res);
+    HYPRE_IJVectorGetValues(x_.get(), size_, rows_.data(), x.data());
     return {err == 0 && res <= tol_ && x.allFinite(), iterations, res};
   }
-  std::string name() const override { return "amg_cg"; }
 
- private:
   // Vectors and row numbers follow the unknown count.
   void resize(int m) {
     size_ = m;
@@ -173,17 +221,14 @@ class HypreAmgCg final : public PressureLinearSolver {
     return ij;
   }
 
-  // Declared so that PCG, which refers to the AMG preconditioner, goes first.
-  struct Solvers {
-    AmgSolver amg;
-    PcgSolver pcg;
-  };
-
-  Solvers make_solvers() const {
-    Solvers sv;
+  // The hierarchy of the matrix ij, which it keeps (the coarse levels were built from it).
+  std::shared_ptr<Hierarchy> set_up(IJMatrix ij, HYPRE_ParVector par_b, HYPRE_ParVector par_x) const {
+    auto h = std::make_shared<Hierarchy>();
+    h->matrix = std::move(ij);
+    h->size = size_;
     HYPRE_Solver amg = nullptr;
     HYPRE_BoomerAMGCreate(&amg);
-    sv.amg = AmgSolver(amg);
+    h->amg = AmgSolver(amg);
     HYPRE_BoomerAMGSetPrintLevel(amg, 0);
     HYPRE_BoomerAMGSetMaxIter(amg, 1);  // one V-cycle per preconditioner application
     HYPRE_BoomerAMGSetTol(amg, 0.0);
@@ -196,25 +241,36 @@ class HypreAmgCg final : public PressureLinearSolver {
     HYPRE_BoomerAMGSetNumSweeps(amg, opt_.sweeps);
     HYPRE_BoomerAMGSetCycleRelaxType(amg, 9, 3);  // Gaussian elimination on the coarsest level
     HYPRE_BoomerAMGSetRelaxOrder(amg, 0);  // lexicographic: keeps the V-cycle symmetric for CG
+    HYPRE_ParCSRMatrix par_a = nullptr;
+    HYPRE_IJMatrixGetObject(h->matrix.get(), reinterpret_cast<void**>(&par_a));
+    HYPRE_ClearAllErrors();
+    HYPRE_BoomerAMGSetup(amg, par_a, par_b, par_x);
+    HYPRE_ClearAllErrors();
+    return h;
+  }
+
+  PcgSolver make_pcg(HYPRE_Solver amg) const {
     HYPRE_Solver pcg = nullptr;
     HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &pcg);
-    sv.pcg = PcgSolver(pcg);
+    PcgSolver sv(pcg);
     HYPRE_PCGSetTwoNorm(pcg, 1);  // stop on |r|/|b| (2-norms) like the Eigen solvers
     HYPRE_PCGSetTol(pcg, tol_);
     HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
     HYPRE_PCGSetMaxIter(pcg, maxit_);
     HYPRE_PCGSetPrintLevel(pcg, 0);
-    HYPRE_ParCSRPCGSetPrecond(pcg, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg);
+    HYPRE_ParCSRPCGSetPrecond(pcg, HYPRE_BoomerAMGSolve, keep_hierarchy, amg);
     return sv;
   }
 
   double tol_;
   int maxit_;
   AmgOptions opt_;
+  int interval_ = 1;
   int size_ = -1;
   std::vector<HYPRE_BigInt> rows_;
   std::vector<HYPRE_Int> row_nnz_, offd_nnz_;
   IJVector b_, x_;
+  KeptHierarchy kept_;
 };
 
 }  // namespace

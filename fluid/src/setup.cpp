@@ -77,6 +77,7 @@ void validate(const FluidConfig& c) {
   require(positive_finite(c.pressure_tolerance) && c.pressure_tolerance < 1.0,
           "pressure_tolerance must lie in (0, 1)");
   require(c.pressure_max_iterations > 0, "pressure_max_iterations must be > 0");
+  require(c.amg_setup_interval >= 1, "amg_setup_interval must be >= 1");
   require(c.surface_beta > 0.0 && c.surface_beta < 1.0, "surface_beta must lie in (0, 1)");
   require(c.surface_asymmetry > 0.0, "surface_asymmetry must be > 0");
   require(c.collision_distance_ratio >= 0.0 && c.collision_distance_ratio < 1.0,

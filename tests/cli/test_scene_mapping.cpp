@@ -172,6 +172,14 @@ TEST(SceneMapping, ContactAngleAbsentMeansNoAdhesion) {
   EXPECT_EQ(s.fluid->blocks[0].centre_y_m, 0.0);
 }
 
+// amg_setup_interval belongs to amg_cg (the default solver) alone; default 1.
+TEST(SceneMapping, AmgSetupIntervalReachesFluidConfig) {
+  EXPECT_EQ(load("dam_break.toml", {}).fluid->amg_setup_interval, 1);
+  const boilcht::Scene s = load("dam_break.toml", {"fluid.pressure.amg_setup_interval=6"});
+  ASSERT_TRUE(s.fluid.has_value());
+  EXPECT_EQ(s.fluid->amg_setup_interval, 6);
+}
+
 TEST(SceneMapping, CouplingKeysReachCouplingConfig) {
   const boilcht::Scene s = load("conjugate_contact.toml",
                                 {"coupling.scheme=\"serial-implicit\"", "coupling.tolerance_K=2e-3",

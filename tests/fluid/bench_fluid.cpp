@@ -5,7 +5,8 @@
 // solvers is that of a running simulation), and times the same number of steps.
 // Counters: particle-steps/s (all particles, walls included) per wall-clock and per process CPU
 // second, fluid particles, pressure iterations per step, solve time per unknown and step, and the
-// split of the step time. Also the two-phase step against the single-phase one (static bubble).
+// split of the step time. amg_cg also as "amg_cg_setup_interval:8" (one AMG hierarchy kept over
+// up to 8 solves; the default, 1, builds one every solve). Also the two-phase step against the single-phase one (static bubble).
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -22,8 +23,10 @@ namespace {
 
 constexpr double column_width_m = 0.05;  // a
 constexpr int warm_up_steps = 10;
+// amg_cg is also timed with its AMG hierarchy kept over this many solves (amg_setup_interval).
+constexpr int kAmgSetupInterval = 8;
 
-FluidConfig dam_break(int per_a, const std::string& solver, int threads) {
+FluidConfig dam_break(int per_a, const std::string& solver, int threads, int setup_interval = 1) {
   const double a = column_width_m;
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * a, 3.0 * a};
@@ -32,6 +35,7 @@ FluidConfig dam_break(int per_a, const std::string& solver, int threads) {
   c.spacing_m = a / per_a;
   c.pressure_solver = solver;
   c.threads = threads;
+  c.amg_setup_interval = setup_interval;
   return c;
 }
 
@@ -53,8 +57,8 @@ const FluidCheckpoint& warm_state(WarmStates& cache, int per_a) {
 }
 
 void dam_break_step(benchmark::State& state, WarmStates& cache, int per_a,
-                    const std::string& solver, int threads) {
-  FluidSolver s(dam_break(per_a, solver, threads));
+                    const std::string& solver, int threads, int setup_interval) {
+  FluidSolver s(dam_break(per_a, solver, threads, setup_interval));
   s.restore(warm_state(cache, per_a));
   long iters = 0, steps = 0;
   const double cpu0 = process_cpu_s();
@@ -136,18 +140,22 @@ int main(int argc, char** argv) {
       const std::string sv = solver;
       const bool secondary = sv == "bicgstab" || sv == "cholmod";
       if (per_a == 200 && secondary) continue;  // too slow
-      for (const int threads : {1, 2}) {
-        if (secondary && threads == 2) continue;  // keeps the run short
-        const std::string name = "DamBreakStep/" + sv + "/fluid:" +
-                                 std::to_string(2 * per_a * per_a) + "/threads:" +
-                                 std::to_string(threads);
-        benchmark::RegisterBenchmark(name.c_str(),
-                                     [cache, per_a, sv, threads](benchmark::State& st) {
-                                       dam_break_step(st, *cache, per_a, sv, threads);
-                                     })
-            ->Iterations(steps)
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
+      for (const int interval : {1, kAmgSetupInterval}) {
+        if (interval > 1 && sv != "amg_cg") continue;
+        for (const int threads : {1, 2}) {
+          if (secondary && threads == 2) continue;  // keeps the run short
+          const std::string name = "DamBreakStep/" + sv +
+                                   (interval > 1 ? "_setup_interval:" + std::to_string(interval) : "") +
+                                   "/fluid:" + std::to_string(2 * per_a * per_a) +
+                                   "/threads:" + std::to_string(threads);
+          benchmark::RegisterBenchmark(name.c_str(),
+                                       [cache, per_a, sv, threads, interval](benchmark::State& st) {
+                                         dam_break_step(st, *cache, per_a, sv, threads, interval);
+                                       })
+              ->Iterations(steps)
+              ->Unit(benchmark::kMillisecond)
+              ->UseRealTime();
+        }
       }
     }
   }

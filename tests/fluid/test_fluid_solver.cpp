@@ -196,6 +196,55 @@ TEST(FluidSolverUnit, AmgCgMatchesCholmodOnCollapsingColumn) {
   EXPECT_LE(diff, 1e-5 * p_max);
 }
 
+// amg_setup_interval > 1 (AMG hierarchy kept over solves): the pressure of a few steps of the
+// collapsing column stays within the solver tolerance of a new hierarchy every solve, and a
+// restored step repeats bit for bit (the checkpoint carries the kept hierarchy), also in another
+// solver, and after a restore from a checkpoint without one.
+TEST(FluidSolverUnit, KeptAmgHierarchyStaysWithinToleranceAndRestoresBitForBit) {
+  FluidConfig c = open_tank(0.08, 0.06, 0.02, 0.04, 1.0e-3);
+  c.threads = 1;
+  FluidSolver warm(c);
+  for (int k = 0; k < 5; ++k) warm.step(warm.max_dt());
+  const FluidCheckpoint start = warm.checkpoint();
+  EXPECT_EQ(start.pressure_solver_state, nullptr);  // interval 1 keeps nothing
+  const double dt = warm.max_dt();
+  FluidSolver fresh(c);
+  fresh.restore(start);
+  c.amg_setup_interval = 3;
+  FluidSolver kept(c);
+  kept.restore(start);
+  for (int k = 0; k < 4; ++k) {
+    fresh.step(dt);
+    kept.step(dt);
+    EXPECT_LE(kept.last_step().pressure_residual, c.pressure_tolerance);
+    EXPECT_LE(kept.last_step().pressure_iterations, 2 * fresh.last_step().pressure_iterations + 2);
+  }
+  const auto& pf = fresh.particles().pressure;
+  const auto& pk = kept.particles().pressure;
+  double p_max = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < pf.size(); ++i) {
+    p_max = std::max(p_max, std::abs(pf[i]));
+    diff = std::max(diff, std::abs(pk[i] - pf[i]));
+  }
+  ASSERT_GT(p_max, 0.0);
+  EXPECT_GT(diff, 0.0);  // a kept hierarchy did serve (else the runs would be the same)
+  EXPECT_LE(diff, 1e-5 * p_max);
+
+  const FluidCheckpoint cp = kept.checkpoint();
+  EXPECT_NE(cp.pressure_solver_state, nullptr);
+  for (int k = 0; k < 3; ++k) kept.step(dt);
+  const std::vector<double> p_first = kept.particles().pressure, x_first = kept.particles().x;
+  kept.restore(cp);
+  for (int k = 0; k < 3; ++k) kept.step(dt);
+  EXPECT_TRUE(kept.particles().pressure == p_first);
+  EXPECT_TRUE(kept.particles().x == x_first);
+  FluidSolver other(c);
+  other.restore(cp);
+  for (int k = 0; k < 3; ++k) other.step(dt);
+  EXPECT_TRUE(other.particles().pressure == p_first);
+  EXPECT_TRUE(other.particles().x == x_first);
+}
+
 // The Hypre solver on its own: a new unknown count between calls, an exact initial guess
 // (no iteration), a zero right-hand side, and CHOLMOD's answer on a 2-D Laplacian with the
 // compressibility diagonal (the structure of the MPS pressure matrix).

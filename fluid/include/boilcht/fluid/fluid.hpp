@@ -169,6 +169,10 @@ struct FluidConfig {
   std::string pressure_solver = "amg_cg";
   double pressure_tolerance = 1.0e-8;  // relative residual |b − AP|/|b|
   int pressure_max_iterations = 2000;
+  // "amg_cg": solves one AMG hierarchy serves before it is rebuilt (also rebuilt when the unknown
+  // count changes, and when a solve on a kept one fails). 1: a new one every solve, the result
+  // of a step depends on its matrix only. Above 1 results differ within pressure_tolerance.
+  int amg_setup_interval = 1;
   // false: the fluid fills a closed domain, so no particle is ever a free-surface (P = 0) particle
   // (a closed two-phase box flagged disordered interior liquid as surface and punched P = 0 holes
   // in the pressure field, measured on the static bubble).
@@ -317,6 +321,9 @@ struct FluidCheckpoint {
   double time_s = 0.0;
   std::vector<double> wall_heat_J_m;
   StepStats last_step;
+  // The pressure solver's kept state (an AMG hierarchy with amg_setup_interval > 1, shared, not
+  // copied), so that restore() repeats the step bit for bit.
+  std::shared_ptr<const void> pressure_solver_state;
 };
 
 class FluidSolver {
