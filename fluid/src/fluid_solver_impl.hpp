@@ -60,6 +60,11 @@ struct FluidSolver::Impl {
   std::vector<double> built_x, built_y;  // positions of the last neighbour build
   Eigen::VectorXd rhs, sol;
   SparseMatrixR matrix;
+  // The pressure rows before packing (solve_pressure): slot start, column, value, entries per row.
+  std::vector<std::int64_t> row_slot;
+  std::vector<int> slot_col;
+  std::vector<double> slot_val;
+  std::vector<std::int32_t> row_nnz;
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
 

@@ -51,22 +51,17 @@ void FluidSolver::Impl::solve_pressure(double dt) {
                                  uu, vv)
                  : 0.0;
   auto in_ppe = [&](std::size_t j) { return neu || ps.kind[j] != Kind::dummy; };
-  std::vector<std::int32_t> row_nnz(static_cast<std::size_t>(m), 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (unknown[i] < 0) continue;
-    std::int32_t k = 1;
-    for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) { k += unknown[p.j] >= 0 ? 1 : 0; });
-    row_nnz[static_cast<std::size_t>(unknown[i])] = k;
-  }
-  matrix.resize(m, m);
-  std::vector<std::int64_t> start(static_cast<std::size_t>(m) + 1, 0);
-  for (std::int32_t r = 0; r < m; ++r) start[r + 1] = start[r] + row_nnz[r];
-  matrix.resizeNonZeros(static_cast<Eigen::Index>(start[m]));
-  int* outer = matrix.outerIndexPtr();
-  int* inner = matrix.innerIndexPtr();
-  double* val = matrix.valuePtr();
-  for (std::int32_t r = 0; r <= m; ++r) outer[r] = static_cast<int>(start[r]);
+  // Row r is written into a slot of its neighbour list's length + 1 (at least its entries: the
+  // list holds every pair within r_e), then the rows are packed: no counting pass over the pairs.
+  row_slot.resize(static_cast<std::size_t>(m) + 1);
+  row_slot[0] = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (unknown[i] >= 0)
+      row_slot[static_cast<std::size_t>(unknown[i]) + 1] =
+          row_slot[static_cast<std::size_t>(unknown[i])] + static_cast<std::int64_t>(neighbours.of(i).size()) + 1;
+  slot_col.resize(static_cast<std::size_t>(row_slot[static_cast<std::size_t>(m)]));
+  slot_val.resize(slot_col.size());
+  row_nnz.resize(static_cast<std::size_t>(m));
   rhs.resize(m);
   sol.resize(m);
   const double gamma = cfg.source_relaxation;
@@ -77,12 +72,15 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t r = unknown[i];
     if (r < 0) continue;
+    int* inner = slot_col.data();
+    double* val = slot_val.data();
     // "conservative": row i times V_i = Δr_i², pair weight ½(V_i N_i + V_j N_j).
     const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
     const std::span<const double> pair_norm = conservative ? std::span<const double>(heat_norm)
                                                            : std::span<const double>(norm);
     const double comp = vol / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i] * dt * dt);
-    std::int64_t pos = start[r];
+    const std::int64_t first = row_slot[static_cast<std::size_t>(r)];
+    std::int64_t pos = first;
     std::int64_t diag_pos = -1;
     double diag = comp, ghost = 0.0;
     for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
@@ -107,10 +105,26 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     if (diag_pos < 0) diag_pos = pos++;
     inner[diag_pos] = r;
     val[diag_pos] = diag;
+    row_nnz[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(pos - first);
     const double n0i = ps.reference_number_density[i];
     rhs[r] = ghost + vol * (-(nd_source ? 0.0 : div[i] / dt) + gamma * (ps.number_density[i] - n0i) / (n0i * dt * dt)) +
              comp * ps.pressure[i];
     sol[r] = ps.pressure[i];  // warm start
+  }
+  matrix.resize(m, m);
+  std::int64_t nnz = 0;
+  for (std::int32_t r = 0; r < m; ++r) nnz += row_nnz[static_cast<std::size_t>(r)];
+  matrix.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  int* outer = matrix.outerIndexPtr();
+  outer[0] = 0;
+  for (std::int32_t r = 0; r < m; ++r) outer[r + 1] = outer[r] + row_nnz[static_cast<std::size_t>(r)];
+  int* inner = matrix.innerIndexPtr();
+  double* val = matrix.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (std::int32_t r = 0; r < m; ++r) {
+    const auto from = static_cast<std::ptrdiff_t>(row_slot[static_cast<std::size_t>(r)]);
+    std::copy_n(slot_col.begin() + from, row_nnz[static_cast<std::size_t>(r)], inner + outer[r]);
+    std::copy_n(slot_val.begin() + from, row_nnz[static_cast<std::size_t>(r)], val + outer[r]);
   }
   stats.t_assembly += now() - t0;
   t0 = now();
