@@ -168,13 +168,27 @@ TEST(FluidSolverUnit, PressureSolversAgree) {
 // A collapsing column (free surface, walls on three sides): from the same state a few steps into
 // the collapse, one step with Hypre PCG-AMG gives CHOLMOD's pressure field to the solver
 // tolerance, warm-started, with its iterations and true residual reported.
-TEST(FluidSolverUnit, AmgCgMatchesCholmodOnCollapsingColumn) {
+namespace {
+// The collapsing column of the solver tests, 5 steps in: its configuration, state and next Δt.
+struct CollapsingColumn {
+  FluidConfig config;
+  FluidCheckpoint start;
+  double dt;
+};
+CollapsingColumn collapsing_column() {
   FluidConfig c = open_tank(0.08, 0.06, 0.02, 0.04, 1.0e-3);
   c.threads = 1;
   FluidSolver warm(c);
   for (int k = 0; k < 5; ++k) warm.step(warm.max_dt());
-  const FluidCheckpoint start = warm.checkpoint();
-  const double dt = warm.max_dt();
+  return {c, warm.checkpoint(), warm.max_dt()};
+}
+}  // namespace
+
+TEST(FluidSolverUnit, AmgCgMatchesCholmodOnCollapsingColumn) {
+  const CollapsingColumn column = collapsing_column();
+  FluidConfig c = column.config;
+  const FluidCheckpoint& start = column.start;
+  const double dt = column.dt;
   std::vector<std::vector<double>> p;
   for (const char* name : {"cholmod", "amg_cg"}) {
     c.pressure_solver = name;
@@ -201,13 +215,11 @@ TEST(FluidSolverUnit, AmgCgMatchesCholmodOnCollapsingColumn) {
 // restored step repeats bit for bit (the checkpoint carries the kept hierarchy), also in another
 // solver, and after a restore from a checkpoint without one.
 TEST(FluidSolverUnit, KeptAmgHierarchyStaysWithinToleranceAndRestoresBitForBit) {
-  FluidConfig c = open_tank(0.08, 0.06, 0.02, 0.04, 1.0e-3);
-  c.threads = 1;
-  FluidSolver warm(c);
-  for (int k = 0; k < 5; ++k) warm.step(warm.max_dt());
-  const FluidCheckpoint start = warm.checkpoint();
+  const CollapsingColumn column = collapsing_column();
+  FluidConfig c = column.config;
+  const FluidCheckpoint& start = column.start;
   EXPECT_EQ(start.pressure_solver_state, nullptr);  // interval 1 keeps nothing
-  const double dt = warm.max_dt();
+  const double dt = column.dt;
   FluidSolver fresh(c);
   fresh.restore(start);
   c.amg_setup_interval = 3;

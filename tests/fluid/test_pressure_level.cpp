@@ -16,7 +16,7 @@
 #include <string>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "two_phase_blocks.hpp"
+#include "hysing_bubble.hpp"
 #include "vapour_area.hpp"
 
 using namespace boilcht::fluid;
@@ -24,22 +24,7 @@ using namespace boilcht::fluid;
 namespace {
 
 FluidConfig closed_box_bubble(const std::string& compatibility) {
-  FluidConfig c;
-  c.domain = {0.0, 0.0, 1.0, 2.0};
-  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.left.kind = c.right.kind = WallKind::free_slip;
-  c.gravity_y_m_s2 = -0.98;
-  c.free_surface_detection = false;  // the box is full: no P = 0 particle
-  c.threads = 1;
-  c.liquid.density_kg_m3 = 1000.0;
-  c.liquid.viscosity_Pa_s = 10.0;
-  c.liquid.sound_speed_m_s = 500.0;
-  c.vapour.density_kg_m3 = 1.0;
-  c.vapour.viscosity_Pa_s = 0.1;
-  c.vapour.sound_speed_m_s = 500.0;
-  c.surface_tension_N_m = 1.96;
-  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5, 0.5, 0.25, c.domain, 293.15);
-  c.spacing_m = 1.0 / 40.0;
+  FluidConfig c = boilcht::fluid::testing::hysing_bubble(2, 40);
   c.pressure_compatibility = compatibility;
   return c;
 }

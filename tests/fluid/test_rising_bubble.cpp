@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "hysing_bubble.hpp"
 #include "two_phase_blocks.hpp"
 #include "vapour_area.hpp"
 
@@ -24,26 +25,7 @@ using namespace boilcht::fluid;
 
 namespace {
 
-FluidConfig hysing_case1(int per_unit) {
-  FluidConfig c;
-  c.domain = {0.0, 0.0, 1.0, 2.0};
-  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.left.kind = c.right.kind = WallKind::free_slip;  // Hysing: free-slip vertical walls
-  c.gravity_y_m_s2 = -0.98;
-  c.free_surface_detection = false;  // the box is full
-  c.threads = 1;
-  c.liquid.density_kg_m3 = 1000.0;
-  c.liquid.viscosity_Pa_s = 10.0;
-  c.liquid.sound_speed_m_s = 500.0;
-  c.vapour.density_kg_m3 = 100.0;
-  c.vapour.viscosity_Pa_s = 1.0;
-  c.vapour.sound_speed_m_s = 500.0;
-  c.surface_tension_N_m = 24.5;
-  c.viscous_stress = "full";  // (∇u)ᵀ·∇μ at the interface (without it: circularity 0.847 of 0.9013)
-  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5, 0.5, 0.25, c.domain, 293.15);
-  c.spacing_m = 1.0 / per_unit;
-  return c;
-}
+FluidConfig hysing_case1(int per_unit) { return boilcht::fluid::testing::hysing_bubble(1, per_unit); }
 
 struct RiseHistory {
   std::vector<double> t, yc, v_mean;  // one sample per frame
