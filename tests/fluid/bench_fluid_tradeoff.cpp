@@ -1,5 +1,5 @@
 // Accuracy against cost for the fluid (the MPS core's speed/accuracy trade; label "bench", not
-// run by default). Prints two tables:
+// run by default). Prints three tables:
 //  1. Dam break (Martin & Moyce geometry, a = 5 cm) over resolution a/Δr × pressure tolerance:
 //     the largest front difference from the finest run (a/Δr = 80, tolerance 1e-8) and from the
 //     experiment over its reference times T ≤ 3, steps, PCG iterations per step, CPU time and
@@ -7,6 +7,10 @@
 //  2. Conduction next to a suddenly heated wall over Δr × the thermal time-step factor: the
 //     largest error against the erf solution, the observed order between successive Δr, the
 //     energy balance, steps and CPU time.
+//  3. Static steam bubble (R = 0.5 mm, 1000 steps) over density ratio × R/Δr × the closed-box
+//     pressure compatibility: the Laplace-jump error (time mean over steps 501–1000), the
+//     parasitic capillary number, the centroid drift and CPU time (R/Δr = 5 is under-resolved:
+//     the bubble leaves the centre or the run breaks down, and the jump reads nan or huge).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -14,6 +18,7 @@
 
 #include "conduction_erf.hpp"
 #include "dam_break_front.hpp"
+#include "static_bubble.hpp"
 
 namespace dam = boilcht::fluid::testing;
 
@@ -68,7 +73,28 @@ void conduction_table() {
 
 }  // namespace
 
+void static_bubble_table() {
+  std::printf("\n| rho_l/rho_v | R/dr | compatibility | mean dp/(sigma/R) - 1 | Ca | drift/dr | CPU s |\n"
+              "|---|---|---|---|---|---|---|\n");
+  for (const double ratio : {10.0, 1000.0, 1603.5}) {
+    for (const int per_radius : {5, 10, 20}) {
+      for (const char* compatibility : {"none", "mean_free"}) {
+        if (per_radius != 10 && std::string(compatibility) != "none") continue;
+        try {
+          const dam::BubbleResult r = dam::static_bubble(ratio, per_radius, compatibility);
+          std::printf("| %g | %d | %s | %+.4f | %.2e | %.3f | %.1f |\n", ratio, per_radius, compatibility,
+                      r.mean_dp_rel, r.ca, r.drift_dr, r.cpu_s);
+        } catch (const boilcht::fluid::FluidFailure& e) {
+          std::printf("| %g | %d | %s | failed: %s | | | |\n", ratio, per_radius, compatibility, e.what());
+        }
+        std::fflush(stdout);
+      }
+    }
+  }
+}
+
 int main() {
+  static_bubble_table();
   conduction_table();
   std::printf("\n");
   dam_break_table();

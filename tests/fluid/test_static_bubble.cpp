@@ -19,86 +19,15 @@
 #include <numbers>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "two_phase_blocks.hpp"
+#include "static_bubble.hpp"
 
 using namespace boilcht::fluid;
 
-namespace {
-struct BubbleResult {
-  double mean_dp_rel, ca, drift_dr, area_rel;
-  long vapour0, vapour1;
-};
-
-BubbleResult static_bubble(double density_ratio) {
-  const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = kSaturationTemperature1atm_K;
-  FluidConfig c;
-  c.domain = {0.0, 0.0, side, side};
-  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.gravity_y_m_s2 = 0.0;
-  // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv).
-  c.liquid = saturated_water_1atm();
-  c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
-  c.free_surface_detection = false;  // the box is full: no P = 0 particle anywhere
-  c.spacing_m = dr;
-  c.threads = 1;
-  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * side, 0.5 * side, radius, c.domain, t_sat);
-  FluidSolver s(c);
-  const ParticleSet& p = s.particles();
-  const double sigma = c.surface_tension_N_m, jump = sigma / radius;
-  auto centroid = [&](double& cx, double& cy) {
-    long nv = 0;
-    cx = cy = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.kind[i] == Kind::fluid && p.phase[i] == Phase::vapour) {
-        cx += p.x[i];
-        cy += p.y[i];
-        ++nv;
-      }
-    cx /= static_cast<double>(nv);
-    cy /= static_cast<double>(nv);
-    return nv;
-  };
-  double cx0 = 0.0, cy0 = 0.0;
-  BubbleResult r{};
-  r.vapour0 = centroid(cx0, cy0);
-  const int steps = 1000;
-  double dp_sum = 0.0;
-  for (int k = 1; k <= steps; ++k) {
-    s.step(s.max_dt());
-    if (k <= steps / 2) continue;
-    double pin = 0.0, pout = 0.0;
-    int nin = 0, nout = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] != Kind::fluid) continue;
-      if (p.phase[i] == Phase::vapour && std::hypot(p.x[i] - cx0, p.y[i] - cy0) < 0.5 * radius) {
-        pin += p.pressure[i];
-        ++nin;
-      }
-      const double rc = std::hypot(p.x[i] - 0.5 * side, p.y[i] - 0.5 * side);
-      if (p.phase[i] == Phase::liquid && rc > 1.5 * radius && rc < 1.9 * radius) {
-        pout += p.pressure[i];
-        ++nout;
-      }
-    }
-    dp_sum += (pin / nin - pout / nout) / jump;
-  }
-  r.mean_dp_rel = dp_sum / (steps / 2) - 1.0;
-  double umax = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::fluid) umax = std::max(umax, std::hypot(p.u[i], p.v[i]));
-  r.ca = c.liquid.viscosity_Pa_s * umax / sigma;
-  double cx = 0.0, cy = 0.0;
-  r.vapour1 = centroid(cx, cy);
-  r.drift_dr = std::hypot(cx - cx0, cy - cy0) / dr;
-  r.area_rel = static_cast<double>(r.vapour1) * dr * dr / (std::numbers::pi * radius * radius) - 1.0;
-  return r;
-}
-}  // namespace
 
 class StaticBubble : public ::testing::TestWithParam<double> {};
 
 TEST_P(StaticBubble, LaplaceJumpParasiticCurrentsAndNoDrift) {
-  const BubbleResult r = static_bubble(GetParam());
+  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(GetParam());
   std::printf("rho_l/rho_v = %g: mean dp/(sigma/R) - 1 = %+.4f, Ca = %.3e, drift = %.4f dr, area/(pi R^2) - 1 = %+.4f\n",
               GetParam(), r.mean_dp_rel, r.ca, r.drift_dr, r.area_rel);
   EXPECT_LT(std::abs(r.mean_dp_rel), 0.02);

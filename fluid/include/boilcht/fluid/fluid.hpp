@@ -257,6 +257,10 @@ struct FluidConfig {
   // t = 0.5 −0.85 % against +4.3 % (test_pressure_level); case 1 (ratio 10) unchanged, y_c(3)
   // +1.88 % against +1.98 %. The steam bubble at 1604 (test_rising_bubble) keeps its area within
   // 0.75 % up to 32.5 ms but then blows up in the vapour at 33 ms (+7.4 % and stable with "none").
+  // NOT for a static bubble (bench_fluid_tradeoff, R/Δr = 10, 1000 steps): it holds Σ P_i/(ρ_i c_i²)
+  // fixed, so the physical rise σ/R of the vapour's pressure, which that sum weights 1e3–1e4 times
+  // more than the liquid's, is forced into the liquid level instead: Laplace-jump error −3.0 % at
+  // ratio 10 (−0.74 % with "none"), and the run breaks down at 1000 and 1604 (Ca 13 and 0.25).
   std::string pressure_compatibility = "none";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
