@@ -1,6 +1,6 @@
 // Test support: a static steam bubble in saturated water (R = 0.5 mm, closed 2 mm box, no
-// gravity, R/Δr = per_radius), 1000 steps at the solver's own Δt: the time mean over steps
-// 501–1000 of the Laplace jump against σ/R, the parasitic capillary number, the centroid drift
+// gravity, R/Δr = per_radius), `steps` steps at the solver's own Δt: the time mean over the
+// second half of the steps of the Laplace jump against σ/R, the parasitic capillary number, the centroid drift
 // and the vapour area (see test_static_bubble.cpp for the measures). Used by the test and by
 // bench_fluid_tradeoff.
 #pragma once
@@ -22,7 +22,8 @@ struct BubbleResult {
   double cpu_s;  // process CPU time of the run
 };
 
-inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, const std::string& compatibility = "none") {
+inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, const std::string& compatibility = "none",
+                                  int steps = 1000) {
   const double radius = 0.5e-3, dr = radius / per_radius, side = 4.0 * radius, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
@@ -56,7 +57,6 @@ inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, con
   double cx0 = 0.0, cy0 = 0.0;
   BubbleResult r{};
   r.vapour0 = centroid(cx0, cy0);
-  const int steps = 1000;
   double dp_sum = 0.0;
   for (int k = 1; k <= steps; ++k) {
     s.step(s.max_dt());
