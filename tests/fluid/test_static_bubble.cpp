@@ -10,7 +10,11 @@
 //    change), within 1 % of πR² (lattice disc), and the vapour centroid moves < 0.05 Δr.
 // Measured (1 thread): ρ_l/ρ_v = 10: mean Δp/(σ/R) 0.9926, Ca 6.35e-4, drift 0.001 Δr;
 // ρ_l/ρ_v = 1000: 0.9894, 2.66e-4, 0.000 Δr. At the physical 1604 the mean is 0.981
-// (1.9 % low, too close to the tolerance to be tested).
+// (1.9 % low, too close to the tolerance to be tested). Not converging with resolution (measured,
+// bench_fluid_tradeoff and static_bubble(ratio, 20, "none", 2800), the same physical time):
+// R/Δr = 20 gives −1.17 % (ratio 10) and −2.19 % (1000), drift 0.79 / 0.69 Δr; the curvature of
+// the initial lattice disc scatters more at finer Δr (sd of κR 0.08 / 0.36 / 0.64 / 1.06 at
+// R/Δr = 5 / 10 / 20 / 40): the normal's derivative is taken over a radius ∝ Δr.
 #include <gtest/gtest.h>
 
 #include <algorithm>
