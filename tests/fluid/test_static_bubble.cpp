@@ -14,7 +14,9 @@
 // bench_fluid_tradeoff and static_bubble(ratio, 20, "none", 2800), the same physical time):
 // R/Δr = 20 gives −1.17 % (ratio 10) and −2.19 % (1000), drift 0.79 / 0.69 Δr; the curvature of
 // the initial lattice disc scatters more at finer Δr (sd of κR 0.08 / 0.36 / 0.64 / 1.06 at
-// R/Δr = 5 / 10 / 20 / 40): the normal's derivative is taken over a radius ∝ Δr.
+// R/Δr = 5 / 10 / 20 / 40), but that scatter is not the cause: 8 or 32 κ-smoothing passes
+// (surface_tension.hpp) remove it on a circle yet make the jump worse (R/Δr = 10, 8 passes:
+// −2.6 % at ratio 1000; R/Δr = 20, 32 passes, 2800 steps: −8.0 %, drift 4.5 Δr).
 #include <gtest/gtest.h>
 
 #include <algorithm>
