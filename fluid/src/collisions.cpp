@@ -9,14 +9,14 @@ namespace boilcht::fluid {
 //      relative velocity with restitution e (equal masses; walls are immovable), and a particle
 //      beyond a wall surface moving outward rebounds from it. -------------------------------
 void FluidSolver::Impl::collide(double dt) {
-  if (cfg.collision_distance_ratio <= 0.0) return;
   const double t0 = now();
+  const bool pairs = cfg.collision_distance_ratio > 0.0;  // 0: no pair collisions, walls still rebound
   const std::size_t n = ps.size();
   const double e = cfg.collision_restitution;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     du[i] = dv[i] = 0.0;
-    if (ps.kind[i] != Kind::fluid) continue;
+    if (!pairs || ps.kind[i] != Kind::fluid) continue;
     const double lim = cfg.collision_distance_ratio * ps.spacing[i];
     for (const auto jj : neighbours.of(i)) {
       const auto j = static_cast<std::size_t>(jj);

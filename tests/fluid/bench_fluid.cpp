@@ -15,6 +15,7 @@
 #include <string>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "dam_break_front.hpp"
 #include "two_phase_blocks.hpp"
 
 using namespace boilcht::fluid;
@@ -27,12 +28,7 @@ constexpr int warm_up_steps = 10;
 constexpr int kAmgSetupInterval = 8;
 
 FluidConfig dam_break(int per_a, const std::string& solver, int threads, int setup_interval = 1) {
-  const double a = column_width_m;
-  FluidConfig c;
-  c.domain = {0.0, 0.0, 4.0 * a, 3.0 * a};
-  c.bottom.present = c.left.present = c.right.present = true;
-  c.blocks.push_back({{0.0, 0.0, a, 2.0 * a}, 293.15, 0.0, 0.0});
-  c.spacing_m = a / per_a;
+  FluidConfig c = boilcht::fluid::testing::dam_break_tank(column_width_m, per_a);
   c.pressure_solver = solver;
   c.threads = threads;
   c.amg_setup_interval = setup_interval;

@@ -7,7 +7,8 @@
 //  2. Conduction next to a suddenly heated wall over Δr × the thermal time-step factor: the
 //     largest error against the erf solution, the observed order between successive Δr, the
 //     energy balance, steps and CPU time.
-//  3. Static steam bubble (R = 0.5 mm, 1000 steps) over density ratio × R/Δr × the closed-box
+//  3. Static steam bubble (R = 0.5 mm; 400 / 1000 / 2800 steps at R/Δr = 5 / 10 / 20, the same
+//     physical time at the capillary Δt ∝ Δr^1.5) over density ratio × R/Δr × the closed-box
 //     pressure compatibility: the Laplace-jump error (time mean over steps 501–1000), the
 //     parasitic capillary number, the centroid drift and CPU time (R/Δr = 5 is under-resolved:
 //     the bubble leaves the centre or the run breaks down, and the jump reads nan or huge).
@@ -81,7 +82,9 @@ void static_bubble_table() {
       for (const char* compatibility : {"none", "mean_free"}) {
         if (per_radius != 10 && std::string(compatibility) != "none") continue;
         try {
-          const dam::BubbleResult r = dam::static_bubble(ratio, per_radius, compatibility);
+          // The same physical time at every R/Δr: the capillary Δt scales as Δr^1.5 (1000 steps at 10).
+          const int steps = 100 * static_cast<int>(std::lround(10.0 * std::pow(per_radius / 10.0, 1.5)));
+          const dam::BubbleResult r = dam::static_bubble(ratio, per_radius, compatibility, steps);
           std::printf("| %g | %d | %s | %+.4f | %.2e | %.3f | %.1f |\n", ratio, per_radius, compatibility,
                       r.mean_dp_rel, r.ca, r.drift_dr, r.cpu_s);
         } catch (const boilcht::fluid::FluidFailure& e) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "dam_break_front.hpp"
 #include "neighbour_search.hpp"
 
 namespace boilcht::fluid::testing {
@@ -20,13 +21,9 @@ namespace boilcht::fluid::testing {
 constexpr double kDamA = 0.05715;  // column width a, m
 
 inline FluidConfig dam_break_config(const std::string& motion) {
-  FluidConfig c;
-  c.domain = {0.0, 0.0, 4.0 * kDamA, 4.0 * kDamA};
-  c.bottom.present = c.left.present = c.right.present = true;
-  c.blocks.push_back({{0.0, 0.0, kDamA, 2.0 * kDamA}, 293.15, 0.0, 0.0});
-  c.spacing_m = kDamA / 20.0;
+  FluidConfig c = dam_break_tank(kDamA, 20);
+  c.domain.y_max = 4.0 * kDamA;  // room for the splash at the far wall
   c.motion = motion;
-  c.threads = 1;
   return c;
 }
 

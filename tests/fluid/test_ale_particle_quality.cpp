@@ -36,12 +36,16 @@ TEST(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
 }
 
 // The particle-quality target: ALE keeps the smallest distance above 0.5 Δr_t and the
-// number-density spread below that of Lagrangian MPS. Not met (measured, OMP_NUM_THREADS=1):
-//   lagrangian:            min 0.5001 Δr_t (the collision model's distance), n/n⁰ − 1 in [-0.001, 0.453]
-//   ale, population off:   min 0.5002 Δr_t, n/n⁰ − 1 in [-0.087, 0.470] (spread 0.557 > 0.454)
-//   ale, default population (4931 splits, 4378 merges): min 0.1673 Δr_t, n/n⁰ − 1 in [-0.123, 2.692]
-// Without population the smallest distance is that of the Lagrangian collision model on a
-// free-surface pair (the shift guard keeps the shift from closing pairs further) and the largest n
+// number-density spread below that of Lagrangian MPS. Not met (measured, OMP_NUM_THREADS=1, on
+// the code with the wall-surface rebound and the one-pass neighbour build; the previous figures
+// in brackets):
+//   lagrangian:            min 0.5001 Δr_t (the collision model's distance), n/n⁰ − 1 in [-0.004, 0.453]
+//                          ([-0.001, 0.453])
+//   ale, population off:   min 0.4993 Δr_t (0.5002), n/n⁰ − 1 in [-0.063, 0.470] (spread 0.533 > 0.457)
+//   ale, default population (4958 splits, 4406 merges): min 0.2095 Δr_t (0.1673), n/n⁰ − 1 in
+//                          [-0.168, 2.414]
+// Without population the smallest distance sits at the collision model's 0.5 Δr_t (0.4993 at
+// T = 2.8, an interior pair; the shift guard keeps the shift from closing pairs further) and the largest n
 // (T ≈ 1.7 near the lower-left corner) is as high as Lagrangian MPS's; with population the split
 // halves (Δr_t/√2) and their merges crowd the points (an unweighted n of Δr_t/√2 points is 2 n⁰).
 TEST(AleParticleQuality, DISABLED_AleDamBreakKeepsSpacingWhereLagrangianClusters) {

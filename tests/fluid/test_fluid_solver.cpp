@@ -453,3 +453,42 @@ TEST(FluidSolverUnit, FreeSlipSideKeepsTangentialFlowNoSlipSideRetardsIt) {
   EXPECT_LT(bottom, 0.8);
   EXPECT_GT(top, 0.99);
 }
+
+// Wall surface rebound (collisions.cpp): one particle, moved to the gap between two wall particles
+// of the right wall (y on a wall-row boundary, where the nearest wall particle is 0.5 Δr away,
+// the pair-collision distance) just inside the domain and moving out at 2 m/s, crosses the wall
+// surface in one step and rebounds: u = −e × (its outward speed), and it does not pass the wall
+// layer. Without the rebound it kept its speed and left (the a/Δr = 80 dam break, T = 2.95). With
+// pair collisions on and off: the rebound is a wall condition.
+TEST(FluidSolverUnit, ParticleCrossingTheWallSurfaceRebounds) {
+  for (const double pair_ratio : {0.5, 0.0}) {
+    const double dr = 1.0e-3;
+    FluidConfig c;
+    c.domain = {0.0, 0.0, 0.01, 0.01};
+    c.right.present = true;
+    c.gravity_y_m_s2 = 0.0;
+    c.blocks.push_back({{0.004, 0.004, 0.005, 0.005}, 293.15, 0.0, 0.0});  // one lattice site
+    c.spacing_m = dr;
+    c.collision_distance_ratio = pair_ratio;
+    c.threads = 1;
+    FluidSolver s(c);
+    FluidCheckpoint cp = s.checkpoint();
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < cp.particles.size(); ++i)
+      if (cp.particles.kind[i] == Kind::fluid) k = i;
+    const double u0 = 2.0, dt = 0.3 * dr / u0;  // 0.3 Δr per step
+    cp.particles.x[k] = c.domain.x_max - 0.1 * dr;
+    cp.particles.y[k] = 5.0 * dr;  // between the wall particles at 4.5 Δr and 5.5 Δr
+    cp.particles.u[k] = u0;
+    cp.particles.v[k] = 0.0;
+    s.restore(cp);
+    ASSERT_NO_THROW(s.step(dt));
+    const ParticleSet& p = s.particles();
+    std::printf("pair collisions %.1f: after one step x - x_max = %+.3f dr, u = %+.4f m/s (e = %.1f)\n", pair_ratio,
+                (p.x[k] - c.domain.x_max) / dr, p.u[k], c.collision_restitution);
+    EXPECT_NEAR(p.u[k], -c.collision_restitution * u0, 0.01 * u0);
+    EXPECT_LT(p.x[k], c.domain.x_max + 0.5 * dr);
+    for (int step = 0; step < 20; ++step) ASSERT_NO_THROW(s.step(dt));
+    EXPECT_LT(s.particles().x[k], c.domain.x_max);
+  }
+}
