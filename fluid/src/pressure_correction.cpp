@@ -49,12 +49,24 @@ double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
 // line it pushed the particle off the wall and lifted the surface row (hydrostatic tank). With
 // no repulsion at all, surface points closing up in a straining flow blew up (ALE stretching
 // block, t = 0.053 s). A splash particle keeps the full form: it is what keeps it off the walls.
+// Two phases: the repulsion is scaled by ρ_i ⟨2/(ρ_i + ρ_j)⟩_w = Σ w_ij wr_ij / Σ w_ij (wr the
+// pair-density weight below, over the pairs that repel), so that the inertia it acts on is the
+// one the particle's pressure-equation row gives it: 1 inside a phase and for one phase alone (bit
+// for bit), ~½ for a vapour particle on the interface, ~1/800 for a vapour particle caught in
+// water. Unscaled, such a particle (steam bubble at 1604, 12 liquid neighbours and 1 vapour one)
+// took a vapour-level deviation (8.4 Pa) over its liquid neighbours' lopsided Σ r/r² w at 1/ρ_v:
+// 3.6 m/s in one step, alternating in sign and growing, then the liquid around it, and the run
+// stopped (t = 22.7 ms, measured). Weighting each pair of Σ r/r² w by wr instead (the direction
+// changes) made it stable but pushed the liquid off the vapour on every interface: the static
+// bubble's Laplace jump fell 7–13 % (27 % without "mean_free"); dropping only the light side's
+// cross-phase repulsion let the vapour into the liquid (a particle out of the box at 16 ms); no
+// cross-phase repulsion at all, within 2 ms (all measured).
 // Falls back to the stabilised form where C_i is singular.
 void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin,
                                                     double& gpx, double& gpy) const {
   const double pi = ps.pressure[i];
   CorrectedGradientSums sums;
-  double sx = 0.0, sy = 0.0, pdev = pi;
+  double sx = 0.0, sy = 0.0, pdev = pi, w_sum = 0.0, wr_sum = 0.0;
   const bool close_only = ps.free_surface[i] && attached[i];
   for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
     const double pj = pressure_seen_by(i, p.j);
@@ -73,6 +85,8 @@ void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t 
     if (!close_only || p.r2 < sij * sij) {
       sx += f * p.dx;
       sy += f * p.dy;
+      w_sum += p.w;
+      wr_sum += wr * p.w;
     }
   });
   double lin_x = 0.0, lin_y = 0.0;
@@ -81,7 +95,8 @@ void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t 
     gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
     return;
   }
-  const double rep = kDim / lat_nd.n0 * (pi - pdev);
+  const double inertia = w_sum > 0.0 ? wr_sum / w_sum : 1.0;  // exactly 1 for one phase
+  const double rep = kDim / lat_nd.n0 * (pi - pdev) * inertia;
   gpx = lin_x + rep * sx;
   gpy = lin_y + rep * sy;
 }

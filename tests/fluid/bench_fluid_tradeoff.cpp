@@ -75,20 +75,19 @@ void conduction_table() {
 }  // namespace
 
 void static_bubble_table() {
-  std::printf("\n| rho_l/rho_v | R/dr | compatibility | mean dp/(sigma/R) - 1 | Ca | drift/dr | CPU s |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf("\n| rho_l/rho_v | R/dr | compatibility | mean dp/(sigma/R) - 1 | Ca | drift/dr | Voronoi area change | CPU s |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   for (const double ratio : {10.0, 1000.0, 1603.5}) {
     for (const int per_radius : {5, 10, 20}) {
       for (const char* compatibility : {"none", "mean_free"}) {
-        if (per_radius != 10 && std::string(compatibility) != "none") continue;
         try {
           // The same physical time at every R/Δr: the capillary Δt scales as Δr^1.5 (1000 steps at 10).
           const int steps = 100 * static_cast<int>(std::lround(10.0 * std::pow(per_radius / 10.0, 1.5)));
           const dam::BubbleResult r = dam::static_bubble(ratio, per_radius, compatibility, steps);
-          std::printf("| %g | %d | %s | %+.4f | %.2e | %.3f | %.1f |\n", ratio, per_radius, compatibility,
-                      r.mean_dp_rel, r.ca, r.drift_dr, r.cpu_s);
+          std::printf("| %g | %d | %s | %+.4f | %.2e | %.3f | %+.4f | %.1f |\n", ratio, per_radius, compatibility,
+                      r.mean_dp_rel, r.ca, r.drift_dr, r.voronoi_area_change, r.cpu_s);
         } catch (const boilcht::fluid::FluidFailure& e) {
-          std::printf("| %g | %d | %s | failed: %s | | | |\n", ratio, per_radius, compatibility, e.what());
+          std::printf("| %g | %d | %s | failed: %s | | | | |\n", ratio, per_radius, compatibility, e.what());
         }
         std::fflush(stdout);
       }

@@ -1,23 +1,24 @@
 // Test support: a static steam bubble in saturated water (R = 0.5 mm, closed 2 mm box, no
 // gravity, R/Δr = per_radius), `steps` steps at the solver's own Δt: the time mean over the
 // second half of the steps of the Laplace jump against σ/R, the parasitic capillary number, the centroid drift
-// and the vapour area (see test_static_bubble.cpp for the measures). Used by the test and by
+// and the change of the vapour's Voronoi area (see test_static_bubble.cpp for the measures). Used by the test and by
 // bench_fluid_tradeoff.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <numbers>
 #include <string>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "two_phase_blocks.hpp"
+#include "vapour_area.hpp"
 
 namespace boilcht::fluid::testing {
 
 struct BubbleResult {
-  double mean_dp_rel, ca, drift_dr, area_rel;
+  double mean_dp_rel, ca, drift_dr;
+  double voronoi_area_change;  // the vapour particles' Voronoi area at the end / at the start − 1
   long vapour0, vapour1;
   double cpu_s;  // process CPU time of the run
 };
@@ -57,6 +58,7 @@ inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, con
   double cx0 = 0.0, cy0 = 0.0;
   BubbleResult r{};
   r.vapour0 = centroid(cx0, cy0);
+  const double voronoi0 = vapour_voronoi_area(p, dr);
   double dp_sum = 0.0;
   for (int k = 1; k <= steps; ++k) {
     s.step(s.max_dt());
@@ -85,7 +87,7 @@ inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, con
   double cx = 0.0, cy = 0.0;
   r.vapour1 = centroid(cx, cy);
   r.drift_dr = std::hypot(cx - cx0, cy - cy0) / dr;
-  r.area_rel = static_cast<double>(r.vapour1) * dr * dr / (std::numbers::pi * radius * radius) - 1.0;
+  r.voronoi_area_change = vapour_voronoi_area(p, dr) / voronoi0 - 1.0;
   r.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;
 }

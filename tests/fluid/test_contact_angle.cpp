@@ -21,11 +21,17 @@
 // 90°, a spreading bubble). θ is averaged over steps 400–800, sampled every 10 steps.
 //
 // Measured (1 thread, 800 steps, 8–14 s CPU per case), apparent angle mean (sd) over steps 400–800:
-//   ρ_l/ρ_v = 100,    θ = 45°:  42.47° (0.99°), |u|max 0.037 m/s at step 800
-//   ρ_l/ρ_v = 100,    θ = 120°: 118.30° (0.76°), 0.013 m/s
-//   ρ_l/ρ_v = 1603.5, θ = 120°: 116.61° (1.10°), 0.0053 m/s
-// DISABLED, the issue's own case, ρ_l/ρ_v = 1603.5 with θ = 45°: the run stops ("particle left the
-// domain", a particle through the bottom wall) at t = 1.58 ms, ~130 steps. Where the imposed 45°
+//   ρ_l/ρ_v = 100,    θ = 45°:  41.20° (1.69°), |u|max 0.034 m/s at step 800
+//   ρ_l/ρ_v = 100,    θ = 120°: 117.78° (0.57°), 0.031 m/s
+//   ρ_l/ρ_v = 1603.5, θ = 120°: 116.67° (0.96°), 0.0039 m/s
+// DISABLED, the issue's own case, ρ_l/ρ_v = 1603.5 with θ = 45°: since the vapour's repulsion is
+// scaled by its pair-density inertia (pressure_correction.cpp) the run goes through the 800 steps
+// but settles to 35.09° (sd 1.84°, |u|max 0.043 m/s), 10° short: NOT met (with pressure
+// compatibility "mean_free" 38.61°, sd 2.52°, but then the ratio-100 45° case reads 38.72°).
+// The same change moved the others by ≤ 1.3° (ratio 100, 45°: 41.20°; 120°: 117.78°; 1603.5,
+// 120°: 116.67°, all measured). The history below is of the scheme before that change.
+// Before it, the run stopped ("particle left the domain", a particle through the bottom wall) at
+// t = 1.58 ms, ~130 steps. Where the imposed 45°
 // normal meets the 90° cap the curvature spikes (κR −3 … −5 at the contact line) and the first-row
 // vapour particles there reach several m/s within 40 steps (measured in a scratch driver of this
 // set-up). Variants of the scratch driver that also stopped, all at ρ_l/ρ_v = 1604: this set-up at

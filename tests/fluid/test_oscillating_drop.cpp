@@ -5,7 +5,8 @@
 // ω² = (n³ − n) σ / ((ρ_l + ρ_v) R³) (verification.md §4.2; 1717.27 rad/s in
 // shared/reference/laplace_and_drop_oscillation_water_1atm.csv), 3.659 ms. The period is taken
 // from the zero crossings of the second moment ⟨x² − y²⟩ of the liquid over 2.6 periods.
-// Measured (1 thread, about 9 s): period/reference 1.0257 at R/Δr = 10 (748 steps); a scratch
+// Measured (1 thread, about 9 s): period/reference 1.0185 at R/Δr = 10 (748 steps; 1.0257 before the
+// vapour's repulsion carried its pair-density inertia, pressure_correction.cpp); a scratch
 // driver with the same set-up gave 0.984 at R/Δr = 14. Tolerance 5 % (the issue's).
 #include <gtest/gtest.h>
 

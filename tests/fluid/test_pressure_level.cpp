@@ -6,8 +6,9 @@
 //    pressure equation is then exactly Σ comp_i (P^{n+1} − P^n) = 0), and the bubble area stays
 //    within 1 % (the area tolerance);
 //  - "none" (default): printed only, the drift this option removes.
-// Measured (1 thread): "none" level −5.8e5 Pa at t = 0.5 (−296 ρ_l g H), bubble area +4.27 %;
-// "mean_free" level change −1.8e-6 Pa, bubble area −0.85 %. At 20 per unit (R/Δr = 5, 78 vapour
+// Measured (1 thread): "none" level −5.8e5 Pa at t = 0.5 (−296 ρ_l g H), bubble area +4.20 %;
+// "mean_free" level change −3.7e-7 Pa, bubble area −0.80 % (+4.27 % and −0.85 % before the vapour's
+// repulsion carried its pair-density inertia, pressure_correction.cpp). At 20 per unit (R/Δr = 5, 78 vapour
 // particles) the area changes were +2.3 % and −1.1 %: too few particles for the 1 % measure.
 #include <gtest/gtest.h>
 

@@ -77,7 +77,9 @@ void report(const RiseHistory& h, double v_max, double t_max) {
 }  // namespace
 
 // Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides 1.0313, −4.6 %, at
-// 40 per unit). Measured (1 thread): y_c(3) = 1.1027 (+1.98 %) at 40 per unit (17 s CPU), 1.0912
+// 40 per unit). Measured (1 thread): y_c(3) = 1.1007 (+1.79 %; maximum centroid slope 0.2692 at
+// t = 1.25) at 40 per unit (17 s CPU), since the vapour's repulsion carries its pair-density
+// inertia (pressure_correction.cpp); before it 1.1027 (+1.98 %, 0.2679 at 1.25). Before it too: 1.0912
 // (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (129 s); 1.0813 (0.00 %) at 80 with Δt = 1.25e-3 (245 s,
 // cases/rising_bubble_hysing1.toml).
 TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
@@ -112,6 +114,7 @@ namespace {
 struct SteamRise {
   FluidSolver::PhaseSummary v0, v1;
   double voronoi0 = 0.0, voronoi1 = 0.0;
+  double worst_change = 0.0;  // largest |Voronoi area / initial − 1| over the frames, every 5 ms
 };
 
 // Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
@@ -137,56 +140,41 @@ SteamRise steam_rise(const std::string& compatibility) {
     const double span = f * frame - s.time_s();
     const int k = static_cast<int>(std::ceil(span / s.max_dt() - 1e-9));
     for (int i = 0; i < k; ++i) s.step(span / k);
+    if (f % 10 == 0)
+      r.worst_change = std::max(r.worst_change, std::abs(boilcht::fluid::testing::vapour_voronoi_area(s.particles(), c.spacing_m) / r.voronoi0 - 1.0));
   }
   r.v1 = s.vapour_summary();
   r.voronoi1 = boilcht::fluid::testing::vapour_voronoi_area(s.particles(), c.spacing_m);
   std::printf("50 ms (pressure compatibility %s): centroid y %.4g -> %.4g m, particle area %.6g -> %.6g m2, Voronoi area "
-              "%.6g -> %.6g m2 (%+.2f %%), rise velocity %.3g m/s\n",
+              "%.6g -> %.6g m2 (%+.2f %%, largest change over the frames %.2f %%), rise velocity %.3g m/s\n",
               compatibility.c_str(), r.v0.centroid_y_m, r.v1.centroid_y_m, r.v0.area_m2, r.v1.area_m2, r.voronoi0,
-              r.voronoi1, 100.0 * (r.voronoi1 / r.voronoi0 - 1.0), r.v1.mean_v_m_s);
+              r.voronoi1, 100.0 * (r.voronoi1 / r.voronoi0 - 1.0), 100.0 * r.worst_change, r.v1.mean_v_m_s);
   return r;
 }
 
 }  // namespace
 
-// The issue asks for a stable run with the area within 1 %: this test shows the run completes and
-// the bubble rises. The area it checks is the vapour particle count × Δr², which cannot change
-// without phase change (a guard that no particle changes phase, not the issue's figure); the
-// issue's figure is the disabled test below. Measured (1 thread, 1400 steps, 44 s CPU alone, 71 s
-// on the shared machine): centroid 2.00 → 6.26 mm, particle-mean rise velocity 0.102 m/s at 50 ms
-// (boilcht run of the scene: 6.24 mm, 0.027 m/s; not traced why).
-TEST(RisingSteamBubble, StableFor50msAtTheRealDensityRatio) {
+// The issue's steam bubble: stable for 50 ms at the real density ratio with the area within 1 %,
+// the area being the vapour particles' Voronoi area (vapour_voronoi_area of vapour_area.hpp),
+// checked every 5 ms; the box is closed, so pressure_compatibility "mean_free" (as
+// cases/rising_steam_bubble.toml). The particle count × Δr² cannot change without phase change
+// (checked too: no particle changes phase).
+// Measured (1 thread, 1400 steps, 87 s on the shared machine): centroid 2.00 → 6.27 mm,
+// particle-mean rise velocity 0.124 m/s at 50 ms, Voronoi area +0.13 % at 50 ms and at most
+// 0.85 % off over the run (the dip is at 10–12.5 ms, while the bubble accelerates).
+// NOT ROBUST (measured, scratch driver of this set-up): with Δt fixed at half the capillary
+// limit the run stops at 29.5 ms; with 4 instead of 2 curvature-smoothing passes at 49.98 ms
+// (a liquid particle caught inside the vapour: 16 vapour neighbours, P = −1.2e5 Pa, 23 m/s);
+// with 12 passes it completes (worst frame −1.37 % at 12.5 ms). Before the vapour's
+// repulsion was scaled by its pair-density inertia (pressure_correction.cpp) it stopped at 33.0 ms
+// here, and at 18–34 ms for 4 or 12 passes (a vapour particle caught in the water). With "none"
+// (the default compatibility) it completes but the bubble grows: Voronoi area +4.5 % at 12.5 ms,
+// +8.0 % at 25 ms, +6.1 % at 50 ms (the closed box's level integrates the net source of the
+// pressure equation and the vapour absorbs it: test_pressure_level.cpp).
+TEST(RisingSteamBubble, StableFor50msWithAreaWithinOnePercent) {
   SteamRise r;
-  ASSERT_NO_THROW(r = steam_rise("none"));
+  ASSERT_NO_THROW(r = steam_rise("mean_free"));
   EXPECT_EQ(r.v1.area_m2, r.v0.area_m2);
   EXPECT_GT(r.v1.centroid_y_m, r.v0.centroid_y_m + 1.0e-3);
-}
-
-// NOT met; disabled with the measured figures. The issue's area target, measured as the vapour
-// particles' Voronoi area (vapour_voronoi_area of vapour_area.hpp; the C = ½ contour of the kernel-smoothed colour,
-// the earlier estimate, gives +6.4 % with r_e = 2.1 Δr and is biased by the shape: −2.4 % at
-// 30 ms with "mean_free" below, where the Voronoi area is at 0.0 %). Measured (1 thread; scratch driver of this set-up):
-//  compatibility "none" (default): Voronoi area +7.4 % at 50 ms (+1.6 % at 7.5 ms, +5.2 % at
-//   15 ms, then 1.06–1.08 of the count). Cause: the closed box's pressure equation has a net source (the γ term
-//   of a disordered liquid: n_i < n⁰ at the lattice's area per particle), which only the
-//   compressibility diagonal can take, and the vapour's 1/(ρ_v c_v²) is 1.7e4 × the liquid's,
-//   so the vapour rows take it: the pressure level falls (−24 kPa at 5 ms, −395 kPa at 15 ms,
-//   −2.97 MPa at 50 ms; at 10 ms −137 kPa, −54 kPa with σ = 0, −70 kPa with g = 0), the vapour's
-//   n/n⁰ drops to 0.90 (its γ term γ(1 − n/n⁰)/Δt ≈ 545 /s, n/n⁰ = 0.903 and Δt = 3.57e-5 s,
-//   balances the compressibility term −(dP/dt)/(ρ_v c_v²) ≈ 560 /s over 42.5–45 ms), i.e. the
-//   bubble expands and the liquid (n/n⁰ 0.998) is compressed by ~0.8 % (7.4 % of 316 particles
-//   over 2884).
-//  compatibility "mean_free" (the net source removed): level steady (vapour P ≈ 0, liquid
-//   −50…−100 Pa), Voronoi area within 0.75 % (0.9925–1.0000 of the count) up to 32.5 ms, but the
-//   run stops at t = 33.0 ms. It starts in the vapour: the fastest particle is a vapour one inside
-//   the bubble from 5 ms on (0.1 → 0.46 m/s by 32.5 ms; with "none" a liquid one, 0.26–0.28 m/s at
-//   30–33 ms), 8.8 m/s at the bubble's right rim at 33.0 ms, then 10³ m/s and a liquid particle
-//   through the right wall; the liquid's n/n⁰ drifts to 0.99 (no net compression) and the
-//   interface mixes (up to 16 vapour particles outside the C = ½ contour, 20 liquid inside; 0 and
-//   0 with "none"). Not a time-step limit: with Δt halved (dt_max 1.8e-5 s) it stops at 24.8 ms,
-//   with γ = 0.1 at 32.2 ms.
-// Tolerance 1 % (the issue's), not widened.
-TEST(RisingSteamBubble, DISABLED_VoronoiAreaWithinOnePercentFor50ms) {
-  const SteamRise r = steam_rise("none");
-  EXPECT_NEAR(r.voronoi1 / r.voronoi0, 1.0, 0.01);
+  EXPECT_LT(r.worst_change, 0.01);  // the issue's 1 %, not widened
 }

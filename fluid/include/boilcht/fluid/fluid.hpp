@@ -254,13 +254,14 @@ struct FluidConfig {
   //     fixes the level).
   // Measured: Hysing case 2 (ratio 1000, closed box) runs through t = 3 with "mean_free" (with
   // "none" a particle leaves at t = 2.82; cases/rising_bubble_hysing2.toml); its bubble area at
-  // t = 0.5 −0.85 % against +4.3 % (test_pressure_level); case 1 (ratio 10) unchanged, y_c(3)
-  // +1.88 % against +1.98 %. The steam bubble at 1604 (test_rising_bubble) keeps its area within
-  // 0.75 % up to 32.5 ms but then blows up in the vapour at 33 ms (+7.4 % and stable with "none").
-  // NOT for a static bubble (bench_fluid_tradeoff, R/Δr = 10, 1000 steps): it holds Σ P_i/(ρ_i c_i²)
-  // fixed, so the physical rise σ/R of the vapour's pressure, which that sum weights 1e3–1e4 times
-  // more than the liquid's, is forced into the liquid level instead: Laplace-jump error −3.0 % at
-  // ratio 10 (−0.74 % with "none"), and the run breaks down at 1000 and 1604 (Ca 13 and 0.25).
+  // t = 0.5 −0.80 % against +4.2 % (test_pressure_level); case 1 (ratio 10) unchanged, y_c(3)
+  // +1.88 % against +1.98 %. Static bubble, 1000 steps (test_static_bubble): Voronoi area
+  // −0.40 / +0.08 / +0.22 % at ratios 10 / 1000 / 1603.5 against +3.5 / +4.0 / +3.8 % with
+  // "none", Laplace jump within 1.7 %. Steam bubble at 1604 (test_rising_bubble): area within
+  // 0.85 % over 50 ms against +8 % with "none". Both since the vapour's repulsion carries its
+  // pair-density inertia (corrected_pressure_gradient); before that "mean_free" blew up there
+  // (static bubble at 1000: Ca 13; steam bubble at 33 ms). Not the default: it moves the 45°
+  // contact angle at ratio 100 from 41.2° to 38.7° (test_contact_angle), not understood.
   std::string pressure_compatibility = "none";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
