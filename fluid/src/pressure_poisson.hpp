@@ -42,13 +42,20 @@ class PressureLinearSolver {
 // BoomerAMG settings of "amg_cg" (Hypre's codes). The defaults had the lowest solve time per
 // unknown on the bench_fluid dam break, 20k particles, 1 thread: 1.64 µs against 1.85 with a
 // strong threshold of 0.25, 2.4 without aggressive coarsening, 2.6 with PMIS, 2.0 with l1-Jacobi.
+// Smoothing: one forward Gauss-Seidel sweep going down the V-cycle and one backward sweep coming
+// up (the two are each other's transpose, so the cycle stays symmetric for CG) instead of a
+// symmetric (forward + backward) sweep on both legs: half the smoothing work for 11.8 PCG
+// iterations instead of 10.3, solve 34.5 → 26.5 ms per step (20k, 1 thread, measured). l1
+// scaling (13 / 14) was 1 ms slower; the hybrid variants are exact Gauss-Seidel on one thread
+// and block-Jacobi between threads, on the same blocks on both legs.
 struct AmgOptions {
   int coarsen_type = 10;          // 10 HMIS, 8 PMIS
   int aggressive_levels = 1;      // levels coarsened aggressively
   double strong_threshold = 0.5;
   int interp_type = 6;            // extended+i
   int interp_max_elements = 4;
-  int relax_type = 8;             // l1-scaled hybrid symmetric Gauss-Seidel
+  int relax_down_type = 3;        // hybrid Gauss-Seidel, forward
+  int relax_up_type = 4;          // hybrid Gauss-Seidel, backward
   int sweeps = 1;
 };
 

@@ -237,7 +237,8 @@ class HypreAmgCg final : public PressureLinearSolver {
     HYPRE_BoomerAMGSetStrongThreshold(amg, opt_.strong_threshold);
     HYPRE_BoomerAMGSetInterpType(amg, opt_.interp_type);
     HYPRE_BoomerAMGSetPMaxElmts(amg, opt_.interp_max_elements);
-    HYPRE_BoomerAMGSetRelaxType(amg, opt_.relax_type);
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, opt_.relax_down_type, 1);
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, opt_.relax_up_type, 2);
     HYPRE_BoomerAMGSetNumSweeps(amg, opt_.sweeps);
     HYPRE_BoomerAMGSetCycleRelaxType(amg, 9, 3);  // Gaussian elimination on the coarsest level
     HYPRE_BoomerAMGSetRelaxOrder(amg, 0);  // lexicographic: keeps the V-cycle symmetric for CG
