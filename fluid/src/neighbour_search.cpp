@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -14,6 +15,7 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
                           std::span<const double> search_radius, const Periodicity& periodicity) {
   const std::size_t n = x.size();
   offset_.assign(n + 1, 0);
+  end_.assign(n, 0);
   index_.clear();
   if (n == 0) return;
 
@@ -68,8 +70,13 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
     cell_s_[p] = search_radius[j];
   }
 
-  // Distinct x-cell offsets (a periodic strip of one or two cells must not visit a cell twice).
-  auto visit = [&](std::size_t i, std::vector<std::int32_t>& out) {
+  // Candidate ranges of particle i: the 3 × 3 cells around its own, distinct x-cells (a periodic
+  // strip of one or two cells must not visit a cell twice), the x-cells of one row merged into
+  // one range of cell order where they are adjacent (they are consecutive cells).
+  struct Range {
+    std::size_t from, to;
+  };
+  auto ranges_of = [&](std::size_t i, Range* out) {
     const std::int64_t cx = cell_of_[i] % ncx, cy = cell_of_[i] / ncx;
     std::int64_t xs[3];
     int nxs = 0;
@@ -84,29 +91,57 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
       for (int k = 0; k < nxs; ++k) seen = seen || xs[k] == c;
       if (!seen) xs[nxs++] = c;
     }
-    const double xi = x[i], yi = y[i], si = search_radius[i];
+    for (int k = 1; k < nxs; ++k)  // at most 3: insertion sort
+      for (int m = k; m > 0 && xs[m - 1] > xs[m]; --m) std::swap(xs[m - 1], xs[m]);
+    int nr = 0;
     for (std::int64_t ry = std::max<std::int64_t>(0, cy - 1); ry <= std::min(ncy - 1, cy + 1); ++ry) {
-      for (int k = 0; k < nxs; ++k) {
-        const std::size_t c = static_cast<std::size_t>(ry * ncx + xs[k]);
-        for (std::size_t p = cell_start_[c]; p < cell_start_[c + 1]; ++p) {
-          const double dx = periodicity.dx(xi, cell_x_[p]);
-          const double dy = cell_y_[p] - yi;
-          const double s = 0.5 * (si + cell_s_[p]);
-          if (dx * dx + dy * dy < s * s && static_cast<std::size_t>(sorted_[p]) != i)
-            out.push_back(sorted_[p]);
-        }
+      for (int k = 0; k < nxs;) {
+        int e = k + 1;
+        while (e < nxs && xs[e] == xs[e - 1] + 1) ++e;
+        const auto c0 = static_cast<std::size_t>(ry * ncx + xs[k]);
+        const auto c1 = static_cast<std::size_t>(ry * ncx + xs[e - 1]) + 1;
+        out[nr++] = {cell_start_[c0], cell_start_[c1]};
+        k = e;
       }
     }
+    return nr;
   };
 
-  // One pass: each thread lists its static block of particles into its own buffer (kept between
-  // builds), each list sorted; the buffers are then joined in order.
+  // The candidates within s of i (j ≠ i), in cell order, appended at out[pos…]; branch-free (a
+  // candidate is a neighbour about one time in three, unpredictably), so out must have room for
+  // every candidate. Returns the new length.
+  const double* const cxs = cell_x_.data();
+  const double* const cys = cell_y_.data();
+  const double* const css = cell_s_.data();
+  const std::int32_t* const ids = sorted_.data();
+  auto scan = [&](auto periodic, std::size_t i, const Range* rg, int nr, std::int32_t* out,
+                  std::size_t pos) {
+    const double xi = x[i], yi = y[i], si = search_radius[i];
+    const auto self = static_cast<std::int32_t>(i);
+    for (int k = 0; k < nr; ++k)
+      for (std::size_t p = rg[k].from; p < rg[k].to; ++p) {
+        const double dx = periodic ? periodicity.dx(xi, cxs[p]) : cxs[p] - xi;
+        const double dy = cys[p] - yi;
+        const double sij = 0.5 * (si + css[p]);
+        out[pos] = ids[p];
+        pos += static_cast<std::size_t>((dx * dx + dy * dy < sij * sij) & (ids[p] != self));
+      }
+    return pos;
+  };
+
+  // Two passes. (1) Each thread lists its static block of particles into its own buffer (kept
+  // between builds), each list in cell order. (2) The relation is symmetric (the criterion is, in
+  // floating point too: the displacement only changes sign), so the list of i is the set of j
+  // whose list holds i: reading the lists in order of j and appending j to the list of each i it
+  // holds gives every list sorted by index, without a sort (which had cost a third of the build).
+  // Each thread appends to the lists of its own block.
   int threads = 1;
 #ifdef _OPENMP
   threads = omp_get_max_threads();
 #endif
   if (chunk_.size() < static_cast<std::size_t>(threads)) chunk_.resize(static_cast<std::size_t>(threads));
-  count_.assign(n, 0);
+  count_.resize(n);
+  fill_.resize(n);
 #pragma omp parallel num_threads(threads)
   {
     int t = 0, nt = 1;
@@ -114,24 +149,52 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
     t = omp_get_thread_num();
     nt = omp_get_num_threads();
 #endif
-    const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-    const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    auto block = [&](int b, std::size_t& lo, std::size_t& hi) {
+      lo = n * static_cast<std::size_t>(b) / static_cast<std::size_t>(nt);
+      hi = n * static_cast<std::size_t>(b + 1) / static_cast<std::size_t>(nt);
+    };
+    std::size_t lo = 0, hi = 0;
+    block(t, lo, hi);
     std::vector<std::int32_t>& out = chunk_[static_cast<std::size_t>(t)];
-    out.clear();
+    std::size_t len = 0;
+    Range rg[9];
     for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t b = out.size();
-      visit(i, out);
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(b), out.end());
-      count_[i] = out.size() - b;
+      const int nr = ranges_of(i, rg);
+      std::size_t candidates = 0;
+      for (int k = 0; k < nr; ++k) candidates += rg[k].to - rg[k].from;
+      if (out.size() < len + candidates) out.resize(std::max(2 * out.size(), len + candidates));
+      const std::size_t b = len;
+      len = periodicity.periodic_x ? scan(std::true_type{}, i, rg, nr, out.data(), len)
+                                   : scan(std::false_type{}, i, rg, nr, out.data(), len);
+      count_[i] = len - b;
     }
 #pragma omp barrier
 #pragma omp single
     {
-      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + count_[i];
+      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = end_[i] = offset_[i] + count_[i];
       index_.resize(offset_[n]);
     }
-    std::copy(out.begin(), out.end(), index_.begin() + static_cast<std::ptrdiff_t>(offset_[lo]));
+    for (std::size_t i = lo; i < hi; ++i) fill_[i] = offset_[i];
+    std::int32_t* const dst = index_.data();
+    for (int b = 0; b < nt; ++b) {
+      std::size_t jlo = 0, jhi = 0;
+      block(b, jlo, jhi);
+      const std::int32_t* src = chunk_[static_cast<std::size_t>(b)].data();
+      for (std::size_t j = jlo; j < jhi; ++j) {
+        const auto jj = static_cast<std::int32_t>(j);
+        for (const std::int32_t* e = src + count_[j]; src != e; ++src) {
+          const auto i = static_cast<std::size_t>(*src);
+          if (i >= lo && i < hi) dst[fill_[i]++] = jj;
+        }
+      }
+    }
   }
+}
+
+void NeighbourList::start_subset(const NeighbourList& full) {
+  offset_ = full.offset_;
+  end_.resize(full.end_.size());
+  index_.resize(full.index_.size());
 }
 
 std::vector<std::vector<std::int32_t>> brute_force_neighbours(std::span<const double> x,

@@ -36,23 +36,30 @@ struct Periodicity {
 class NeighbourList {
  public:
   std::span<const std::int32_t> of(std::size_t i) const {
-    return {index_.data() + offset_[i], offset_[i + 1] - offset_[i]};
+    return {index_.data() + offset_[i], end_[i] - offset_[i]};
   }
-  std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
-  std::size_t pair_count() const { return index_.size(); }
+  std::size_t size() const { return end_.size(); }
 
   // Rebuild from positions and per-particle search radii (all arrays of length n).
   void build(std::span<const double> x, std::span<const double> y,
              std::span<const double> search_radius, const Periodicity& periodicity);
 
+  // A sub-list of `full` (the pairs within a smaller radius, at one set of positions), filled
+  // particle by particle, in parallel: the list of i is written at slot(i), in full's order (so
+  // the loops over it add the same terms in the same order), then closed by set_length(i, len),
+  // len ≤ full.of(i).size(). Each list sits in the slot of full's list: no counting pass.
+  void start_subset(const NeighbourList& full);
+  std::int32_t* slot(std::size_t i) { return index_.data() + offset_[i]; }
+  void set_length(std::size_t i, std::size_t len) { end_[i] = offset_[i] + len; }
+
  private:
-  std::vector<std::size_t> offset_;
+  std::vector<std::size_t> offset_, end_;  // the list of i is index_[offset_[i], end_[i])
   std::vector<std::int32_t> index_;
   // Work arrays kept between builds.
   std::vector<std::int64_t> cell_of_;
   std::vector<std::size_t> cell_start_;
   std::vector<std::int32_t> sorted_;
-  std::vector<std::size_t> count_;
+  std::vector<std::size_t> count_, fill_;
   std::vector<double> cell_x_, cell_y_, cell_s_;     // candidates in cell order
   std::vector<std::vector<std::int32_t>> chunk_;     // one list buffer per thread
 };
