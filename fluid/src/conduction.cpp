@@ -24,7 +24,7 @@ bool FluidSolver::Impl::conducts(std::size_t j) const {
 
 void FluidSolver::Impl::conduct_heat(double dt) {
   const double t0 = now();
-  const Cloud c = cloud();
+  const Cloud c = cloud(lap_pairs);  // r^n, as the number density
   const std::size_t n = ps.size();
   auto include = [&](std::size_t j) { return conducts(j); };
   // du is scratch for the new temperature.

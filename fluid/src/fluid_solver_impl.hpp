@@ -31,6 +31,12 @@ struct FluidSolver::Impl {
   ParticleSet ps;
   Periodicity periodicity;
   NeighbourList neighbours;
+  // The pairs of `neighbours` within r_e of the number density (nd_pairs) and of the Laplacians
+  // (lap_pairs) at the positions of the last compute_number_density (r^n, then r*), for the
+  // phases that loop at those positions with that radius: the list within the search radius
+  // (r_e + skin) holds ~40 neighbours a particle on the lattice, nd_pairs ~12, lap_pairs ~28,
+  // and for_each_pair visits the same pairs in the same order over any of them.
+  NeighbourList nd_pairs, lap_pairs;
   std::unique_ptr<PressureLinearSolver> linear_solver;
   double k_nd, k_lap, skin_ratio = 0.5;
   LatticeValues lat_nd, lat_lap;
@@ -79,7 +85,8 @@ struct FluidSolver::Impl {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   }
   static double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
-  Cloud cloud() const { return Cloud{ps.x, ps.y, ps.spacing, &neighbours, periodicity, kernel}; }
+  Cloud cloud(const NeighbourList& l) const { return Cloud{ps.x, ps.y, ps.spacing, &l, periodicity, kernel}; }
+  Cloud cloud() const { return cloud(neighbours); }
   bool is_solid(std::size_t j) const { return ps.kind[j] != Kind::fluid; }
   double gx() const { return cfg.gravity_x_m_s2; }
   double gy() const { return cfg.gravity_y_m_s2; }

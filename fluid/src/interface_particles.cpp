@@ -7,7 +7,7 @@ namespace boilcht::fluid {
 //      other phase inside the number-density radius ------------------------------------------
 void FluidSolver::Impl::detect_interface() {
   if (!two_phase) return;
-  const Cloud c = cloud();
+  const Cloud c = cloud(nd_pairs);  // at the positions of the number density
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

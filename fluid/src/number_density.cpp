@@ -1,4 +1,5 @@
-// FluidSolver, number density (eq. 7), λ (eq. 10) and the Laplacian normalisation of each particle.
+// FluidSolver, number density (eq. 7), λ (eq. 10) and the Laplacian normalisation of each particle,
+// and the pairs within either radius (nd_pairs, lap_pairs) for the phases at the same positions.
 #include "fluid_solver_impl.hpp"
 
 namespace boilcht::fluid {
@@ -9,8 +10,13 @@ void FluidSolver::Impl::compute_number_density() {
   const Cloud c = cloud();
   const std::size_t n = ps.size();
   const bool local = cfg.laplacian_normalisation == "local";
+  nd_pairs.start_subset(neighbours);
+  lap_pairs.start_subset(neighbours);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    std::int32_t* const to_nd = nd_pairs.slot(i);
+    std::int32_t* const to_lap = lap_pairs.slot(i);
+    std::size_t len_nd = 0, len_lap = 0;
     // n (ratio k_nd) and the Laplacian's n, λ sums (ratio k_lap) in one pass over the list:
     // per pair as for_each_pair computes them, in the same order, so the same sums.
     double nd = 0.0, ax = 0.0, ay = 0.0, nl = 0.0, num = 0.0;
@@ -24,6 +30,10 @@ void FluidSolver::Impl::compute_number_density() {
       const double re_nd = k_nd * 0.5 * sum, re_lap = k_lap * 0.5 * sum;  // as for_each_pair rounds
       const bool in_nd = r2 < re_nd * re_nd, in_lap = r2 < re_lap * re_lap;
       if (!in_nd && !in_lap) continue;
+      to_nd[len_nd] = jj;
+      len_nd += in_nd ? 1 : 0;
+      to_lap[len_lap] = jj;
+      len_lap += in_lap ? 1 : 0;
       const double r = std::sqrt(r2);
       if (in_nd) {
         const double w = c.kernel(r, re_nd);
@@ -41,6 +51,8 @@ void FluidSolver::Impl::compute_number_density() {
         }
       }
     }
+    nd_pairs.set_length(i, len_nd);
+    lap_pairs.set_length(i, len_lap);
     ps.number_density[i] = nd;
     asym[i] = std::sqrt(ax * ax + ay * ay) / (lat_nd.n0 * ps.spacing[i]);
     n_lap[i] = nl;

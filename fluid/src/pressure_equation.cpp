@@ -54,7 +54,8 @@ void FluidSolver::Impl::make_sources_mean_free(double dt, bool conservative) {
 // the γ term is the particle's reference_number_density.
 void FluidSolver::Impl::solve_pressure(double dt) {
   double t0 = now();
-  const Cloud c = cloud();
+  // At r*, where the number density was computed: its pair lists of either radius.
+  const Cloud c_nd = cloud(nd_pairs), c = cloud(lap_pairs);
   const std::size_t n = ps.size();
   // Unknowns: fluid and wall particles off the free surface, numbered in particle order.
   std::int32_t m = 0;
@@ -72,18 +73,18 @@ void FluidSolver::Impl::solve_pressure(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     div[i] = unknown[i] >= 0 && !(neu && ps.kind[i] == Kind::wall)
-                 ? divergence_at(c, k_nd, i, u_star[i], v_star[i], ps.number_density[i], div_from,
+                 ? divergence_at(c_nd, k_nd, i, u_star[i], v_star[i], ps.number_density[i], div_from,
                                  uu, vv)
                  : 0.0;
   auto in_ppe = [&](std::size_t j) { return neu || ps.kind[j] != Kind::dummy; };
-  // Row r is written into a slot of its neighbour list's length + 1 (at least its entries: the
-  // list holds every pair within r_e), then the rows are packed: no counting pass over the pairs.
+  // Row r is written into a slot of its Laplacian pair list's length + 1 (at least its entries:
+  // the list holds every pair within r_e), then the rows are packed: no counting pass over the pairs.
   row_slot.resize(static_cast<std::size_t>(m) + 1);
   row_slot[0] = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (unknown[i] >= 0)
       row_slot[static_cast<std::size_t>(unknown[i]) + 1] =
-          row_slot[static_cast<std::size_t>(unknown[i])] + static_cast<std::int64_t>(neighbours.of(i).size()) + 1;
+          row_slot[static_cast<std::size_t>(unknown[i])] + static_cast<std::int64_t>(lap_pairs.of(i).size()) + 1;
   slot_col.resize(static_cast<std::size_t>(row_slot[static_cast<std::size_t>(m)]));
   slot_val.resize(slot_col.size());
   row_nnz.resize(static_cast<std::size_t>(m));

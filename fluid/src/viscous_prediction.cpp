@@ -15,7 +15,7 @@ namespace boilcht::fluid {
 // Gradients by the corrected operator over fluid neighbours (Khayyer & Gotoh 2011), ∇μ non-zero
 // on interface particles only (same radius as the interface flag).
 void FluidSolver::Impl::interface_viscous_stress() {
-  const Cloud c = cloud();
+  const Cloud c = cloud(nd_pairs);  // r^n, as the number density
   const std::size_t n = ps.size();
   auto fluid_only = [&](std::size_t j) { return !is_solid(j); };
 #pragma omp parallel for schedule(static)
@@ -53,7 +53,7 @@ void FluidSolver::Impl::interface_viscous_stress() {
 void FluidSolver::Impl::predict(double dt) {
   const double t0 = now();
   if (full_stress) interface_viscous_stress();
-  const Cloud c = cloud();
+  const Cloud c = cloud(lap_pairs);  // r^n, as the number density
   const std::size_t n = ps.size();
   auto include = [&](std::size_t j) {
     return !is_solid(j) || !free_slip_side[static_cast<std::size_t>(ps.side[j])];
