@@ -97,7 +97,7 @@ void FluidSolver::Impl::step(double dt) {
   stats = StepStats{};
   stats.dt_s = dt;
   search();                         // neighbours at r^n
-  compute_number_density();         // n, λ, 2d/(λ n) at r^n
+  compute_number_density(false);    // pair lists, 2d/(λ n) at r^n (n itself is read at r* only)
   detect_interface();               // two phases: interface particles at r^n
   conduct_heat(dt);                 // T^{n+1}, wall heat
   capillary_curvature();            // two phases: κ at r^n for the capillary jump

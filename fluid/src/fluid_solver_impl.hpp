@@ -96,7 +96,7 @@ struct FluidSolver::Impl {
   void search();
   void refresh_neighbours_if_needed(double dt);
   // number_density.cpp
-  void compute_number_density();
+  void compute_number_density(bool nd_read = true);
   // free_surface.cpp
   void detect_free_surface();
   // interface_particles.cpp
@@ -118,8 +118,7 @@ struct FluidSolver::Impl {
   double pair_density_weight(std::size_t i, std::size_t j) const;
   double pressure_seen_by(std::size_t i, std::size_t j) const;
   static constexpr double kSurfaceRepulsionRange = 0.9;  // see corrected_pressure_gradient
-  void corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin, double& gpx,
-                                   double& gpy) const;
+  bool corrected_pressure_gradient(const Cloud& c, std::size_t i, double& gpx, double& gpy) const;
   void correct(double dt);
   // collisions.cpp
   void collide(double dt);

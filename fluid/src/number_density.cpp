@@ -5,11 +5,16 @@
 namespace boilcht::fluid {
 
 // ---- Phase: number density (eq. 7), λ (eq. 10), Laplacian normalisation 2d/(λ n) --------------
-void FluidSolver::Impl::compute_number_density() {
+// Only what is read is summed. n and its asymmetry are read after the call at r* (free surface,
+// pressure), never between the step's call at r^n (nd_read = false) and that one, which
+// overwrites them; the Laplacian's n and λ only by the "local" normalisation. The pair lists are
+// always made.
+void FluidSolver::Impl::compute_number_density(bool nd_read) {
   const double t0 = now();
   const Cloud c = cloud();
   const std::size_t n = ps.size();
   const bool local = cfg.laplacian_normalisation == "local";
+  const bool nd_sums = nd_read, lap_sums = local;
   nd_pairs.start_subset(neighbours);
   lap_pairs.start_subset(neighbours);
 #pragma omp parallel for schedule(static)
@@ -29,13 +34,14 @@ void FluidSolver::Impl::compute_number_density() {
       const double sum = si + c.spacing[j];
       const double re_nd = k_nd * 0.5 * sum, re_lap = k_lap * 0.5 * sum;  // as for_each_pair rounds
       const bool in_nd = r2 < re_nd * re_nd, in_lap = r2 < re_lap * re_lap;
-      if (!in_nd && !in_lap) continue;
-      to_nd[len_nd] = jj;
+      to_nd[len_nd] = jj;  // branch-free: in_nd, in_lap are unpredictable
       len_nd += in_nd ? 1 : 0;
       to_lap[len_lap] = jj;
       len_lap += in_lap ? 1 : 0;
+      const bool sum_nd = nd_sums && in_nd, sum_lap = lap_sums && in_lap;
+      if (!sum_nd && !sum_lap) continue;
       const double r = std::sqrt(r2);
-      if (in_nd) {
+      if (sum_nd) {
         const double w = c.kernel(r, re_nd);
         if (w > 0.0) {
           nd += w;
@@ -43,7 +49,7 @@ void FluidSolver::Impl::compute_number_density() {
           ay += dy * w;
         }
       }
-      if (in_lap) {
+      if (sum_lap) {
         const double w = c.kernel(r, re_lap);
         if (w > 0.0) {
           nl += w;
@@ -53,10 +59,14 @@ void FluidSolver::Impl::compute_number_density() {
     }
     nd_pairs.set_length(i, len_nd);
     lap_pairs.set_length(i, len_lap);
-    ps.number_density[i] = nd;
-    asym[i] = std::sqrt(ax * ax + ay * ay) / (lat_nd.n0 * ps.spacing[i]);
-    n_lap[i] = nl;
-    lam[i] = nl > 0.0 ? num / nl : 0.0;
+    if (nd_sums) {
+      ps.number_density[i] = nd;
+      asym[i] = std::sqrt(ax * ax + ay * ay) / (lat_nd.n0 * ps.spacing[i]);
+    }
+    if (lap_sums) {
+      n_lap[i] = nl;
+      lam[i] = nl > 0.0 ? num / nl : 0.0;
+    }
     const double dr2 = ps.spacing[i] * ps.spacing[i];
     if (local && ps.kind[i] != Kind::dummy && nl > 0.0 && lam[i] > 0.0)
       norm[i] = 2.0 * kDim / (lam[i] * nl);

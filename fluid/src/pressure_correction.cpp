@@ -49,9 +49,10 @@ double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
 // line it pushed the particle off the wall and lifted the surface row (hydrostatic tank). With
 // no repulsion at all, surface points closing up in a straining flow blew up (ALE stretching
 // block, t = 0.053 s). A splash particle keeps the full form: it is what keeps it off the walls.
-// Falls back to the stabilised form where C_i is singular.
-void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin,
-                                                    double& gpx, double& gpy) const {
+// Returns false where C_i is singular: the caller falls back to the stabilised form (whose
+// min_j P_j only it needs, so it is found only then).
+bool FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double& gpx,
+                                                    double& gpy) const {
   const double pi = ps.pressure[i];
   CorrectedGradientSums sums;
   double sx = 0.0, sy = 0.0, pdev = pi;
@@ -76,14 +77,11 @@ void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t 
     }
   });
   double lin_x = 0.0, lin_y = 0.0;
-  if (!sums.solve(lin_x, lin_y)) {
-    auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
-    gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
-    return;
-  }
+  if (!sums.solve(lin_x, lin_y)) return false;
   const double rep = kDim / lat_nd.n0 * (pi - pdev);
   gpx = lin_x + rep * sx;
   gpy = lin_y + rep * sy;
+  return true;
 }
 
 // ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
@@ -96,17 +94,17 @@ void FluidSolver::Impl::correct(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
     auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
-    double pmin = ps.pressure[i];
-    for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
-      if (neumann_walls && ps.kind[p.j] == Kind::dummy) return;
-      pmin = std::min(pmin, pressure_seen_by(i, p.j));
-    });
+    auto pmin = [&] {
+      double m = ps.pressure[i];
+      for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+        if (neumann_walls && ps.kind[p.j] == Kind::dummy) return;
+        m = std::min(m, pressure_seen_by(i, p.j));
+      });
+      return m;
+    };
     double gpx = 0.0, gpy = 0.0;
-    if (corrected_gradient) {
-      corrected_pressure_gradient(c, i, pmin, gpx, gpy);
-    } else {
-      gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
-    }
+    if (!corrected_gradient || !corrected_pressure_gradient(c, i, gpx, gpy))
+      gradient_at(c, k_nd, i, pmin(), ps.number_density[i], all_neighbours, value, gpx, gpy);
     du[i] = u_star[i] - dt / ps.density[i] * gpx;
     dv[i] = v_star[i] - dt / ps.density[i] * gpy;
   }
