@@ -22,8 +22,24 @@ bool FluidSolver::Impl::conducts(std::size_t j) const {
   return ps.kind[j] == Kind::fluid || ps.wall_thermal[j] == WallThermal::temperature;
 }
 
+// Every fluid particle and every wall at a prescribed temperature at the same T (a dam break
+// without heater): every pair term is an exact 0 (T_j − T_i = 0, and the mirror T_w − m·0 = T_w),
+// so T^{n+1} = T^n + 0 and the wall heat gains +0: the phase would change nothing, bit for bit.
+bool FluidSolver::Impl::isothermal() const {
+  const std::size_t n = ps.size();
+  std::size_t k = 0;
+  while (k < n && !conducts(k)) ++k;
+  for (std::size_t i = k; i < n; ++i)
+    if (conducts(i) && ps.temperature[i] != ps.temperature[k]) return false;  // NaN: never equal
+  return true;
+}
+
 void FluidSolver::Impl::conduct_heat(double dt) {
   const double t0 = now();
+  if (isothermal()) {
+    stats.t_operators += now() - t0;
+    return;
+  }
   const Cloud c = cloud(lap_pairs);  // r^n, as the number density
   const std::size_t n = ps.size();
   auto include = [&](std::size_t j) { return conducts(j); };

@@ -106,6 +106,7 @@ struct FluidSolver::Impl {
   // conduction.cpp
   double pair_heat_rate(std::size_t i_fluid, std::size_t j, double w) const;
   bool conducts(std::size_t j) const;
+  bool isothermal() const;
   void conduct_heat(double dt);
   // viscous_prediction.cpp
   void interface_viscous_stress();
