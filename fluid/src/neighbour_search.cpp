@@ -55,9 +55,9 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
     cell_start_[static_cast<std::size_t>(c) + 1] += cell_start_[static_cast<std::size_t>(c)];
   sorted_.resize(n);
   {
-    std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);  // kept: no allocation per build
     for (std::size_t i = 0; i < n; ++i)
-      sorted_[fill[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);
+      sorted_[cell_fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);
   }
   // The candidates' positions and radii in cell order: a cell's candidates are read contiguously.
   cell_x_.resize(n);

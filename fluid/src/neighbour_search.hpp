@@ -57,7 +57,7 @@ class NeighbourList {
   std::vector<std::int32_t> index_;
   // Work arrays kept between builds.
   std::vector<std::int64_t> cell_of_;
-  std::vector<std::size_t> cell_start_;
+  std::vector<std::size_t> cell_start_, cell_fill_;
   std::vector<std::int32_t> sorted_;
   std::vector<std::size_t> count_, fill_;
   std::vector<double> cell_x_, cell_y_, cell_s_;     // candidates in cell order
