@@ -61,9 +61,10 @@ double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
 // bubble's Laplace jump fell 7–13 % (27 % without "mean_free"); dropping only the light side's
 // cross-phase repulsion let the vapour into the liquid (a particle out of the box at 16 ms); no
 // cross-phase repulsion at all, within 2 ms (all measured).
-// Falls back to the stabilised form where C_i is singular.
-void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double pmin,
-                                                    double& gpx, double& gpy) const {
+// Returns false where C_i is singular: the caller falls back to the stabilised form (whose
+// min_j P_j only it needs, so it is found only then).
+bool FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double& gpx,
+                                                    double& gpy) const {
   const double pi = ps.pressure[i];
   CorrectedGradientSums sums;
   double sx = 0.0, sy = 0.0, pdev = pi, w_sum = 0.0, wr_sum = 0.0;
@@ -90,38 +91,35 @@ void FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t 
     }
   });
   double lin_x = 0.0, lin_y = 0.0;
-  if (!sums.solve(lin_x, lin_y)) {
-    auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
-    gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
-    return;
-  }
+  if (!sums.solve(lin_x, lin_y)) return false;
   const double inertia = w_sum > 0.0 ? wr_sum / w_sum : 1.0;  // exactly 1 for one phase
   const double rep = kDim / lat_nd.n0 * (pi - pdev) * inertia;
   gpx = lin_x + rep * sx;
   gpy = lin_y + rep * sy;
+  return true;
 }
 
 // ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
 //      r^{n+1} = r^n + Δt u^{n+1} -----------------------------------------------------------
 void FluidSolver::Impl::correct(double dt) {
   const double t0 = now();
-  const Cloud c = cloud();
+  const Cloud c = cloud(nd_pairs);  // r*, as the number density
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
     auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
-    double pmin = ps.pressure[i];
-    for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
-      if (neumann_walls && ps.kind[p.j] == Kind::dummy) return;
-      pmin = std::min(pmin, pressure_seen_by(i, p.j));
-    });
+    auto pmin = [&] {
+      double m = ps.pressure[i];
+      for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+        if (neumann_walls && ps.kind[p.j] == Kind::dummy) return;
+        m = std::min(m, pressure_seen_by(i, p.j));
+      });
+      return m;
+    };
     double gpx = 0.0, gpy = 0.0;
-    if (corrected_gradient) {
-      corrected_pressure_gradient(c, i, pmin, gpx, gpy);
-    } else {
-      gradient_at(c, k_nd, i, pmin, ps.number_density[i], all_neighbours, value, gpx, gpy);
-    }
+    if (!corrected_gradient || !corrected_pressure_gradient(c, i, gpx, gpy))
+      gradient_at(c, k_nd, i, pmin(), ps.number_density[i], all_neighbours, value, gpx, gpy);
     du[i] = u_star[i] - dt / ps.density[i] * gpx;
     dv[i] = v_star[i] - dt / ps.density[i] * gpy;
   }
