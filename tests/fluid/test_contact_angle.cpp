@@ -21,15 +21,16 @@
 // 90°, a spreading bubble). θ is averaged over steps 400–800, sampled every 10 steps.
 //
 // Measured (1 thread, 800 steps, 8–14 s CPU per case), apparent angle mean (sd) over steps 400–800:
-//   ρ_l/ρ_v = 100,    θ = 45°:  41.20° (1.69°), |u|max 0.034 m/s at step 800
-//   ρ_l/ρ_v = 100,    θ = 120°: 117.78° (0.57°), 0.031 m/s
+//   ρ_l/ρ_v = 100,    θ = 45°:  40.06° (1.33°), |u|max 0.045 m/s at step 800
+//   ρ_l/ρ_v = 100,    θ = 120°: 117.79° (0.57°), 0.025 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 120°: 116.67° (0.96°), 0.0039 m/s
 // DISABLED, the issue's own case, ρ_l/ρ_v = 1603.5 with θ = 45°: since the vapour's repulsion is
 // scaled by its pair-density inertia (pressure_correction.cpp) the run goes through the 800 steps
-// but settles to 35.09° (sd 1.84°, |u|max 0.043 m/s), 10° short: NOT met (with pressure
+// but settles to 35.29° (sd 3.38°, |u|max 0.053 m/s), 10° short: NOT met (with pressure
 // compatibility "mean_free" 38.61°, sd 2.52°, but then the ratio-100 45° case reads 38.72°).
 // The same change moved the others by ≤ 1.3° (ratio 100, 45°: 41.20°; 120°: 117.78°; 1603.5,
-// 120°: 116.67°, all measured). The history below is of the scheme before that change.
+// 120°: 116.67°), and the AMG smoother's (pressure_solver_hypre.cpp) the 45° one by 1.1° more
+// (40.06°), all measured. The history below is of the scheme before that change.
 // Before it, the run stopped ("particle left the domain", a particle through the bottom wall) at
 // t = 1.58 ms, ~130 steps. Where the imposed 45°
 // normal meets the 90° cap the curvature spikes (κR −3 … −5 at the contact line) and the first-row

@@ -77,7 +77,7 @@ void report(const RiseHistory& h, double v_max, double t_max) {
 }  // namespace
 
 // Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides 1.0313, −4.6 %, at
-// 40 per unit). Measured (1 thread): y_c(3) = 1.1007 (+1.79 %; maximum centroid slope 0.2692 at
+// 40 per unit). Measured (1 thread): y_c(3) = 1.1005 (+1.78 %; maximum centroid slope 0.2692 at
 // t = 1.25) at 40 per unit (17 s CPU), since the vapour's repulsion carries its pair-density
 // inertia (pressure_correction.cpp); before it 1.1027 (+1.98 %, 0.2679 at 1.25). Before it too: 1.0912
 // (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (129 s); 1.0813 (0.00 %) at 80 with Δt = 1.25e-3 (245 s,
@@ -159,8 +159,8 @@ SteamRise steam_rise(const std::string& compatibility) {
 // checked every 5 ms; the box is closed, so pressure_compatibility "mean_free" (as
 // cases/rising_steam_bubble.toml). The particle count × Δr² cannot change without phase change
 // (checked too: no particle changes phase).
-// Measured (1 thread, 1400 steps, 87 s on the shared machine): centroid 2.00 → 6.27 mm,
-// particle-mean rise velocity 0.124 m/s at 50 ms, Voronoi area +0.13 % at 50 ms and at most
+// Measured (1 thread, 1400 steps, 87 s on the shared machine): centroid 2.00 → 6.26 mm,
+// particle-mean rise velocity 0.112 m/s at 50 ms, Voronoi area −0.23 % at 50 ms and at most
 // 0.85 % off over the run (the dip is at 10–12.5 ms, while the bubble accelerates).
 // NOT ROBUST (measured, scratch driver of this set-up): with Δt fixed at half the capillary
 // limit the run stops at 29.5 ms; with 4 instead of 2 curvature-smoothing passes at 49.98 ms

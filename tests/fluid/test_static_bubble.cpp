@@ -11,9 +11,9 @@
 //    0.5 % (the figure); the vapour particle count is unchanged (no phase change) and the
 //    vapour centroid moves < 0.05 Δr.
 // Measured (1 thread, ~14 s each; mean Δp/(σ/R) − 1, Ca, drift, Voronoi area change):
-//   ρ_l/ρ_v = 10:   +0.0005, 3.5e-4, 0.000 Δr, −0.40 %
-//   ρ_l/ρ_v = 1000: −0.0134, 4.6e-4, 0.000 Δr, +0.08 %
-//   ρ_l/ρ_v = 1604: −0.0147, 3.6e-4, 0.000 Δr, −0.07 %
+//   ρ_l/ρ_v = 10:     +0.0005, 3.5e-4, 0.000 Δr, −0.33 %
+//   ρ_l/ρ_v = 1000:   −0.0134, 4.6e-4, 0.000 Δr, +0.07 %
+//   ρ_l/ρ_v = 1603.5: −0.0162, 3.0e-4, 0.000 Δr, +0.22 %
 // With "none" (the default) the bubble grows: Voronoi area +3.5 / +4.0 / +3.8 % after 1000 steps
 // at 10 / 1000 / 1604 (the closed box's level integrates the net source and the vapour takes it,
 // see test_pressure_level.cpp), and the jump −2.0 / −1.35 / −1.8 % (Ca 1.06e-3 at ratio 10).

@@ -256,12 +256,12 @@ struct FluidConfig {
   // "none" a particle leaves at t = 2.82; cases/rising_bubble_hysing2.toml); its bubble area at
   // t = 0.5 −0.80 % against +4.2 % (test_pressure_level); case 1 (ratio 10) unchanged, y_c(3)
   // +1.88 % against +1.98 %. Static bubble, 1000 steps (test_static_bubble): Voronoi area
-  // −0.40 / +0.08 / +0.22 % at ratios 10 / 1000 / 1603.5 against +3.5 / +4.0 / +3.8 % with
+  // −0.33 / +0.07 / +0.22 % at ratios 10 / 1000 / 1603.5 against +3.5 / +4.0 / +3.8 % with
   // "none", Laplace jump within 1.7 %. Steam bubble at 1604 (test_rising_bubble): area within
   // 0.85 % over 50 ms against +8 % with "none". Both since the vapour's repulsion carries its
   // pair-density inertia (corrected_pressure_gradient); before that "mean_free" blew up there
   // (static bubble at 1000: Ca 13; steam bubble at 33 ms). Not the default: it moves the 45°
-  // contact angle at ratio 100 from 41.2° to 38.7° (test_contact_angle), not understood.
+  // contact angle at ratio 100 from 41.2° to 38.7° (before the AMG smoother change) (test_contact_angle), not understood.
   std::string pressure_compatibility = "none";
 
   // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
