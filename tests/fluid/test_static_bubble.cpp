@@ -14,15 +14,19 @@
 //   ρ_l/ρ_v = 10:     +0.0005, 3.5e-4, 0.000 Δr, −0.33 %
 //   ρ_l/ρ_v = 1000:   −0.0134, 4.6e-4, 0.000 Δr, +0.07 %
 //   ρ_l/ρ_v = 1603.5: −0.0162, 3.0e-4, 0.000 Δr, +0.22 %
-// With "none" (the default) the bubble grows: Voronoi area +3.5 / +4.0 / +3.8 % after 1000 steps
-// at 10 / 1000 / 1604 (the closed box's level integrates the net source and the vapour takes it,
-// see test_pressure_level.cpp), and the jump −2.0 / −1.35 / −1.8 % (Ca 1.06e-3 at ratio 10).
+// With "none" (the default) the bubble grows: Voronoi area +3.4 / +4.1 / +3.7 % after 1000 steps
+// at 10 / 1000 / 1603.5 (the closed box's level integrates the net source and the vapour takes it,
+// see test_pressure_level.cpp), and the jump −1.8 / −1.35 / −1.7 % (Ca 1.25e-3 at ratio 10).
 // Before the vapour's repulsion was scaled by its pair-density inertia (pressure_correction.cpp),
 // "mean_free" blew up at ratio 1000 (Ca 13 at step 1000), and the earlier count-based area
 // check could not see the growth under "none" (the jump then read −0.74 / −1.06 / −1.9 %).
-// Convergence with resolution: see bench_fluid_tradeoff (R/Δr = 5, 10, 20 over the same physical
-// time); the initial lattice disc's curvature scatters more at finer Δr (rms of κR 0.09 / 0.44 /
-// 1.10 at R/Δr = 8 / 16 / 32, test_surface_tension.cpp).
+// NOT converging with resolution (bench_fluid_tradeoff, R/Δr = 5, 10, 20 over the same physical
+// time, "mean_free"): at R/Δr = 20 (2800 steps) the jump is −21.6 % at ratio 10 (Ca 2.7e-3, drift
+// 3.1 Δr) and −1.36 % at 1000 (drift 1.04 Δr, area +0.14 %); R/Δr = 5 breaks down. The initial
+// lattice disc's curvature scatters more at finer Δr (rms of κR 0.09 / 0.44 / 1.10 at R/Δr = 8 /
+// 16 / 32, test_surface_tension.cpp), and with κ fixed at −1/R the steam bubble stays at rest
+// (|u|max 0.001 m/s after 30 ms against 0.14 m/s, scratch driver): the parasitic currents are the
+// curvature's noise.
 #include <gtest/gtest.h>
 
 #include <algorithm>
