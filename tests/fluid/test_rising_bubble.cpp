@@ -162,8 +162,10 @@ SteamRise steam_rise(const std::string& compatibility) {
 // Measured (1 thread, 1400 steps, 87 s on the shared machine): centroid 2.00 → 6.26 mm,
 // particle-mean rise velocity 0.112 m/s at 50 ms, Voronoi area −0.23 % at 50 ms and at most
 // 0.85 % off over the run (the dip is at 10–12.5 ms, while the bubble accelerates).
-// NOT ROBUST (measured, scratch driver of this set-up): with Δt fixed at half the capillary
-// limit the run stops at 29.5 ms; with 4 instead of 2 curvature-smoothing passes at 49.98 ms
+// NOT ROBUST (measured, scratch driver of this set-up): with half the capillary Δt (steps fitted
+// to the same 0.5 ms frames) the run stops at 31.0 ms (a particle out of the box); with a fixed
+// half Δt, and with 0.75 of the limit, it completes. Before the AMG smoother change: stopped at
+// 29.5 ms with half the Δt, and with 4 instead of 2 curvature-smoothing passes at 49.98 ms
 // (a liquid particle caught inside the vapour: 16 vapour neighbours, P = −1.2e5 Pa, 23 m/s);
 // with 12 passes it completes (worst frame −1.37 % at 12.5 ms). Before the vapour's
 // repulsion was scaled by its pair-density inertia (pressure_correction.cpp) it stopped at 33.0 ms
