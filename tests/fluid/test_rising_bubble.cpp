@@ -163,11 +163,12 @@ SteamRise steam_rise(const std::string& compatibility) {
 // particle-mean rise velocity 0.112 m/s at 50 ms, Voronoi area −0.23 % at 50 ms and at most
 // 0.85 % off over the run (the dip is at 10–12.5 ms, while the bubble accelerates).
 // NOT ROBUST (measured, scratch driver of this set-up): with half the capillary Δt (steps fitted
-// to the same 0.5 ms frames) the run stops at 31.0 ms (a particle out of the box); with a fixed
-// half Δt, and with 0.75 of the limit, it completes. Before the AMG smoother change: stopped at
-// 29.5 ms with half the Δt, and with 4 instead of 2 curvature-smoothing passes at 49.98 ms
-// (a liquid particle caught inside the vapour: 16 vapour neighbours, P = −1.2e5 Pa, 23 m/s);
-// with 12 passes it completes (worst frame −1.37 % at 12.5 ms). Before the vapour's
+// to the same 0.5 ms frames) the run stops at 31.0 ms: a vapour particle caught in the water (1–2
+// vapour neighbours, 10–12 liquid) climbs from 17 to 1828 Pa and from 0.9 to 18.7 m/s in five
+// steps; with a fixed half Δt, and with 0.75 of the limit, it completes. Before the AMG smoother
+// change: stopped at 29.5 ms with half the Δt, and with 4 instead of 2 curvature-smoothing passes
+// at 49.98 ms (a liquid particle caught inside the vapour: 16 vapour neighbours, P = −1.2e5 Pa,
+// 23 m/s); with 12 passes it completed (worst frame −1.37 % at 12.5 ms). Before the vapour's
 // repulsion was scaled by its pair-density inertia (pressure_correction.cpp) it stopped at 33.0 ms
 // here, and at 18–34 ms for 4 or 12 passes (a vapour particle caught in the water). With "none"
 // (the default compatibility) it completes but the bubble grows: Voronoi area +4.5 % at 12.5 ms,
