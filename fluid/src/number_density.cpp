@@ -14,7 +14,7 @@ void FluidSolver::Impl::compute_number_density(bool nd_read) {
   const Cloud c = cloud();
   const std::size_t n = ps.size();
   const bool local = cfg.laplacian_normalisation == "local";
-  const bool nd_sums = nd_read, lap_sums = local;
+  const bool nd_sums = nd_read, lap_sums = local;  // what this call must sum
   nd_pairs.start_subset(neighbours);
   lap_pairs.start_subset(neighbours);
 #pragma omp parallel for schedule(static)
@@ -31,8 +31,7 @@ void FluidSolver::Impl::compute_number_density(bool nd_read) {
       const double dx = c.periodicity.dx(xi, c.x[j]);
       const double dy = c.y[j] - yi;
       const double r2 = dx * dx + dy * dy;
-      const double sum = si + c.spacing[j];
-      const double re_nd = k_nd * 0.5 * sum, re_lap = k_lap * 0.5 * sum;  // as for_each_pair rounds
+      const double re_nd = pair_radius(k_nd, si, c.spacing[j]), re_lap = pair_radius(k_lap, si, c.spacing[j]);
       const bool in_nd = r2 < re_nd * re_nd, in_lap = r2 < re_lap * re_lap;
       to_nd[len_nd] = jj;  // branch-free: in_nd, in_lap are unpredictable
       len_nd += in_nd ? 1 : 0;

@@ -45,6 +45,12 @@ struct Pair {
   double dx, dy, r2, w;
 };
 
+// The pair's effective radius r_e,ij = ratio·(Δr_i + Δr_j)/2, the one expression every pair loop
+// uses (the fused loop of compute_number_density must select the same pairs as for_each_pair).
+inline double pair_radius(double ratio, double spacing_i, double spacing_j) {
+  return ratio * 0.5 * (spacing_i + spacing_j);
+}
+
 // Calls f(Pair) for each neighbour j of i with w(r_ij, ratio·(Δr_i+Δr_j)/2) > 0 and include(j).
 template <class Include, class F>
 inline void for_each_pair(const Cloud& c, double ratio, std::size_t i, Include&& include, F&& f) {
@@ -55,7 +61,7 @@ inline void for_each_pair(const Cloud& c, double ratio, std::size_t i, Include&&
     const double dx = c.periodicity.dx(xi, c.x[j]);
     const double dy = c.y[j] - yi;
     const double r2 = dx * dx + dy * dy;
-    const double re = ratio * 0.5 * (si + c.spacing[j]);
+    const double re = pair_radius(ratio, si, c.spacing[j]);
     if (r2 >= re * re) continue;
     const double w = c.kernel(std::sqrt(r2), re);
     if (w <= 0.0) continue;

@@ -492,3 +492,49 @@ TEST(FluidSolverUnit, ParticleCrossingTheWallSurfaceRebounds) {
     EXPECT_LT(s.particles().x[k], c.domain.x_max);
   }
 }
+
+// The corrected gradient's repulsion carries the particle's pair-density inertia
+// (corrected_pressure_gradient): one particle displaced by 0.3 Δr off its lattice site in a
+// closed box of resting saturated water (no gravity, no surface tension), once as water and once
+// as steam (ρ_l/ρ_v = 1604, a vapour particle caught in the water). Its pressure-equation row is
+// the water's in both cases (cross-phase pairs have 2/(ρ_l + ρ_v) ≈ 2/ρ_l), so after one step
+// it must move like the water particle. Both take one step of the same Δt (5e-5 s, within both
+// runs' limits). Measured: |u| 4.07e-2 m/s as water, 4.23e-2 as steam (ratio 1.04; 1.05 with
+// compatibility "none"); with the repulsion unscaled (inertia 1, a temporary change) the steam
+// particle took 7.22e-2 (ratio 1.77). Tolerance 20 %.
+TEST(FluidSolverUnit, VapourParticleCaughtInWaterRespondsLikeWater) {
+  double speed[2] = {0.0, 0.0};
+  for (const int vapour : {0, 1}) {
+    const double dr = 1.0e-4;
+    FluidConfig c;
+    c.domain = {0.0, 0.0, 20 * dr, 20 * dr};
+    c.bottom.present = c.top.present = c.left.present = c.right.present = true;
+    c.gravity_y_m_s2 = 0.0;
+    c.surface_tension_N_m = 0.0;
+    c.free_surface_detection = false;
+    c.pressure_compatibility = "mean_free";
+    c.liquid = saturated_water_1atm();
+    // The one site at (10.5, 10.5) Δr steam (disc_in_box: the rest is water) or all water.
+    c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 10.5 * dr, 10.5 * dr, 0.4 * dr, c.domain,
+                                                    kSaturationTemperature1atm_K);
+    if (!vapour) c.blocks.front().phase = Phase::liquid;
+    c.spacing_m = dr;
+    c.threads = 1;
+    FluidSolver s(c);
+    FluidCheckpoint cp = s.checkpoint();
+    std::size_t k = cp.particles.size();
+    for (std::size_t i = 0; i < cp.particles.size(); ++i)
+      if (cp.particles.kind[i] == Kind::fluid && std::hypot(cp.particles.x[i] - 10.5 * dr, cp.particles.y[i] - 10.5 * dr) < 0.1 * dr)
+        k = i;
+    ASSERT_LT(k, cp.particles.size());
+    ASSERT_EQ(cp.particles.phase[k], vapour ? Phase::vapour : Phase::liquid);
+    cp.particles.x[k] += 0.3 * dr;
+    s.restore(cp);
+    ASSERT_NO_THROW(s.step(5.0e-5));  // one Δt for both (within both limits)
+    speed[vapour] = std::hypot(s.particles().u[k], s.particles().v[k]);
+  }
+  std::printf("displaced particle after one step: as water |u| = %.3e m/s, as steam %.3e m/s (ratio %.2f)\n", speed[0],
+              speed[1], speed[1] / speed[0]);
+  EXPECT_GT(speed[0], 0.0);
+  EXPECT_NEAR(speed[1] / speed[0], 1.0, 0.2);
+}

@@ -119,14 +119,14 @@ struct SteamRise {
 
 // Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
 // 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml.
-SteamRise steam_rise(const std::string& compatibility) {
+SteamRise steam_rise() {
   const double radius = 1.0e-3, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.free_surface_detection = false;  // the box is full
   c.threads = 1;
-  c.pressure_compatibility = compatibility;
+  c.pressure_compatibility = "mean_free";  // the box is closed (the scene sets it too)
   // Saturated water and steam at 1 atm (IAPWS-95); σ: the default.
   c.liquid = saturated_water_1atm();
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);
@@ -145,9 +145,9 @@ SteamRise steam_rise(const std::string& compatibility) {
   }
   r.v1 = s.vapour_summary();
   r.voronoi1 = boilcht::fluid::testing::vapour_voronoi_area(s.particles(), c.spacing_m);
-  std::printf("50 ms (pressure compatibility %s): centroid y %.4g -> %.4g m, particle area %.6g -> %.6g m2, Voronoi area "
+  std::printf("50 ms (pressure compatibility mean_free): centroid y %.4g -> %.4g m, particle area %.6g -> %.6g m2, Voronoi area "
               "%.6g -> %.6g m2 (%+.2f %%, largest change over the frames %.2f %%), rise velocity %.3g m/s\n",
-              compatibility.c_str(), r.v0.centroid_y_m, r.v1.centroid_y_m, r.v0.area_m2, r.v1.area_m2, r.voronoi0,
+              r.v0.centroid_y_m, r.v1.centroid_y_m, r.v0.area_m2, r.v1.area_m2, r.voronoi0,
               r.voronoi1, 100.0 * (r.voronoi1 / r.voronoi0 - 1.0), 100.0 * r.worst_change, r.v1.mean_v_m_s);
   return r;
 }
@@ -176,7 +176,7 @@ SteamRise steam_rise(const std::string& compatibility) {
 // pressure equation and the vapour absorbs it: test_pressure_level.cpp).
 TEST(RisingSteamBubble, StableFor50msWithAreaWithinOnePercent) {
   SteamRise r;
-  ASSERT_NO_THROW(r = steam_rise("mean_free"));
+  ASSERT_NO_THROW(r = steam_rise());
   EXPECT_EQ(r.v1.area_m2, r.v0.area_m2);
   EXPECT_GT(r.v1.centroid_y_m, r.v0.centroid_y_m + 1.0e-3);
   EXPECT_LT(r.worst_change, 0.01);  // the 1 %, not widened
