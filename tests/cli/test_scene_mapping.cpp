@@ -174,9 +174,9 @@ TEST(SceneMapping, ContactAngleAbsentMeansNoAdhesion) {
   EXPECT_EQ(s.fluid->blocks[0].centre_y_m, 0.0);
 }
 
-// amg_setup_interval belongs to amg_cg (the default solver) alone; default 1.
+// amg_setup_interval belongs to amg_cg (the default solver) alone; default 8.
 TEST(SceneMapping, AmgSetupIntervalReachesFluidConfig) {
-  EXPECT_EQ(load("dam_break.toml", {}).fluid->amg_setup_interval, 1);
+  EXPECT_EQ(load("dam_break.toml", {}).fluid->amg_setup_interval, 8);
   const boilcht::Scene s = load("dam_break.toml", {"fluid.pressure.amg_setup_interval=6"});
   ASSERT_TRUE(s.fluid.has_value());
   EXPECT_EQ(s.fluid->amg_setup_interval, 6);

@@ -5,8 +5,9 @@
 // solvers is that of a running simulation), and times the same number of steps.
 // Counters: particle-steps/s (all particles, walls included) per wall-clock and per process CPU
 // second, fluid particles, pressure iterations per step, solve time per unknown and step, and the
-// split of the step time. amg_cg also as "amg_cg_setup_interval:8" (one AMG hierarchy kept over
-// up to 8 solves; the default, 1, builds one every solve). Also the two-phase step against the single-phase one (static bubble).
+// split of the step time. amg_cg with the default amg_setup_interval (one AMG hierarchy kept over
+// up to 8 solves of the same unknown count) and as "amg_cg_setup_interval:1" (a new hierarchy
+// every solve). Also the two-phase step against the single-phase one (static bubble).
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -24,10 +25,10 @@ namespace {
 
 constexpr double column_width_m = 0.05;  // a
 constexpr int warm_up_steps = 10;
-// amg_cg is also timed with its AMG hierarchy kept over this many solves (amg_setup_interval).
-constexpr int kAmgSetupInterval = 8;
+// amg_cg is timed with the default amg_setup_interval and with a new hierarchy every solve.
+const int kDefaultAmgSetupInterval = FluidConfig{}.amg_setup_interval;
 
-FluidConfig dam_break(int per_a, const std::string& solver, int threads, int setup_interval = 1) {
+FluidConfig dam_break(int per_a, const std::string& solver, int threads, int setup_interval) {
   FluidConfig c = boilcht::fluid::testing::dam_break_tank(column_width_m, per_a);
   c.pressure_solver = solver;
   c.threads = threads;
@@ -47,7 +48,7 @@ using WarmStates = std::map<int, FluidCheckpoint>;
 const FluidCheckpoint& warm_state(WarmStates& cache, int per_a) {
   auto it = cache.find(per_a);
   if (it != cache.end()) return it->second;
-  FluidSolver s(dam_break(per_a, "amg_cg", 2));
+  FluidSolver s(dam_break(per_a, "amg_cg", 2, 1));
   for (int k = 0; k < warm_up_steps; ++k) s.step(s.max_dt());
   return cache.emplace(per_a, s.checkpoint()).first->second;
 }
@@ -136,12 +137,12 @@ int main(int argc, char** argv) {
       const std::string sv = solver;
       const bool secondary = sv == "bicgstab" || sv == "cholmod";
       if (per_a == 200 && secondary) continue;  // too slow
-      for (const int interval : {1, kAmgSetupInterval}) {
-        if (interval > 1 && sv != "amg_cg") continue;
+      for (const int interval : {kDefaultAmgSetupInterval, 1}) {
+        if (interval != kDefaultAmgSetupInterval && sv != "amg_cg") continue;
         for (const int threads : {1, 2}) {
           if (secondary && threads == 2) continue;  // keeps the run short
           const std::string name = "DamBreakStep/" + sv +
-                                   (interval > 1 ? "_setup_interval:" + std::to_string(interval) : "") +
+                                   (interval != kDefaultAmgSetupInterval ? "_setup_interval:" + std::to_string(interval) : "") +
                                    "/fluid:" + std::to_string(2 * per_a * per_a) +
                                    "/threads:" + std::to_string(threads);
           benchmark::RegisterBenchmark(name.c_str(),

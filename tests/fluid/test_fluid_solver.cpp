@@ -178,6 +178,7 @@ struct CollapsingColumn {
 CollapsingColumn collapsing_column() {
   FluidConfig c = open_tank(0.08, 0.06, 0.02, 0.04, 1.0e-3);
   c.threads = 1;
+  c.amg_setup_interval = 1;  // a new AMG hierarchy every solve: the start keeps none
   FluidSolver warm(c);
   for (int k = 0; k < 5; ++k) warm.step(warm.max_dt());
   return {c, warm.checkpoint(), warm.max_dt()};

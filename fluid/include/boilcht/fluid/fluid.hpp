@@ -178,8 +178,13 @@ struct FluidConfig {
   int pressure_max_iterations = 2000;
   // "amg_cg": solves one AMG hierarchy serves before it is rebuilt (also rebuilt when the unknown
   // count changes, and when a solve on a kept one fails). 1: a new one every solve, the result
-  // of a step depends on its matrix only. Above 1 results differ within pressure_tolerance.
-  int amg_setup_interval = 1;
+  // of a step depends on its matrix only. Above 1 results differ within pressure_tolerance, and a
+  // checkpoint carries the kept hierarchy, so a restored run repeats bit for bit. Default 8,
+  // measured (dam break, 23k particles, 80 steps, 1 thread): 5.4e5 particle-steps/s against 4.9e5
+  // with 1, at 13.3 instead of 12.0 PCG iterations a step; 4, 16 and 1000 give the same (the
+  // unknown count changes within about 8 steps anyway); the a/Δr = 80 dam break 68 instead of 93
+  // CPU s, its front within 1.3 % of the interval-1 run.
+  int amg_setup_interval = 8;
   // false: the fluid fills a closed domain, so no particle is ever a free-surface (P = 0) particle
   // (a closed two-phase box flagged disordered interior liquid as surface and punched P = 0 holes
   // in the pressure field, measured on the static bubble).
