@@ -100,7 +100,9 @@ class AleMotion {
   double ghost_temperature(const ParticleSet& ps, std::size_t j) const;
   // Phase R helpers (reconfiguration.cpp): the capped shift of point i, and the "tangential"
   // near-wall rule applied to a candidate position (xn, yn) of a point that was at (xo, yo).
-  void shift(std::size_t i, double dr, double n0, double& sx, double& sy) const;
+  // G_i of the shift, times g_scale, in gnx_, gny_ (FluidConfig::shift_gradient).
+  void shift_gradient(const Cloud& c, double k_nd);
+  void shift(std::size_t i, double dr, double g_scale, double& sx, double& sy) const;
   bool closes_a_pair(const Cloud& c, std::size_t i, double sx, double sy) const;
   void along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
                      double& sy) const;
@@ -114,7 +116,7 @@ class AleMotion {
 
   Motion motion_;
   double shift_coefficient_, max_shift_ratio_, max_courant_, guard_ratio_;
-  bool fixed_near_wall_, tangential_near_wall_, tangential_near_surface_;
+  bool fixed_near_wall_, tangential_near_wall_, tangential_near_surface_, concentration_shift_;
   std::array<bool, 5> free_slip_;  // by Side (free_slip_sides)
   NeighbourList neighbours_;
   MaflConvection operator_;

@@ -16,6 +16,9 @@ Motion motion_mode(const FluidConfig& c) {
     throw ConfigError("fluid: max_shift_ratio must lie in [0, mafl_max_courant] (q of a shifted point is |δr|/Δr)");
   if (c.near_wall != "fixed" && c.near_wall != "tangential" && c.near_wall != "shifted")
     throw ConfigError("fluid: near_wall must be \"fixed\", \"tangential\" or \"shifted\" (got \"" + c.near_wall + "\")");
+  if (c.shift_gradient != "concentration" && c.shift_gradient != "number_density")
+    throw ConfigError("fluid: shift_gradient must be \"concentration\" or \"number_density\" (got \"" +
+                      c.shift_gradient + "\")");
   if (c.surface_shift != "full" && c.surface_shift != "tangential")
     throw ConfigError("fluid: surface_shift must be \"full\" or \"tangential\" (got \"" + c.surface_shift + "\")");
   if (c.motion == "lagrangian") return Motion::lagrangian;
@@ -33,6 +36,7 @@ AleMotion::AleMotion(const FluidConfig& c)
       fixed_near_wall_(c.near_wall == "fixed"),
       tangential_near_wall_(c.near_wall == "tangential"),
       tangential_near_surface_(c.surface_shift == "tangential"),
+      concentration_shift_(c.shift_gradient == "concentration"),
       free_slip_(free_slip_sides(c)) {}
 
 void AleMotion::resize(std::size_t n) {
@@ -60,10 +64,8 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
                             const Periodicity& periodicity, const Kernel& kernel, double k_nd, double n0) {
   const std::size_t n = ps.size();
   const Cloud c = cloud(ps, periodicity, kernel);
-  if (motion_ == Motion::ale) {
-    number_density(c, k_nd, nd_);
-    gradient(c, k_nd, nd_, nd_, false, gnx_, gny_);  // ⟨∇n⟩ by eq. 6
-  }
+  if (motion_ == Motion::ale) shift_gradient(c, k_nd);
+  const double g_scale = concentration_shift_ ? 1.0 : n0;  // G_i = ⟨∇n⟩/n⁰ for "number_density"
   auto is_solid = [&](std::size_t j) { return ps.kind[j] != Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -76,7 +78,7 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
         if (!fixed) {
           const double dr = ps.spacing[i];
           double sx = 0.0, sy = 0.0;
-          shift(i, dr, n0, sx, sy);
+          shift(i, dr, g_scale, sx, sy);
           if (tangential_near_surface_) along_surface(ps, c, i, k_nd, sx, sy);
           if (closes_a_pair(c, i, sx, sy)) sx = sy = 0.0;
           xn = periodicity.wrap(ps.x[i] + sx);
@@ -96,11 +98,24 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
   }
 }
 
-void AleMotion::shift(std::size_t i, double dr, double n0, double& sx, double& sy) const {
+void AleMotion::shift_gradient(const Cloud& c, double k_nd) {
+  number_density(c, k_nd, nd_);
+  if (!concentration_shift_) {
+    gradient(c, k_nd, nd_, nd_, false, gnx_, gny_);  // ⟨∇n⟩ by eq. 6, divided by n⁰ in shift()
+    return;
+  }
+  const std::size_t n = nd_.size();
+  // Concentration gradient: eq. 6 with the difference 1 on every pair, (d/n_i) Σ r_ij/r_ij² w_ij.
+  auto unit = [](std::size_t) { return 1.0; };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) gradient_at(c, k_nd, i, 0.0, nd_[i], all_neighbours, unit, gnx_[i], gny_[i]);
+}
+
+void AleMotion::shift(std::size_t i, double dr, double g_scale, double& sx, double& sy) const {
   // Shift toward uniform spacing (method.md §3 R; particle shifting, Xu et al. 2009):
-  // δr = −C Δr² ⟨∇n⟩/n⁰, capped so that q = |δr|/Δr ≤ max_shift_ratio.
-  sx = -shift_coefficient_ * dr * dr * gnx_[i] / n0;
-  sy = -shift_coefficient_ * dr * dr * gny_[i] / n0;
+  // δr = −C Δr² G_i (G_i from shift_gradient), capped so that q = |δr|/Δr ≤ max_shift_ratio.
+  sx = -shift_coefficient_ * dr * dr * gnx_[i] / g_scale;
+  sy = -shift_coefficient_ * dr * dr * gny_[i] / g_scale;
   const double s = std::hypot(sx, sy), cap = max_shift_ratio_ * dr;
   if (s > cap) {
     sx *= cap / s;

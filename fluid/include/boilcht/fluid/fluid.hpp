@@ -291,11 +291,19 @@ struct FluidConfig {
   // Computing-point motion (method.md §1, §3 steps R and C): "lagrangian" (u^c = u, pure MPS: the
   // re-configuration and convection phases do not run), "eulerian" (u^c = 0: every fluid point
   // returns to r^n and MAFL convects u, v, T from r^L), "ale" (free-surface points Lagrangian,
-  // the others shifted from r^L by δr = −shift_coefficient Δr² ⟨∇n⟩/n⁰, |δr| ≤ max_shift_ratio Δr;
+  // the others shifted from r^L by δr = −shift_coefficient Δr² G_i, |δr| ≤ max_shift_ratio Δr;
   // near_wall and surface_shift below; no shift that brings a pair within collision_distance_ratio).
   std::string motion = "lagrangian";
   double shift_coefficient = 0.05;
   double max_shift_ratio = 0.2;
+  // G_i of the "ale" shift (reconfiguration.cpp): "concentration" (default), the particle
+  // concentration gradient (d/n_i) Σ_j r_ij/r_ij² w_ij (eq. 6 with a unit difference on every pair;
+  // Xu et al. 2009, Lind et al. 2012: it points to where the neighbours crowd, strongest toward a
+  // close pair), or "number_density", the eq. 6 gradient of the n field divided by n⁰, blind to a
+  // close pair (both ends of it have the same high n). Measured, Hysing case 1 at 40 per unit
+  // (Δt = 0.005, population off): "number_density" leaves 17 % of the points with a neighbour
+  // nearer than 0.7 Δr at t = 1 (as Lagrangian MPS), "concentration" none.
+  std::string shift_gradient = "concentration";
   // "ale" rule for the fluid points within the number-density radius of a wall (reconfiguration.cpp):
   // "shifted" (default: like the bulk, shifted from r^L), "fixed" (r^{n+1} = r^n) or "tangential"
   // (the displacement from r^n loses its components along the normals of the walls in reach).
