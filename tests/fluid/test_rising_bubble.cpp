@@ -25,7 +25,14 @@ using namespace boilcht::fluid;
 
 namespace {
 
-FluidConfig hysing_case1(int per_unit) { return boilcht::fluid::testing::hysing_bubble(1, per_unit); }
+// The scene's motion: "ale" without point population, the bulk points shifted along the
+// concentration gradient (in Lagrangian MPS the sheared lattice clusters; see the scene).
+FluidConfig hysing_case1(int per_unit) {
+  FluidConfig c = boilcht::fluid::testing::hysing_bubble(1, per_unit);
+  c.motion = "ale";
+  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  return c;
+}
 
 struct RiseHistory {
   std::vector<double> t, yc, v_mean;  // one sample per frame
@@ -77,11 +84,8 @@ void report(const RiseHistory& h, double v_max, double t_max) {
 }  // namespace
 
 // Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides 1.0313, −4.6 %, at
-// 40 per unit). Measured (1 thread): y_c(3) = 1.1005 (+1.78 %; maximum centroid slope 0.2692 at
-// t = 1.25) at 40 per unit (17 s CPU), since the vapour's repulsion carries its pair-density
-// inertia (pressure_correction.cpp); before it 1.1027 (+1.98 %, 0.2679 at 1.25). Before it too: 1.0912
-// (+0.92 %) at 60 (53 s), 1.0908 (+0.87 %) at 80 (129 s); 1.0813 (0.00 %) at 80 with Δt = 1.25e-3 (245 s,
-// cases/rising_bubble_hysing1.toml).
+// 40 per unit, Lagrangian). Measured (1 thread, 30 s): y_c(3) = 1.0881 (+0.63 %) at 40 per unit;
+// Lagrangian MPS gave 1.1005 (+1.78 %). The scene (80 per unit): 1.0861 (+0.44 %).
 TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;
@@ -91,15 +95,13 @@ TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
   EXPECT_EQ(h.area1, h.area0);  // no phase change: the vapour particle count is fixed
 }
 
-// NOT met; disabled with the measured figures (see the scene's header for the diagnosis).
-// At t = 0.92 the velocity is 0.237 / 0.237 / 0.238 at 40 / 60 / 80 per unit (TP2D's maximum is
-// 0.2417 at 0.921), but it then holds a plateau of 0.235–0.245 and rises again to a second peak at
-// t ≈ 1.25 (a burst of liquid velocity below the bubble at t ≈ 1.17: KE jumps 4–9 % in one frame at
-// 40 and 60 per unit), so the maximum is late and high: centroid-slope maximum 0.2679 at t = 1.25
-// (+10.8 %, +36 %) at 40 per unit, 0.2643 at 1.25 (+9.4 %, +36 %) at 60, 0.2503 at 1.28 (+3.6 %,
-// +39 %) at 80 (c = 500, Δt = 0.005 / 0.0037 / 0.0025). At 40 per unit with Δt = 0.0025 the burst
-// and the second peak are gone but v(0.92) = 0.254: maximum 0.2571 at 1.12 (+6.4 %, +22 %); at 80
-// per unit with Δt = 1.25e-3 (the scene): 0.2308 at 0.95 (−4.5 %, +3.1 %). Not converged in Δt.
+// The velocity maximum is met, its time is not; disabled with the measured figures (1 thread):
+// at 40 per unit (Δt = 0.005) the centroid slope peaks once, 0.2478 (+2.5 %) at t = 0.97 (+5.3 %;
+// tolerance ±0.028), the particle mean at 0.2513. The peak is a flat plateau, so its time is
+// ill-conditioned: at 80 per unit (the scene) 0.2482 at 0.91 with Δt = 0.0025 and 0.2414 at 0.83 with
+// Δt = 0.00125, the slope within 0.2403–0.2414 from t = 0.80 to 1.05 in the latter (table in
+// cases/rising_bubble_hysing1.toml). Lagrangian MPS (history): 0.2692 at 1.25, a second peak after
+// a burst at t ≈ 1.17 in a clustered lattice, not converged in Δt.
 TEST(RisingBubbleHysing1, DISABLED_MaxRiseVelocityAndItsTimeWithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;
