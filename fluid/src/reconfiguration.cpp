@@ -105,10 +105,18 @@ void AleMotion::shift_gradient(const Cloud& c, double k_nd) {
     return;
   }
   const std::size_t n = nd_.size();
-  // Concentration gradient: eq. 6 with the difference 1 on every pair, (d/n_i) Σ r_ij/r_ij² w_ij.
-  auto unit = [](std::size_t) { return 1.0; };
+  // Concentration gradient: eq. 6 with the difference Δr_j/Δr_i on every pair, (d/n_i) Σ (Δr_j/Δr_i)
+  // r_ij/r_ij² w_ij: 1 on a uniform cloud; on a graded one a row of finer, nearer points weighs
+  // in by its points' own width, so the rows of a resting grading balance. Measured (the graded
+  // layer of test_graded_cloud.cpp in ALE, at rest): with the difference 1 a point leaves through
+  // the wall at t = 0.44 s, with ½(Δr_i + Δr_j)/Δr_i too; with Δr_j/Δr_i the largest drift over
+  // 1 s is 0.117 Δr_i ("number_density": 0.154 Δr_i).
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) gradient_at(c, k_nd, i, 0.0, nd_[i], all_neighbours, unit, gnx_[i], gny_[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double si = c.spacing[i];
+    auto width = [&](std::size_t j) { return c.spacing[j] / si; };
+    gradient_at(c, k_nd, i, 0.0, nd_[i], all_neighbours, width, gnx_[i], gny_[i]);
+  }
 }
 
 void AleMotion::shift(std::size_t i, double dr, double g_scale, double& sx, double& sy) const {

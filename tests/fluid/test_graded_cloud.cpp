@@ -256,3 +256,25 @@ TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRe
   EXPECT_LT(std::abs(r.slope), 0.01);
   EXPECT_LT(r.drift, 0.1);
 }
+
+// The graded layer of HydrostaticPeriodicLayerStaysAtRest in ALE motion (population off, γ = 0):
+// the bulk shift must leave the points of a resting graded cloud where they are. NOT PASSING,
+// disabled (run with --gtest_also_run_disabled_tests). Measured (1 thread, the fluid at rest,
+// |u|max 1e-6 m/s): the points drift over 1 s by at most 0.154 Δr_i with "number_density" and
+// 0.117 Δr_i with "concentration" (tolerance 0.1), at y = 20.6 and 10.5 mm, in the grading; with
+// the concentration gradient's difference 1 or ½(Δr_i + Δr_j)/Δr_i instead of Δr_j/Δr_i a point
+// left through the wall at t = 0.44 s.
+TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRestInAle) {
+  for (const char* g : {"number_density", "concentration"}) {
+    const LayerResult r = graded_layer(g, [g](FluidConfig& c) {
+      c.pressure_laplacian = "conservative";
+      c.pressure_first_moment = "hydrostatic";
+      c.source_relaxation = 0.0;
+      c.motion = "ale";
+      c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+      c.shift_gradient = g;
+    });
+    EXPECT_LT(std::abs(r.slope), 0.01) << g;
+    EXPECT_LT(r.drift, 0.1) << g;
+  }
+}

@@ -297,7 +297,8 @@ struct FluidConfig {
   double shift_coefficient = 0.05;
   double max_shift_ratio = 0.2;
   // G_i of the "ale" shift (reconfiguration.cpp): "concentration" (default), the particle
-  // concentration gradient (d/n_i) Σ_j r_ij/r_ij² w_ij (eq. 6 with a unit difference on every pair;
+  // concentration gradient (d/n_i) Σ_j (Δr_j/Δr_i) r_ij/r_ij² w_ij (eq. 6 with the difference
+  // Δr_j/Δr_i, 1 on a uniform cloud, on every pair;
   // Xu et al. 2009, Lind et al. 2012: it points to where the neighbours crowd, strongest toward a
   // close pair), or "number_density", the eq. 6 gradient of the n field divided by n⁰, blind to a
   // close pair (both ends of it have the same high n). Measured, Hysing case 1 at 40 per unit
