@@ -5,7 +5,7 @@
 
 namespace boilcht::fluid {
 
-// ---- Phase: collision (Koshizuka): approaching pairs closer than α Δr exchange the normal
+// ---- Phase: collision (Koshizuka): approaching pairs closer than α (Δr_i + Δr_j)/2 exchange the normal
 //      relative velocity with restitution e (equal masses; walls are immovable), and a particle
 //      beyond a wall surface moving outward rebounds from it. -------------------------------
 void FluidSolver::Impl::collide(double dt) {
@@ -17,9 +17,11 @@ void FluidSolver::Impl::collide(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     du[i] = dv[i] = 0.0;
     if (!pairs || ps.kind[i] != Kind::fluid) continue;
-    const double lim = cfg.collision_distance_ratio * ps.spacing[i];
     for (const auto jj : neighbours.of(i)) {
       const auto j = static_cast<std::size_t>(jj);
+      // α times the pair's mean spacing: the same limit seen from either side, so that both
+      // take their share of a pair's impulse when the sizes differ ("ale" population).
+      const double lim = cfg.collision_distance_ratio * (0.5 * (ps.spacing[i] + ps.spacing[j]));
       const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
       const double r2 = dx * dx + dy * dy;
       if (r2 >= lim * lim || r2 <= 0.0) continue;

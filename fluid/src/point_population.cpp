@@ -55,49 +55,73 @@ double PointPopulation::target_spacing(double y) const {
   return fluid::target_spacing({spacing_m_, field_.spacing_max_m, field_.growth_ratio}, std::max(d, 0.0));
 }
 
+// A split that would put a child closer than merge_ratio · Δr_t to another point (the child
+// moving away from the gap goes toward the crowded side): the merge rule would undo it next
+// step, and until then the pair is closer than the merges allow.
+bool PointPopulation::crowds(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per, const Split& s,
+                             double half) const {
+  const std::size_t i = s.i;
+  for (const auto jj : nl.of(i)) {
+    const auto j = static_cast<std::size_t>(jj);
+    if (ps.kind[j] != Kind::fluid) continue;
+    const double lim = merge_ratio_ * 0.5 * (target_[i] + target_[j]);
+    const double dx = per.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+    for (const double side : {half, -half}) {
+      const double ex = dx - side * s.ex, ey = dy - side * s.ey;
+      if (ex * ex + ey * ey < lim * lim) return true;
+    }
+  }
+  return false;
+}
+
 bool PointPopulation::inside(double x, double y, double margin, bool periodic_x) const {
   const bool in_y = y > domain_.y_min + margin && y < domain_.y_max - margin;
   return in_y && (periodic_x || (x > domain_.x_min + margin && x < domain_.x_max - margin));
 }
 
-// Pairs of same-phase fluid points, both on or both off the free surface (a surface point stays
-// Lagrangian in phase R, a bulk one is shifted), closer than merge_ratio · Δr_t (pair mean), whose merged point
-// stays within √2 Δr_t (each point's closest such partner of higher index); then the closest
-// pairs first, each point in one merge at most.
+// Pairs of same-phase fluid points closer than merge_ratio · Δr_t (pair mean) whose merged point
+// stays within √2 Δr_t; then the closest pairs first, each point in one merge at most (a point
+// whose closest partner is taken merges with its next one). A surface point may merge with a
+// bulk one: phase R is over, and the merged point is flagged free-surface until the detector
+// runs again at the next step's r*.
 void PointPopulation::find_merges(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per) {
   merges_.clear();
   if (merge_ratio_ <= 0.0) return;
   const std::size_t n = ps.size();
-  // Each point's closest partner b > a (score_: closeness, choice_: b; −1 for none), in parallel
-  // (one writer per point), then collected in index order: at most n candidates.
+  // closeness r_ab/lim of a candidate pair b > a, or infinity.
+  auto closeness = [&](std::size_t a, std::size_t b) {
+    constexpr double none = std::numeric_limits<double>::infinity();
+    if (b <= a || ps.kind[b] != Kind::fluid || ps.phase[b] != ps.phase[a]) return none;
+    const double lim = merge_ratio_ * 0.5 * (target_[a] + target_[b]);
+    const double dx = per.dx(ps.x[a], ps.x[b]), dy = ps.y[b] - ps.y[a];
+    const double r2 = dx * dx + dy * dy;
+    if (r2 >= lim * lim) return none;
+    const double area = ps.spacing[a] * ps.spacing[a] + ps.spacing[b] * ps.spacing[b];
+    const double cap = std::numbers::sqrt2 * 0.5 * (target_[a] + target_[b]) * (1.0 + kSizeSlack);
+    if (area > cap * cap) return none;
+    return std::sqrt(r2) / lim;
+  };
+  // Which points have a candidate partner b > a (choice_ ≥ 0), in parallel (one writer per
+  // point); then all their candidate pairs, collected in index order.
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    score_[a] = std::numeric_limits<double>::infinity();
     choice_[a] = -1;
     if (ps.kind[a] != Kind::fluid) continue;
-    for (const auto jj : nl.of(a)) {
-      const auto b = static_cast<std::size_t>(jj);
-      if (b <= a || ps.kind[b] != Kind::fluid || ps.phase[b] != ps.phase[a] ||
-          ps.free_surface[b] != ps.free_surface[a])
-        continue;
-      const double lim = merge_ratio_ * 0.5 * (target_[a] + target_[b]);
-      const double dx = per.dx(ps.x[a], ps.x[b]), dy = ps.y[b] - ps.y[a];
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= lim * lim) continue;
-      const double area = ps.spacing[a] * ps.spacing[a] + ps.spacing[b] * ps.spacing[b];
-      const double cap = std::numbers::sqrt2 * 0.5 * (target_[a] + target_[b]) * (1.0 + kSizeSlack);
-      if (area > cap * cap) continue;
-      const double closeness = std::sqrt(r2) / lim;
-      if (closeness < score_[a]) {
-        score_[a] = closeness;
+    for (const auto jj : nl.of(a))
+      if (std::isfinite(closeness(a, static_cast<std::size_t>(jj)))) {
         choice_[a] = jj;
+        break;
       }
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    if (choice_[a] < 0) continue;
+    for (const auto jj : nl.of(a)) {
+      const double q = closeness(a, static_cast<std::size_t>(jj));
+      if (std::isfinite(q)) merges_.push_back({q, a, static_cast<std::size_t>(jj)});
     }
   }
-  for (std::size_t a = 0; a < n; ++a)
-    if (choice_[a] >= 0) merges_.push_back({score_[a], a, static_cast<std::size_t>(choice_[a])});
   std::sort(merges_.begin(), merges_.end(), [](const Merge& p, const Merge& q) {
-    return p.closeness < q.closeness || (p.closeness == q.closeness && p.a < q.a);
+    return p.closeness < q.closeness || (p.closeness == q.closeness && (p.a < q.a || (p.a == q.a && p.b < q.b)));
   });
   std::size_t kept = 0;
   for (const Merge& m : merges_) {
@@ -109,44 +133,71 @@ void PointPopulation::find_merges(const ParticleSet& ps, const NeighbourList& nl
 }
 
 // Points (fluid, off the free surface, not merged this step, children ≥ Δr_t/√2) whose widest
-// sector gap exceeds insert_ratio · Δr_t; then the widest first, one per neighbourhood.
+// sector gap (empty-disc diameter, point_population.hpp) exceeds insert_ratio · Δr_t; then the
+// widest first, one per neighbourhood, none whose children would crowd a neighbour.
 void PointPopulation::find_splits(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per) {
   splits_.clear();
   if (insert_ratio_ <= 0.0) return;
   const std::size_t n = ps.size();
-  const double sector = 2.0 * std::numbers::pi / kSectors;
-  // Each point's widest gap (score_: gap/Δr_t, choice_: its sector; −1 for no candidate), in
-  // parallel (one writer per point), then collected in index order.
+  // Each point's widest gap (score_: gap/Δr_t, choice_: its sector, gx_, gy_: the split
+  // direction; −1 for no candidate), in parallel (one writer per point), then collected in index
+  // order.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     choice_[i] = -1;
     if (ps.kind[i] != Kind::fluid || ps.free_surface[i] || used_[i]) continue;
     if (ps.spacing[i] < target_[i] * (1.0 - kSizeSlack)) continue;
-    double gap2[kSectors];  // squared gap per sector
+    double gap2[kSectors];  // squared distance to the sector's nearest neighbour
+    double gx[kSectors], gy[kSectors];  // and its offset from i
     std::fill(gap2, gap2 + kSectors, std::numeric_limits<double>::infinity());
-    for (const auto jj : nl.of(i)) {
+    const auto list = nl.of(i);
+    for (const auto jj : list) {
       const auto j = static_cast<std::size_t>(jj);
       const double dx = per.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
       const int k = sector_of(dx, dy);
-      gap2[k] = std::min(gap2[k], dx * dx + dy * dy);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < gap2[k]) {
+        gap2[k] = r2;
+        gx[k] = dx;
+        gy[k] = dy;
+      }
     }
     // An empty sector: i borders a surface the detector did not flag (or a void wider than the
     // search radius), not a hole in the cloud.
-    int widest = 0;
     bool enclosed = true;
-    for (int k = 0; k < kSectors; ++k) {
-      enclosed = enclosed && std::isfinite(gap2[k]);
-      if (gap2[k] > gap2[widest]) widest = k;
-    }
+    for (int k = 0; k < kSectors; ++k) enclosed = enclosed && std::isfinite(gap2[k]);
+    if (!enclosed) continue;
+    // The gap of a sector: the diameter of the empty disc about the midpoint m of i and the
+    // sector's nearest neighbour (twice the distance from m to the nearest point of all). The
+    // distance to that neighbour alone also counts the side-neighbours that close the gap
+    // (hexagonal packing: √3 a ≈ 1.86 Δr_t in two sectors of every point).
     const double open = insert_ratio_ * target_[i];
-    if (!enclosed || gap2[widest] <= open * open) continue;
-    score_[i] = std::sqrt(gap2[widest]) / target_[i];
+    int widest = -1;
+    double widest2 = open * open;  // squared gap of the widest sector so far
+    for (int k = 0; k < kSectors; ++k) {
+      if (gap2[k] <= widest2) continue;  // the disc gap is at most the neighbour distance
+      const double mx = 0.5 * gx[k], my = 0.5 * gy[k];
+      double c2 = 0.25 * gap2[k];  // i and the sector's neighbour
+      for (const auto jj : list) {
+        const auto j = static_cast<std::size_t>(jj);
+        const double dx = per.dx(ps.x[i], ps.x[j]) - mx, dy = ps.y[j] - ps.y[i] - my;
+        c2 = std::min(c2, dx * dx + dy * dy);
+      }
+      if (4.0 * c2 > widest2) {
+        widest2 = 4.0 * c2;
+        widest = k;
+      }
+    }
+    if (widest < 0) continue;
+    const double e = std::sqrt(gap2[widest]);
+    gx_[i] = gx[widest] / e;  // split along i → the gap's midpoint
+    gy_[i] = gy[widest] / e;
+    score_[i] = std::sqrt(widest2) / target_[i];
     choice_[i] = widest;
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (choice_[i] < 0) continue;
-    const double angle = sector * static_cast<double>(choice_[i]);
-    splits_.push_back({score_[i], i, std::cos(angle), std::sin(angle)});
+    splits_.push_back({score_[i], i, gx_[i], gy_[i]});
   }
   std::sort(splits_.begin(), splits_.end(), [](const Split& p, const Split& q) {
     return p.opening > q.opening || (p.opening == q.opening && p.i < q.i);
@@ -159,6 +210,7 @@ void PointPopulation::find_splits(const ParticleSet& ps, const NeighbourList& nl
     if (!inside(x + half * s.ex, y + half * s.ey, half, per.periodic_x) ||
         !inside(x - half * s.ex, y - half * s.ey, half, per.periodic_x))
       continue;
+    if (crowds(ps, nl, per, s, half)) continue;
     used_[s.i] = 1;
     for (const auto jj : nl.of(s.i)) used_[static_cast<std::size_t>(jj)] = 1;
     splits_[kept++] = s;
@@ -173,6 +225,8 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
   if (target_.size() < n) {  // sized here, outside the particle loops
     target_.resize(n);
     score_.resize(n);
+    gx_.resize(n);
+    gy_.resize(n);
     choice_.resize(n);
     used_.resize(n);
     dead_.resize(n);
@@ -210,7 +264,7 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
                wa * ps.pressure[a] + wb * ps.pressure[b],
                std::sqrt(mc / ps.density[a]),
                wa * ps.curvature[a] + wb * ps.curvature[b],
-               ps.free_surface[a],  // = ps.free_surface[b]
+               static_cast<std::uint8_t>(ps.free_surface[a] | ps.free_surface[b]),
                static_cast<std::uint8_t>(ps.interface[a] | ps.interface[b])};
     written_.push_back(c);
     dead_[b] = 1;

@@ -12,22 +12,38 @@
 //   heat         Σ ρ_i c_p,i Δr_i² T_i,
 //   centre of mass Σ ρ_i Δr_i² r_i:
 //   split  i → a, b: Δr_a = Δr_b = Δr_i/√2, same velocity and temperature, r_a,b = r_i ± ½Δr_a ê
-//          (ê the direction of the widest gap), so kinetic energy is conserved too;
+//          (ê from i toward the middle of its widest gap), so kinetic energy is conserved too;
 //   merge  a, b → c: m_c = m_a + m_b (Δr_c² = m_c/ρ_a), u_c and c_p T_c mass-weighted, r_c at the
 //          centre of mass. Merging two points of different velocity is inelastic: the kinetic
 //          energy ½ m_a m_b/(m_a + m_b) |u_a − u_b|² is lost (not moved into heat).
-// Only same-phase fluid pairs merge (ρ and c_p are then those of the phase), both on or both off
-// the free surface (the merged point keeps the pair's flag and its phase-R rule).
+// Only same-phase fluid pairs merge (ρ and c_p are then those of the phase). A free-surface point
+// may merge with a bulk one (phase R, where the flag decides the motion, is over; the merged point
+// is flagged free-surface until the detector runs at the next step's r*). Measured (ALE dam break,
+// tests/fluid/test_ale_particle_quality.cpp): with both-or-neither, 8957 of the 9206 pair-steps
+// closer than 0.5 Δr_t after the population (summed over the steps) were such mixed pairs
+// (8802 of them two split children), down to 0.17 Δr_t.
 //
 // What "the spacing opens" means here: the neighbours of point i are binned into 8 sectors of 45°
-// about i (all kinds: walls close a gap too); the gap of a sector is the distance to its nearest
-// neighbour, and the point's opening is its largest gap; a point with an empty sector (within the
-// neighbour-search radius) borders a surface, not a hole, and is not split. On a square
-// lattice of spacing Δr_t the largest gap is √2 Δr_t (diagonal), so insert_spacing_ratio must
-// exceed √2; a missing lattice point leaves a gap of 2 Δr_t (axis) or √5 Δr_t (diagonal).
-// Free-surface points are not split (their empty side is the surface). At most one split per
-// neighbourhood per step (the neighbours of a split point are left alone), the widest gaps
-// first; merges take the closest pairs first, each point in one merge at most.
+// about i (all kinds: walls close a gap too); a point with an empty sector (within the
+// neighbour-search radius) borders a surface, not a hole, and is not split. The gap of a sector is
+// the diameter of the empty disc about the midpoint m of i and the sector's nearest neighbour
+// (twice the distance from m to the nearest point of all, i included), and the point's opening is
+// its widest gap. On a square lattice of spacing Δr_t the widest gap is √2 Δr_t (diagonal), so
+// insert_spacing_ratio must exceed √2; a missing lattice point leaves a gap of 2 Δr_t beside it.
+// The distance to the sector's nearest neighbour alone (the former measure) ignores the side
+// neighbours that close the gap: hexagonal packing of the target area has it at √3 a ≈ 1.86 Δr_t
+// in at least two sectors of every point, and in the ALE dam break without population (no hole:
+// constant count and area) 97–99 % of the enclosed bulk points had it above 1.5 Δr_t from T = 1.25
+// on, so that the population split nearly every point (4950 splits of 800 points to T = 3, the
+// cloud 87 % half-size children). With the disc measure the same hole-free runs (ALE and Lagrangian, bulk
+// points every ΔT = 0.25) reach 1.78 Δr_t at most; the default insert_spacing_ratio 1.9 lies
+// between that and the missing point's 2.
+// Free-surface points are not split (their empty side is the surface), nor are points whose
+// children would come closer than merge_spacing_ratio Δr_t to another point (the child on the far
+// side of the gap moves toward the neighbours there; the merge rule would undo the split). At most
+// one split per neighbourhood per step (the neighbours of a split point are left alone), the
+// widest gaps first; merges take the closest pairs first, each point in one merge at most (a
+// point whose closest partner is taken merges with the next closest).
 //
 // Size bounds (design choice, so that r_e,i = k Δr_i stays within a factor √2 of the target):
 // a point splits only if its children are at least Δr_t/√2, and a pair merges only if the merged
@@ -91,7 +107,7 @@ class PointPopulation {
   struct Split {
     double opening;  // widest gap/Δr_t: largest first
     std::size_t i;
-    double ex, ey;   // unit direction of the widest gap
+    double ex, ey;   // unit direction from i toward the middle of the widest gap
   };
   // State written onto a point after the re-indexing.
   struct NewPoint {
@@ -103,12 +119,15 @@ class PointPopulation {
   void find_merges(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per);
   void find_splits(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per);
   bool inside(double x, double y, double margin, bool periodic_x) const;
+  bool crowds(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per, const Split& s,
+              double half) const;
 
   double insert_ratio_, merge_ratio_, kernel_ratio_;
   FluidConfig::SpacingField field_;
   double spacing_m_;
   Rect domain_;
   std::vector<double> target_, score_;  // Δr_t; per-point candidate score (find_merges / find_splits)
+  std::vector<double> gx_, gy_;          // per-point split direction (find_splits)
   std::vector<std::int64_t> choice_;     // per-point candidate: partner index or sector, −1 for none
   std::vector<std::uint8_t> used_, dead_;
   std::vector<Merge> merges_;

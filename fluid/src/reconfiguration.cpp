@@ -114,12 +114,18 @@ bool AleMotion::closes_a_pair(const Cloud& c, std::size_t i, double sx, double s
   // i closer than that to a neighbour at r^L, and closer than it was, is not made. Measured: the
   // ALE dam break with the default population stopped at T = 1.35 without it and runs through
   // T = 3 with it; without population the smallest distance went 0.424 → 0.5002 Δr_t; the ALE
-  // cavity (20 × 20, C = 0.2) 11.6 % / 6.6 % → 4.4 % / 6.0 % against Ghia.
+  // cavity (20 × 20, C = 0.2) 11.6 % / 6.6 % → 4.4 % / 6.0 % against Ghia. Both points of a pair
+  // shift at once, each checked against the other's r^L: each may take half of the pair's excess
+  // over the limit (keep below). With the full excess to each, the ALE dam break without
+  // population ended at 0.4994 Δr_t (an interior pair); with half, 0.5010 Δr_t.
   bool closes = false;
   for_each_pair(c, 2.0 * guard_ratio_, i, all_neighbours, [&](const Pair& p) {
     const double lim = guard_ratio_ * 0.5 * (c.spacing[i] + c.spacing[p.j]);
+    // j shifts in the same phase, from its r^L as i from its own: each of the two may close the
+    // pair by half of its excess over the limit at most, so that together they stay beyond it.
     const double ex = p.dx - sx, ey = p.dy - sy, r2 = ex * ex + ey * ey;
-    if (r2 < lim * lim && r2 < p.r2) closes = true;
+    const double keep = 0.5 * (lim + std::sqrt(p.r2));
+    if (r2 < keep * keep && r2 < p.r2) closes = true;
   });
   return closes;
 }

@@ -134,8 +134,8 @@ TEST(PointPopulation, RegularLatticeIsLeftAlone) {
   EXPECT_EQ(ps.size(), 144u);
 }
 
-// One lattice point removed: the gap beside the hole is 2 Δr (axis) or √5 Δr (diagonal), above
-// 1.5 Δr_t; exactly one neighbour of the hole splits (one split per neighbourhood), its halves
+// One lattice point removed: the gap beside the hole (the empty disc between a neighbour and the
+// one across the hole) is 2 Δr, above the default 1.9 Δr_t; exactly one neighbour of the hole splits (one split per neighbourhood), its halves
 // Δr/√2 in size, Δr/√2 apart, about its old position.
 TEST(PointPopulation, HoleGetsOnePointConservingMassMomentumAndHeat) {
   const FluidConfig c = config();
@@ -218,7 +218,7 @@ TEST(PointPopulation, RejectsBadThresholds) {
 
 // ALE run of a free square block (no walls, no gravity) started in the straining flow
 // u = a (x − x_c), v = −a (y − y_c): the points drift apart in x and close up in y, so the spacing
-// opens beyond 1.5 Δr_t and closes below 0.5 Δr_t. Points are inserted and merged, and the fluid
+// opens beyond insert_spacing_ratio Δr_t and closes below 0.5 Δr_t. Points are inserted and merged, and the fluid
 // mass Σ ρ Δr² stays what it was to 1e-12.
 TEST(PointPopulation, StretchingBlockInAleConservesMassThroughInsertionsAndMerges) {
   const std::unique_ptr<FluidSolver> solver = straining_block({-0.04, -0.04, 0.12, 0.12});
@@ -295,7 +295,8 @@ TEST(PointPopulation, TargetSpacingFollowsTheSpacingField) {
 // cases/dam_break.toml) in "ale" motion to T = t sqrt(2g/a) = 3: the run goes through with the fluid
 // mass conserved to 1e-12 through the insertions and merges. Measured (OMP_NUM_THREADS=1), with the
 // ALE defaults (near_wall "shifted", surface_shift "tangential"; the shift guard): through T = 3,
-// 4931 splits and 4378 merges, mass change 4.1e-16. With near_wall "fixed" (the former rule) this
+// 8 splits and 6 merges, mass change 0 (4931 splits and 4378 merges, 4.1e-16, with the former
+// nearest-neighbour gap measure and insert_spacing_ratio 1.5). With near_wall "fixed" (the former rule) this
 // test stopped at t = 0.0572 s, a particle through the left wall: held near-wall points are left
 // behind by the fluid, which opens volume next to them (reconfiguration.cpp).
 TEST(PointPopulation, DamBreakInAleRunsThroughConservingMass) {

@@ -276,7 +276,8 @@ struct FluidConfig {
   // contact angle at ratio 100 from 41.2° to 38.7° (before the AMG smoother change) (test_contact_angle), not understood.
   std::string pressure_compatibility = "none";
 
-  // Collision model (Koshizuka): pairs closer than ratio·Δr lose approach velocity; 0 = off.
+  // Collision model (Koshizuka): pairs closer than ratio·(Δr_i + Δr_j)/2 lose approach velocity;
+  // 0 = off.
   double collision_distance_ratio = 0.5;
   double collision_restitution = 0.2;
 
@@ -310,10 +311,12 @@ struct FluidConfig {
   // time step keeps q ≤ it for u^a = u, and a step that exceeds it fails.
   double mafl_max_courant = 0.5;
   // Point insertion and merging ("ale" only; method.md §3 step R, fluid/src/point_population.hpp):
-  // a point whose widest neighbour gap exceeds insert_spacing_ratio Δr_t is split in two, two
-  // points closer than merge_spacing_ratio Δr_t are merged, conserving mass ρΔr², momentum and
-  // heat exactly (Δr_t: spacing_m, or the graded spacing_field). 0 turns either off.
-  double insert_spacing_ratio = 1.5;  // 0 or in (√2, 4]
+  // a point whose widest neighbour gap (the diameter of the empty disc beside it) exceeds
+  // insert_spacing_ratio Δr_t is split in two, two points closer than merge_spacing_ratio Δr_t are
+  // merged, conserving mass ρΔr², momentum and heat exactly (Δr_t: spacing_m, or the graded
+  // spacing_field). 0 turns either off. 1.9: a square lattice has gaps of √2 Δr_t, a missing
+  // point leaves 2 Δr_t, the hole-free ALE dam break reaches 1.78 Δr_t (measured).
+  double insert_spacing_ratio = 1.9;  // 0 or in (√2, 4]
   double merge_spacing_ratio = 0.5;   // in [0, 1/√2)
 };
 
