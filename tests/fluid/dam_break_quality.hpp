@@ -1,8 +1,12 @@
 // Particle quality of a dam break (Martin & Moyce 1952 geometry, a = 57.15 mm, Δr = a/20, to
 // T = t sqrt(2g/a) = 3), for the ALE particle-quality test (issue 5, method.md §3 step R, §8
 // "particle clustering"): after every step, the smallest fluid–fluid distance over the target
-// spacing, and the spread of the number density n_i/n⁰ − 1 (radius re_number_density Δr, wall
-// and dummy particles included) over the fluid points off the free surface.
+// spacing, and the spread of the number density n_i/n⁰ − 1 (the solver's kernel, radius
+// re_number_density Δr_t, wall and dummy particles included, n⁰ the solver's lattice value) over
+// the fluid points off the free surface. Until the ALE population review this sum used
+// w = r_e/r − 1 (the "standard" kernel) against the seed kernel's n⁰: a lattice read +0.07, and a
+// single pair at 0.52 Δr_t gave +0.45 where the solver's own n at r* read −0.02 (Lagrangian dam
+// break, T = 1.43); that reading is kept as nd_*_standard for comparison.
 #pragma once
 
 #include <algorithm>
@@ -14,6 +18,7 @@
 
 #include "boilcht/fluid/fluid.hpp"
 #include "dam_break_front.hpp"
+#include "kernel.hpp"
 #include "neighbour_search.hpp"
 
 namespace boilcht::fluid::testing {
@@ -32,6 +37,7 @@ struct QualityTrace {
   std::string failure;          // empty when the run reached T = 3
   double min_distance = std::numeric_limits<double>::infinity();  // min over the run, / Δr_t
   double nd_low = 0.0, nd_high = 0.0;  // min / max over the run of n_i/n⁰ − 1 (off the surface)
+  double nd_low_standard = 0.0, nd_high_standard = 0.0;  // the same with w = r_e/r − 1 (former measure)
   double mass_change = 0.0;     // |M − M₀|/M₀ at the end
   std::size_t inserted = 0, merged = 0;
   // Where and when the smallest distance and the largest n occurred (T, x/a, y/a; surface pair?).
@@ -43,13 +49,14 @@ struct QualityTrace {
 inline void sample(const FluidSolver& s, const FluidConfig& c, NeighbourList& nl, std::vector<double>& radius,
                    QualityTrace& q) {
   const ParticleSet& ps = s.particles();
+  const Kernel kernel = make_kernel(c.kernel);
   const double dr = c.spacing_m, re = c.re_number_density * dr, n0 = s.reference_number_density();
   radius.assign(ps.size(), re);
   const Periodicity none;
   nl.build(ps.x, ps.y, radius, none);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    double n = 0.0;
+    double n = 0.0, n_standard = 0.0;
     for (const auto jj : nl.of(i)) {
       const auto j = static_cast<std::size_t>(jj);
       const double r = std::hypot(ps.x[j] - ps.x[i], ps.y[j] - ps.y[i]);
@@ -60,9 +67,12 @@ inline void sample(const FluidSolver& s, const FluidConfig& c, NeighbourList& nl
         q.min_at_y = ps.y[i] / kDamA;
         q.min_on_surface = ps.free_surface[i] != 0 || ps.free_surface[j] != 0;
       }
-      if (r < re && r > 0.0) n += re / r - 1.0;  // the seed kernel (method.md §2)
+      if (j != i) n += kernel(r, re);  // method.md §2
+      if (r < re && r > 0.0) n_standard += re / r - 1.0;
     }
     if (ps.free_surface[i]) continue;
+    q.nd_low_standard = std::min(q.nd_low_standard, n_standard / n0 - 1.0);
+    q.nd_high_standard = std::max(q.nd_high_standard, n_standard / n0 - 1.0);
     q.nd_low = std::min(q.nd_low, n / n0 - 1.0);
     if (n / n0 - 1.0 > q.nd_high) {
       q.nd_high = n / n0 - 1.0;
@@ -97,6 +107,7 @@ inline QualityTrace dam_break_quality(const FluidConfig& c) {
               c.motion.c_str(), q.t_reached, q.failure.empty() ? "" : (" (" + q.failure + ")").c_str(), q.min_distance,
               q.nd_low, q.nd_high, q.inserted, q.merged, q.mass_change);
   const double sc = std::sqrt(2.0 * 9.80665 / kDamA);
+  std::printf("  former measure (w = r_e/r - 1): n/n0 - 1 in [%.3f, %.3f]\n", q.nd_low_standard, q.nd_high_standard);
   std::printf("  smallest distance at T = %.3f, (x, y)/a = (%.2f, %.2f)%s; largest n at T = %.3f, (x, y)/a = (%.2f, %.2f)\n",
               q.min_at_t * sc, q.min_at_x, q.min_at_y, q.min_on_surface ? ", a free-surface pair" : "",
               q.high_at_t * sc, q.high_at_x, q.high_at_y);

@@ -21,10 +21,11 @@ void expect_better_than_lagrangian(const dam::QualityTrace& ale, const dam::Qual
 }  // namespace
 
 // The ALE dam break runs through T = 3 (with the default population and without it); the fluid
-// mass is conserved to 1e-12 through the insertions and merges. Fragile with the population,
-// measured: the same dam break with insert_spacing_ratio = 2 stops at T = 1.86 here, and
-// `boilcht run cases/dam_break.toml --set 'fluid.motion="ale"'` (steps clipped to output frames)
-// stops at t = 0.116 s (T = 2.15) with the defaults; without population both run through.
+// mass is conserved to 1e-12 through the insertions and merges. Measured: 8 splits and 6 merges
+// with the defaults; insert_spacing_ratio 1.5 (the former default) and 2 run through too (1390
+// and 3 splits); `boilcht run cases/dam_break.toml --set 'fluid.motion="ale"'` (steps clipped to
+// output frames) runs through. Before the empty-disc gap measure (point_population.hpp) ratio 2
+// stopped at T = 1.86 here and the case run at t = 0.116 s.
 TEST(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
   FluidConfig c = dam::dam_break_config("ale");
   const dam::QualityTrace ale = dam::dam_break_quality(c);
@@ -36,18 +37,22 @@ TEST(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
 }
 
 // The particle-quality target: ALE keeps the smallest distance above 0.5 Δr_t and the
-// number-density spread below that of Lagrangian MPS. Not met (measured, OMP_NUM_THREADS=1, on
-// the code with the wall-surface rebound and the one-pass neighbour build; the previous figures
-// in brackets):
-//   lagrangian:            min 0.5001 Δr_t (the collision model's distance), n/n⁰ − 1 in [-0.004, 0.453]
-//                          ([-0.001, 0.453])
-//   ale, population off:   min 0.4993 Δr_t (0.5002), n/n⁰ − 1 in [-0.063, 0.470] (spread 0.533 > 0.457)
-//   ale, default population (4958 splits, 4406 merges): min 0.2095 Δr_t (0.1673), n/n⁰ − 1 in
-//                          [-0.168, 2.414]
-// Without population the smallest distance sits at the collision model's 0.5 Δr_t (0.4993 at
-// T = 2.8, an interior pair; the shift guard keeps the shift from closing pairs further) and the largest n
-// (T ≈ 1.7 near the lower-left corner) is as high as Lagrangian MPS's; with population the split
-// halves (Δr_t/√2) and their merges crowd the points (an unweighted n of Δr_t/√2 points is 2 n⁰).
+// number-density spread below that of Lagrangian MPS. Half met (measured, OMP_NUM_THREADS=1; in
+// brackets the former number-density measure, w = r_e/r − 1 against the seed kernel's n⁰,
+// dam_break_quality.hpp):
+//   lagrangian:            min 0.5001 Δr_t (the collision model's distance), n/n⁰ − 1 in
+//                          [-0.191, 0.140] ([-0.004, 0.453])
+//   ale, population off:   min 0.5010 Δr_t, n/n⁰ − 1 in [-0.159, 0.144] ([-0.063, 0.470]): passes
+//   ale, default population (8 splits, 6 merges): min 0.5004 Δr_t, n/n⁰ − 1 in [-0.424, 0.473]
+//                          ([-0.326, 0.845]): the spread fails
+// The extremes with population are the few points of another size: the largest n on a split
+// child (Δr_t/√2; its sibling and neighbours counted at full weight), the smallest on a merged
+// point (1.32 Δr_t, its neighbours further off); the measure counts points, not area, and the
+// population has no rule that brings children back to Δr_t (they merge only below 0.5 Δr_t).
+// Before this review (sector nearest-neighbour gap, insert_spacing_ratio 1.5, surface/bulk pairs
+// not merged, collision distance of each particle's own spacing, full-excess shift guard): min
+// 0.1729 Δr_t with population (4950 splits, 4397 merges; a surface/bulk pair of children at
+// T = 2.681), 0.4994 without; [-0.285, 2.541] and [-0.063, 0.470] on the former measure.
 TEST(AleParticleQuality, DISABLED_AleDamBreakKeepsSpacingWhereLagrangianClusters) {
   const dam::QualityTrace lag = dam::dam_break_quality(dam::dam_break_config("lagrangian"));
   EXPECT_TRUE(lag.failure.empty()) << lag.failure;
