@@ -42,9 +42,14 @@ TEST(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
 // dam_break_quality.hpp):
 //   lagrangian:            min 0.5001 Δr_t (the collision model's distance), n/n⁰ − 1 in
 //                          [-0.191, 0.140] ([-0.004, 0.453])
-//   ale, population off:   min 0.5010 Δr_t, n/n⁰ − 1 in [-0.159, 0.144] ([-0.063, 0.470]): passes
-//   ale, default population (8 splits, 6 merges): min 0.5004 Δr_t, n/n⁰ − 1 in [-0.424, 0.473]
-//                          ([-0.326, 0.845]): the spread fails
+//   ale, population off:   min 0.5002 Δr_t, n/n⁰ − 1 in [-0.186, 0.210] (spread 0.396 > 0.331):
+//                          fails (the largest n at the floor, (x, y)/a = (2.58, 0.00), T = 2.18)
+//   ale, default population (6 splits, 4 merges): min 0.5002 Δr_t, n/n⁰ − 1 in [-0.343, 0.306]:
+//                          the spread fails
+// with the default shift_gradient "concentration" (final main). With the former "number_density"
+// shift (the helper's measurement of the same population code): population off min 0.5010,
+// [-0.159, 0.144], which passes; default population (8 splits, 6 merges) min 0.5004,
+// [-0.424, 0.473] ([-0.326, 0.845] on the former measure).
 // The extremes with population are the few points of another size: the largest n on a split
 // child (Δr_t/√2; its sibling and neighbours counted at full weight), the smallest on a merged
 // point (1.32 Δr_t, its neighbours further off); the measure counts points, not area, and the

@@ -20,11 +20,21 @@
 // (a half-disc h = 0: 90°; centre above the wall: θ < 90°, a bubble on a narrow foot; below: θ >
 // 90°, a spreading bubble). θ is averaged over steps 400–800, sampled every 10 steps.
 //
-// Measured (1 thread, 800 steps, 8–14 s CPU per case), apparent angle mean (sd) over steps 400–800:
-//   ρ_l/ρ_v = 100,    θ = 45°:  40.06° (1.33°), |u|max 0.045 m/s at step 800
-//   ρ_l/ρ_v = 100,    θ = 120°: 117.79° (0.57°), 0.025 m/s
-//   ρ_l/ρ_v = 1603.5, θ = 120°: 116.67° (0.96°), 0.0039 m/s
-// DISABLED, the issue's own case, ρ_l/ρ_v = 1603.5 with θ = 45°: since the vapour's repulsion is
+// Motion "ale" (population off): the bulk points are shifted along the concentration gradient
+// (fluid.ale shift_gradient), which keeps the cap steady. Measured (1 thread, 800 steps, 13–15 s
+// per case), apparent angle mean (sd) over steps 400–800:
+//   ρ_l/ρ_v = 100,    θ = 45°:  40.99° (0.30°), |u|max 0.029 m/s at step 800
+//   ρ_l/ρ_v = 100,    θ = 120°: 117.69° (0.47°), 0.033 m/s
+//   ρ_l/ρ_v = 1603.5, θ = 120°: 117.68° (0.61°), 0.12 m/s
+//   ρ_l/ρ_v = 1603.5, θ = 45°:  40.69° (0.92°), 0.21 m/s (DISABLED below)
+// Run on to 2000 steps (scratch copy of this test, averaged over steps 1600–2000) the ratio-100
+// 45° case holds 40.79° (sd 0.22°), but the ratio-1603.5 one drifts to 39.48° (sd 0.06°, |u|max
+// 0.30 m/s) and 39.24° over steps 3600–4000: it settles 5.5–5.8° short of 45°, so the issue's
+// case is NOT met although its 400–800 window reads within 5°; it stays disabled. A wetting bias
+// of 2–6° is common to all four cases.
+// Lagrangian MPS (history; the figures before the ALE motion): 40.06°, 117.79°, 116.67° for the
+// three enabled cases; the ratio-100 45° case not steady (below).
+// DISABLED, the issue's own case, ρ_l/ρ_v = 1603.5 with θ = 45°, Lagrangian: since the vapour's repulsion is
 // scaled by its pair-density inertia (pressure_correction.cpp) the run goes through the 800 steps
 // but settles to 35.29° (sd 3.38°, |u|max 0.053 m/s), 10° short: NOT met (with pressure
 // compatibility "mean_free" 38.61°, sd 2.52°, but then the ratio-100 45° case reads 38.72°).
