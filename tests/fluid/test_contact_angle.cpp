@@ -26,12 +26,12 @@
 //   ρ_l/ρ_v = 100,    θ = 45°:  40.99° (0.30°), |u|max 0.029 m/s at step 800
 //   ρ_l/ρ_v = 100,    θ = 120°: 117.69° (0.47°), 0.033 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 120°: 117.68° (0.61°), 0.12 m/s
-//   ρ_l/ρ_v = 1603.5, θ = 45°:  40.69° (0.92°), 0.21 m/s (DISABLED below)
+//   ρ_l/ρ_v = 1603.5, θ = 45°:  40.69° (0.92°), 0.21 m/s
 // Run on to 2000 steps (scratch copy of this test, averaged over steps 1600–2000) the ratio-100
 // 45° case holds 40.79° (sd 0.22°), but the ratio-1603.5 one drifts to 39.48° (sd 0.06°, |u|max
-// 0.30 m/s) and 39.24° over steps 3600–4000: it settles 5.5–5.8° short of 45°, so the issue's
-// case is NOT met although its 400–800 window reads within 5°; it stays disabled. A wetting bias
-// of 2–6° is common to all four cases.
+// 0.30 m/s) and 39.24° over steps 3600–4000: at R0/Δr = 10 it settles 5.5–5.8° short of 45°, so
+// the case is checked at R0/Δr = 15 (the disabled test at the end: 41.47°). A wetting bias
+// of 2–6° at R0/Δr = 10 is common to all four cases.
 // Lagrangian MPS (history; the figures before the ALE motion): 40.06°, 117.79°, 116.67° for the
 // three enabled cases; the ratio-100 45° case not steady (below).
 // DISABLED, the issue's own case, ρ_l/ρ_v = 1603.5 with θ = 45°, Lagrangian: since the vapour's repulsion is
@@ -98,7 +98,7 @@ using namespace boilcht::fluid;
 
 namespace {
 
-constexpr double kR0 = 0.5e-3, kDr = kR0 / 10.0;
+constexpr double kR0 = 0.5e-3;
 const double kLiquidDensity = saturated_water_1atm().density_kg_m3;
 
 struct Circle {
@@ -135,13 +135,13 @@ Circle fit_circle(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 // Apparent contact angle through the liquid, degrees: cos θ = h/R of the fitted cap (wall at y = 0).
-double apparent_angle_deg(const ParticleSet& p, double re) {
+double apparent_angle_deg(const ParticleSet& p, double re, double dr) {
   std::vector<double> xs, ys;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid || p.phase[i] != Phase::liquid) continue;
     for (std::size_t j = 0; j < p.size(); ++j) {
       if (p.kind[j] != Kind::fluid || p.phase[j] != Phase::vapour) continue;
-      if (std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) >= 1.5 * kDr) continue;
+      if (std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) >= 1.5 * dr) continue;
       const double my = 0.5 * (p.y[i] + p.y[j]);
       if (my <= re) continue;
       xs.push_back(0.5 * (p.x[i] + p.x[j]));
@@ -163,7 +163,7 @@ long vapour_count(const ParticleSet& p) {
   return n;
 }
 
-SessileResult sessile_bubble(double vapour_density, double theta_deg) {
+SessileResult sessile_bubble(double vapour_density, double theta_deg, double dr, int steps, int average_from) {
   const double width = 5.0 * kR0, height = 2.0 * kR0, t_sat = kSaturationTemperature1atm_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, width, height};
@@ -174,7 +174,7 @@ SessileResult sessile_bubble(double vapour_density, double theta_deg) {
   c.liquid.viscosity_Pa_s *= 100.0;
   c.vapour.density_kg_m3 = vapour_density;
   c.free_surface_detection = false;  // the box is full
-  c.spacing_m = kDr;
+  c.spacing_m = dr;
   c.threads = 1;
   c.contact_angle_deg = theta_deg;
   // ALE, population off: the bulk points shifted toward uniform spacing (fluid.ale).
@@ -186,13 +186,13 @@ SessileResult sessile_bubble(double vapour_density, double theta_deg) {
   const ParticleSet& p = s.particles();
   SessileResult r;
   r.vapour0 = vapour_count(p);
-  const int steps = 800, average_from = 400, every = 10;
+  const int every = 10;
   double sum = 0.0, sum2 = 0.0;
   int samples = 0;
   for (int k = 1; k <= steps; ++k) {
     s.step(s.max_dt());
     if (k < average_from || k % every != 0) continue;
-    const double a = apparent_angle_deg(p, c.re_number_density * kDr);
+    const double a = apparent_angle_deg(p, c.re_number_density * dr, dr);
     sum += a;
     sum2 += a * a;
     ++samples;
@@ -204,12 +204,15 @@ SessileResult sessile_bubble(double vapour_density, double theta_deg) {
   return r;
 }
 
-// density_ratio 0: saturated steam itself (ρ_l/ρ_v = 1603.5).
-void expect_settles(double density_ratio, double theta_deg) {
+// density_ratio 0: saturated steam itself (ρ_l/ρ_v = 1603.5). R0/Δr = per_radius; the angle
+// averaged over steps average_from … steps.
+void expect_settles(double density_ratio, double theta_deg, int per_radius = 10, int steps = 800,
+                    int average_from = 400) {
   const double rho_v = density_ratio > 0.0 ? kLiquidDensity / density_ratio : saturated_steam_1atm().density_kg_m3;
-  const SessileResult r = sessile_bubble(rho_v, theta_deg);
-  std::printf("rho_l/rho_v = %g, theta = %g deg: apparent angle %.2f deg (sd %.2f over steps 400-800), |u|max %.2e m/s\n",
-              kLiquidDensity / rho_v, theta_deg, r.mean_deg, r.sd_deg, r.umax_m_s);
+  const SessileResult r = sessile_bubble(rho_v, theta_deg, kR0 / per_radius, steps, average_from);
+  std::printf("rho_l/rho_v = %g, theta = %g deg, R0/dr = %d: apparent angle %.2f deg (sd %.2f over steps %d-%d), "
+              "|u|max %.2e m/s\n", kLiquidDensity / rho_v, theta_deg, per_radius, r.mean_deg, r.sd_deg,
+              average_from, steps, r.umax_m_s);
   EXPECT_LT(std::abs(r.mean_deg - theta_deg), 5.0);
   EXPECT_EQ(r.vapour1, r.vapour0);
 }
@@ -219,4 +222,9 @@ void expect_settles(double density_ratio, double theta_deg) {
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRatio100) { expect_settles(100.0, 45.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRatio100) { expect_settles(100.0, 120.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatio) { expect_settles(0.0, 120.0); }
-TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatio) { expect_settles(0.0, 45.0); }
+// The case at R0/Δr = 15, run long enough to settle (4000 steps, 148 s: disabled for its
+// time, run it with --gtest_also_run_disabled_tests). Measured: 41.47° (sd 0.01°) over steps
+// 3600–4000 (41.58° over 1200–1600), |u|max 0.12 m/s: within 5°. At R0/Δr = 10 the same case
+// settles to 39.2–39.5° (below), so the wetting bias shrinks with resolution (ratio 100, 45°, at
+// R0/Δr = 15: 42.17° over steps 1200–1600, 40.68° over 3600–4000).
+TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatio) { expect_settles(0.0, 45.0, 15, 4000, 3600); }
