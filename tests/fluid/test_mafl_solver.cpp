@@ -129,3 +129,52 @@ TEST(MaflSolver, RejectsBadMotionConfiguration) {
   c.max_shift_ratio = 0.6;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
 }
+
+// The "ale" shift gradients on a close pair (FluidConfig::shift_gradient): in a closed, full box
+// at rest without gravity, one bulk point moved to 0.55 Δr from its right-hand neighbour; the
+// phase-R shift of one step (displacement_x_m) that opens the pair. The concentration gradient
+// pushes the two apart (its r_ij/r² w_ij is largest toward the close neighbour); the gradient of
+// the sampled n field hardly sees the pair (both ends have nearly the same high n). (The pressure
+// separates the pair in either case over later steps.)
+namespace {
+double shift_opening_the_pair(const std::string& shift_gradient) {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, 0.012, 0.012};
+  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
+  c.blocks.push_back({c.domain, 293.15, 0.0, 0.0});
+  c.spacing_m = 1.0e-3;
+  c.gravity_y_m_s2 = 0.0;
+  c.free_surface_detection = false;
+  c.motion = "ale";
+  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.shift_gradient = shift_gradient;
+  c.threads = 1;
+  FluidSolver s(c);
+  FluidCheckpoint cp = s.checkpoint();
+  ParticleSet& p = cp.particles;
+  // The fluid point nearest the centre, and its neighbour to the right.
+  std::size_t a = 0, b = 0;
+  double best = 1e9;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid && std::hypot(p.x[i] - 0.006, p.y[i] - 0.006) < best)
+      best = std::hypot(p.x[i] - 0.006, p.y[i] - 0.006), a = i;
+  best = 1e9;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (i != a && p.kind[i] == Kind::fluid && std::abs(p.y[i] - p.y[a]) < 1e-9 && p.x[i] > p.x[a] &&
+        p.x[i] - p.x[a] < best)
+      best = p.x[i] - p.x[a], b = i;
+  p.x[a] = p.x[b] - 0.55 * c.spacing_m;
+  s.restore(cp);
+  s.step(1.0e-4);
+  return (s.displacement_x_m()[b] - s.displacement_x_m()[a]) / c.spacing_m;
+}
+}  // namespace
+
+TEST(MaflSolver, ConcentrationShiftOpensAClosePairTheNumberDensityShiftHardly) {
+  const double conc = shift_opening_the_pair("concentration");
+  const double nd = shift_opening_the_pair("number_density");
+  std::printf("phase-R opening of a pair at 0.55 dr in one step: concentration %.4f dr, number density %.4f dr\n",
+              conc, nd);
+  EXPECT_GT(conc, 0.02);
+  EXPECT_GT(conc, 5.0 * std::abs(nd));
+}
