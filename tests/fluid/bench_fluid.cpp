@@ -93,7 +93,9 @@ void dam_break_step(benchmark::State& state, WarmStates& cache, int per_a,
 // Two-phase against single-phase cost (issue [two-phase]): the static-bubble box (R = 0.5 mm,
 // Δr = R/10, 2116 particles, closed, gravity off) at liquid/vapour density ratios 10, 1000 and
 // 1604, and the same box all liquid; Δt = 1e-5 s for every case (below the capillary limit).
-void static_bubble_step(benchmark::State& state, double density_ratio) {
+// Motion "lagrangian" (the static-bubble test's) or "ale" without point population (the rising
+// bubble scenes'): the latter adds the re-configuration and MAFL convection phases.
+void static_bubble_step(benchmark::State& state, double density_ratio, const std::string& motion) {
   const double radius = 0.5e-3, side = 4.0 * radius;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
@@ -102,6 +104,8 @@ void static_bubble_step(benchmark::State& state, double density_ratio) {
   c.free_surface_detection = false;
   c.threads = 1;
   c.spacing_m = radius / 10.0;
+  c.motion = motion;
+  if (motion == "ale") c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
   c.liquid = saturated_water_1atm();
   if (density_ratio > 0.0) {
     c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
@@ -156,14 +160,16 @@ int main(int argc, char** argv) {
       }
     }
   }
-  for (const double ratio : {0.0, 10.0, 1000.0, 1604.0}) {
-    const std::string name = ratio > 0.0 ? "StaticBubbleStep/density_ratio:" + std::to_string(static_cast<int>(ratio))
-                                          : std::string("StaticBubbleStep/single_phase");
-    benchmark::RegisterBenchmark(name.c_str(), [ratio](benchmark::State& st) { static_bubble_step(st, ratio); })
-        ->Iterations(200)
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
-  }
+  for (const std::string motion : {"lagrangian", "ale"})
+    for (const double ratio : {0.0, 10.0, 1000.0, 1604.0}) {
+      const std::string name = "StaticBubbleStep/" + motion +
+                               (ratio > 0.0 ? "/density_ratio:" + std::to_string(static_cast<int>(ratio))
+                                            : std::string("/single_phase"));
+      benchmark::RegisterBenchmark(name.c_str(), [ratio, motion](benchmark::State& st) { static_bubble_step(st, ratio, motion); })
+          ->Iterations(200)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

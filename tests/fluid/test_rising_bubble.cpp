@@ -133,6 +133,9 @@ SteamRise steam_rise() {
   c.liquid = saturated_water_1atm();
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);
   c.spacing_m = radius / 10.0;
+  // ALE, population off, as the scene: the bulk points shifted along the concentration gradient.
+  c.motion = "ale";
+  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
   FluidSolver s(c);
   SteamRise r;
   r.v0 = s.vapour_summary();
@@ -161,21 +164,22 @@ SteamRise steam_rise() {
 // checked every 5 ms; the box is closed, so pressure_compatibility "mean_free" (as
 // cases/rising_steam_bubble.toml). The particle count × Δr² cannot change without phase change
 // (checked too: no particle changes phase).
-// Measured (1 thread, 1400 steps, 87 s on the shared machine): centroid 2.00 → 6.26 mm,
-// particle-mean rise velocity 0.112 m/s at 50 ms, Voronoi area −0.23 % at 50 ms and at most
-// 0.85 % off over the run (the dip is at 10–12.5 ms, while the bubble accelerates).
-// NOT ROBUST (measured, scratch driver of this set-up): with half the capillary Δt (steps fitted
-// to the same 0.5 ms frames) the run stops at 31.0 ms: a vapour particle caught in the water (1–2
-// vapour neighbours, 10–12 liquid) climbs from 17 to 1828 Pa and from 0.9 to 18.7 m/s in five
-// steps; with a fixed half Δt, and with 0.75 of the limit, it completes. Before the AMG smoother
-// change: stopped at 29.5 ms with half the Δt, and with 4 instead of 2 curvature-smoothing passes
-// at 49.98 ms (a liquid particle caught inside the vapour: 16 vapour neighbours, P = −1.2e5 Pa,
-// 23 m/s); with 12 passes it completed (worst frame −1.37 % at 12.5 ms). Before the vapour's
-// repulsion was scaled by its pair-density inertia (pressure_correction.cpp) it stopped at 33.0 ms
-// here, and at 18–34 ms for 4 or 12 passes (a vapour particle caught in the water). With "none"
-// (the default compatibility) it completes but the bubble grows: Voronoi area +4.5 % at 12.5 ms,
-// +8.0 % at 25 ms, +6.1 % at 50 ms (the closed box's level integrates the net source of the
-// pressure equation and the vapour absorbs it: test_pressure_level.cpp).
+// Measured in ALE motion (population off, as the scene; 1 thread, 1400 steps at the capillary
+// limit, 78 s on the shared machine): centroid 2.00 → 6.15 mm, particle-mean rise velocity 0.115
+// m/s at 50 ms, Voronoi area +0.04 % at 50 ms and at most 0.45 % off over the run (at 10 ms). The
+// same set-up checked at every 0.5 ms frame (scratch copy of this test): at the limit 0.455 %; with
+// half and a quarter of the capillary Δt (steps fitted to the frames) stable, 0.39 % and 0.34 %,
+// centroid 6.09 and 5.88 mm; at R/Δr = 15 (2600 steps) 0.29 %, centroid 6.28 mm.
+// Lagrangian MPS (history, the motion before): at the limit centroid 6.26 mm, area within 0.85 %,
+// but NOT ROBUST: with half the capillary Δt the run stopped at 31.0 ms: a vapour particle caught in
+// the water (1–2 vapour neighbours, 10–12 liquid) climbed from 17 to 1828 Pa and from 0.9 to 18.7
+// m/s in five steps. Before the AMG smoother change it stopped at 29.5 ms with half the Δt, and with
+// 4 instead of 2 curvature-smoothing passes at 49.98 ms (a liquid particle caught inside the vapour:
+// 16 vapour neighbours, P = −1.2e5 Pa, 23 m/s). Before the vapour's repulsion was scaled by its
+// pair-density inertia (pressure_correction.cpp) it stopped at 33.0 ms, and at 18–34 ms for 4 or
+// 12 passes. With "none" (the default compatibility) it completed but the bubble grew: Voronoi
+// area +4.5 % at 12.5 ms, +8.0 % at 25 ms, +6.1 % at 50 ms (the closed box's level integrates the
+// net source of the pressure equation and the vapour absorbs it: test_pressure_level.cpp).
 TEST(RisingSteamBubble, StableFor50msWithAreaWithinOnePercent) {
   SteamRise r;
   ASSERT_NO_THROW(r = steam_rise());
