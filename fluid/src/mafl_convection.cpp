@@ -27,95 +27,6 @@ inline bool same_phase(std::span<const std::int32_t> phase, std::size_t a, std::
   return phase.empty() || phase[a] == phase[b];
 }
 
-// Per-particle least-squares reconstruction: f(r_j + Δr_j d) ≈ f_j + Σ_m (p(d)·c_jm)(f_m − f_j).
-struct Reconstruction {
-  std::vector<std::size_t> begin, count;
-  std::vector<std::int32_t> index;
-  std::vector<double> coef;  // kTerms per entry
-  // |Σ w d| / Σ w |d| over the fit's neighbours: 0 in the bulk, ≈ 0.6 on a straight edge.
-  std::vector<double> lopsided;
-
-  void build(const Cloud& c, std::span<const std::int32_t> phase, double ratio) {
-    const std::size_t n = c.x.size();
-    begin.assign(n + 1, 0);
-    count.assign(n, 0);
-    lopsided.assign(n, 1.0);
-    for (std::size_t j = 0; j < n; ++j) begin[j + 1] = begin[j] + c.neighbours->of(j).size();
-    index.assign(begin[n], 0);
-    coef.assign(begin[n] * kTerms, 0.0);
-    const auto nn = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t jj = 0; jj < nn; ++jj) build_one(c, phase, ratio, static_cast<std::size_t>(jj));
-  }
-
-  void build_one(const Cloud& c, std::span<const std::int32_t> phase, double ratio, std::size_t j) {
-    const double h = c.spacing[j];
-    const std::size_t b = begin[j];
-    std::size_t k = 0;
-    Mat5 m = Mat5::Zero();
-    Eigen::Matrix2d m1 = Eigen::Matrix2d::Zero();
-    // First pass: normal matrices; store w·p in coef temporarily.
-    for_each_pair(c, ratio, j, [&](std::size_t o) { return same_phase(phase, j, o); },
-                  [&](const Pair& pr) {
-                    const Vec5 p = basis(pr.dx / h, pr.dy / h);
-                    m.noalias() += pr.w * p * p.transpose();
-                    m1.noalias() += pr.w * p.head<2>() * p.head<2>().transpose();
-                    index[b + k] = static_cast<std::int32_t>(pr.j);
-                    Eigen::Map<Vec5> slot(&coef[(b + k) * kTerms]);
-                    slot = pr.w * p;
-                    ++k;
-                  });
-    count[j] = k;
-    lopsided[j] = 1.0;
-    if (k == 0) return;
-    {
-      double sx = 0.0, sy = 0.0, sr = 0.0;
-      for (std::size_t e = 0; e < k; ++e) {
-        const double* v = &coef[(b + e) * kTerms];  // w·p: v[0], v[1] = w·d
-        sx += v[0];
-        sy += v[1];
-        sr += std::hypot(v[0], v[1]);
-      }
-      lopsided[j] = sr > 0.0 ? std::hypot(sx, sy) / sr : 1.0;
-    }
-    // Quadratic fit when well posed, else linear, else constant (no coefficients).
-    constexpr double min_rcond = 1.0e-8;
-    const Eigen::SelfAdjointEigenSolver<Mat5> eig(m, Eigen::EigenvaluesOnly);
-    const auto& ev = eig.eigenvalues();
-    if (ev(kTerms - 1) > 0.0 && ev(0) > min_rcond * ev(kTerms - 1)) {
-      const Eigen::LDLT<Mat5> ldlt(m);
-      for (std::size_t e = 0; e < k; ++e) {
-        Eigen::Map<Vec5> v(&coef[(b + e) * kTerms]);
-        v = ldlt.solve(Vec5(v));
-      }
-      return;
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig1(m1, Eigen::EigenvaluesOnly);
-    const auto& ev1 = eig1.eigenvalues();
-    const bool linear = ev1(1) > 0.0 && ev1(0) > min_rcond * ev1(1);
-    const Eigen::Matrix2d inv1 = linear ? Eigen::Matrix2d(m1.inverse()) : Eigen::Matrix2d::Zero();
-    for (std::size_t e = 0; e < k; ++e) {
-      Eigen::Map<Vec5> v(&coef[(b + e) * kTerms]);
-      const Eigen::Vector2d g = inv1 * v.head<2>();
-      v.setZero();
-      v.head<2>() = g;
-    }
-  }
-
-  // Adds weight·(reconstruction of f about j at scaled offset d) to the entry list.
-  void add_value(std::size_t j, double dx, double dy, double weight,
-                 std::vector<std::pair<std::int32_t, double>>& out) const {
-    const Vec5 p = basis(dx, dy);
-    double sum = 0.0;
-    for (std::size_t e = begin[j]; e < begin[j] + count[j]; ++e) {
-      const double beta = p.dot(Eigen::Map<const Vec5>(&coef[e * kTerms]));
-      out.emplace_back(index[e], weight * beta);
-      sum += beta;
-    }
-    out.emplace_back(static_cast<std::int32_t>(j), weight * (1.0 - sum));
-  }
-};
-
 // Cubic Lagrange weights through s = −2, −1, 0, 1.
 inline void cubic_weights(double s, double (&l)[4]) {
   l[0] = -(s + 1.0) * s * (s - 1.0) / 6.0;
@@ -136,6 +47,53 @@ double mafl_max_courant(std::span<const double> spacing, std::span<const double>
 
 double MaflConvection::max_courant() const {
   return courant_.empty() ? 0.0 : *std::max_element(courant_.begin(), courant_.end());
+}
+
+// Least-squares fit about particle j over its same-phase neighbours within ratio·r_e: the normal
+// matrix M = Σ w p pᵀ of the scaled quadratic basis, kept as its inverse (quadratic fit when well
+// posed, else linear, else constant), and w·p per neighbour, so that the fitted derivatives of a
+// field are D_j = M⁻¹ Σ_e w_e p_e (f_e − f_j).
+void MaflConvection::fit(const Cloud& c, std::span<const std::int32_t> phase, double ratio, std::size_t j) {
+  const double h = c.spacing[j];
+  const std::size_t b = fit_begin_[j];
+  std::size_t k = 0;
+  Mat5 m = Mat5::Zero();
+  for_each_pair(c, ratio, j, [&](std::size_t o) { return same_phase(phase, j, o); },
+                [&](const Pair& pr) {
+                  const Vec5 p = basis(pr.dx / h, pr.dy / h);
+                  m.noalias() += pr.w * p * p.transpose();
+                  fit_index_[b + k] = static_cast<std::int32_t>(pr.j);
+                  Eigen::Map<Vec5> wp(&fit_wp_[(b + k) * kTerms]);
+                  wp = pr.w * p;
+                  ++k;
+                });
+  fit_count_[j] = k;
+  Eigen::Map<Mat5> inverse(&fit_inverse_[j * kTerms * kTerms]);
+  inverse.setZero();
+  lopsided_[j] = 1.0;
+  if (k == 0) return;
+  double sx = 0.0, sy = 0.0, sr = 0.0;
+  for (std::size_t e = 0; e < k; ++e) {
+    const double* v = &fit_wp_[(b + e) * kTerms];  // v[0], v[1] = w·d
+    sx += v[0];
+    sy += v[1];
+    sr += std::sqrt(v[0] * v[0] + v[1] * v[1]);
+  }
+  lopsided_[j] = sr > 0.0 ? std::hypot(sx, sy) / sr : 1.0;
+  // Well posed: M positive definite with a reciprocal condition number (LDLT's 1-norm estimate,
+  // far cheaper than the eigenvalues it stands for) above min_rcond.
+  constexpr double min_rcond = 1.0e-8;
+  const Eigen::LDLT<Mat5> ldlt(m);
+  if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 0.0 &&
+      ldlt.rcond() > min_rcond) {
+    inverse = ldlt.solve(Mat5::Identity());
+    return;
+  }
+  // Linear fit: the (d_x, d_y) block of M.
+  const Eigen::Matrix2d m1 = m.topLeftCorner<2, 2>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig1(m1, Eigen::EigenvaluesOnly);
+  const auto& ev1 = eig1.eigenvalues();
+  if (ev1(1) > 0.0 && ev1(0) > min_rcond * ev1(1)) inverse.topLeftCorner<2, 2>() = m1.inverse();
 }
 
 void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
@@ -162,8 +120,16 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
     }
   }
 
-  Reconstruction rec;
-  rec.build(c, phase, opt.reconstruction_ratio);
+  fit_begin_.assign(n + 1, 0);
+  for (std::size_t j = 0; j < n; ++j) fit_begin_[j + 1] = fit_begin_[j] + c.neighbours->of(j).size();
+  fit_count_.resize(n);
+  fit_index_.resize(fit_begin_[n]);
+  fit_wp_.resize(fit_begin_[n] * kTerms);
+  fit_inverse_.resize(n * kTerms * kTerms);
+  lopsided_.resize(n);
+  const auto nn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t jj = 0; jj < nn; ++jj) fit(c, phase, opt.reconstruction_ratio, static_cast<std::size_t>(jj));
 
   limiter_ = opt.limiter;
   // Row scratch kept between builds: the inner vectors keep their capacity, so a step of the same
@@ -172,19 +138,23 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
   auto& lims = lim_scratch_;
   rows.resize(n);
   lims.resize(n);
-  const auto nn = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel
   {
-  // Per-thread dense accumulator that merges the repeated columns of a row (a row collects
-  // ~10× more entries than it has distinct columns; sorting them all took a quarter of the step).
-  std::vector<double> acc(n, 0.0);
-  std::vector<std::size_t> mark(n, 0);
-  std::vector<std::int32_t> touched;
   struct BlendEntry {
     std::size_t m;
     double ox, oy, w;
   };
   std::vector<BlendEntry> blend;
+  struct Offset {
+    std::size_t m;
+    double x, y;
+  };
+  std::vector<Offset> cand;
+  auto plain = [](std::size_t m, double w) { return Term{static_cast<std::int32_t>(m), false, w, {}}; };
+  // weight·(expansion about m at the scaled offset (dx, dy)).
+  auto taylor = [](std::size_t m, double dx, double dy, double w) {
+    return Term{static_cast<std::int32_t>(m), true, w, {dx, dy, 0.5 * dx * dx, dx * dy, 0.5 * dy * dy}};
+  };
 #pragma omp for schedule(static)
   for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
@@ -194,181 +164,169 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
     lim.clear();
     const double q = courant_[i];
     if (q == 0.0) {
-      row.emplace_back(static_cast<std::int32_t>(i), 1.0);
+      row.push_back(plain(i, 1.0));
       lim.push_back(static_cast<std::int32_t>(i));
       continue;
     }
     const double h = c.spacing[i];
     const double speed = std::hypot(ua[i], va[i]);
     const double ex = ua[i] / speed, ey = va[i] / speed;
-    // Candidate particles: i and its same-phase neighbours, as offsets from r_i.
-    const auto nb = c.neighbours->of(i);
-    auto offset = [&](std::size_t m, double& ox, double& oy) {
-      ox = c.periodicity.dx(c.x[i], c.x[m]);
-      oy = c.y[m] - c.y[i];
-    };
+    // Candidate particles: i's same-phase neighbours, as offsets from r_i.
+    cand.clear();
+    for (const auto mm : c.neighbours->of(i)) {
+      const auto m = static_cast<std::size_t>(mm);
+      if (same_phase(phase, i, m)) cand.push_back({m, c.periodicity.dx(c.x[i], c.x[m]), c.y[m] - c.y[i]});
+    }
     // Inflow boundary: no same-phase particle upstream of the departure point, whose value would
     // be an extrapolation (unstable with quadratics). Such a point keeps its value; its boundary
     // condition is the caller's to set.
     bool upstream = false;
-    for (const auto mm : nb) {
-      const auto m = static_cast<std::size_t>(mm);
-      if (!same_phase(phase, i, m)) continue;
-      double ox, oy;
-      offset(m, ox, oy);
-      if (ox * ex + oy * ey <= -(q + opt.inflow_margin) * h) {
+    for (const auto& o : cand)
+      if (o.x * ex + o.y * ey <= -(q + opt.inflow_margin) * h) {
         upstream = true;
         break;
       }
-    }
     if (!upstream) {
-      row.emplace_back(static_cast<std::int32_t>(i), 1.0);
+      row.push_back(plain(i, 1.0));
       lim.push_back(static_cast<std::int32_t>(i));
       continue;
     }
     // Boundary fallback: where a fit is one-sided (i or a node's particle near the edge of its
     // phase), the quadratic expansions amplify short waves; use positive (first-order) weights of
     // the particles around the departure point instead.
-    bool edge = rec.lopsided[i] > opt.edge_lopsidedness;
+    bool edge = lopsided_[i] > opt.edge_lopsidedness;
     double l[4];
     cubic_weights(-q, l);
-    row.emplace_back(static_cast<std::int32_t>(i), l[2]);  // node 0 is point i itself
+    row.push_back(plain(i, l[2]));  // node 0 is point i itself
     constexpr int node_k[3] = {-2, -1, 1};
     constexpr int node_slot[3] = {0, 1, 3};
     for (int a = 0; a < 3; ++a) {
       const double nx = node_k[a] * h * ex, ny = node_k[a] * h * ey;
-      std::size_t j = i;
-      double jx = 0.0, jy = 0.0;
-      if (opt.nodes != MaflOptions::Nodes::centre_taylor) {
-        double best = nx * nx + ny * ny;
-        for (const auto mm : nb) {
-          const auto m = static_cast<std::size_t>(mm);
-          if (!same_phase(phase, i, m)) continue;
-          double ox, oy;
-          offset(m, ox, oy);
-          const double d2 = (ox - nx) * (ox - nx) + (oy - ny) * (oy - ny);
-          if (d2 < best) {
-            best = d2;
-            j = m;
-            jx = ox;
-            jy = oy;
-          }
-        }
-      }
       if (opt.nodes == MaflOptions::Nodes::blended_taylor) {
         // Kernel-weighted blend of the expansions of the particles within blend_radius·Δr_i of
         // the node (at least the nearest one): continuous in the node position.
-        const double rb = opt.blend_radius * h;
+        const double rb = opt.blend_radius * h, rb2 = rb * rb;
         blend.clear();
         double wsum = 0.0;
         auto consider = [&](std::size_t m, double ox, double oy) {
-          const double wm = c.kernel(std::hypot(ox - nx, oy - ny), rb);
+          const double ddx = ox - nx, ddy = oy - ny;
+          if (ddx * ddx + ddy * ddy >= rb2) return;  // outside the kernel's support
+          const double wm = c.kernel(std::hypot(ddx, ddy), rb);
           if (wm <= 0.0) return;
           blend.push_back({m, ox, oy, wm});
           wsum += wm;
         };
         consider(i, 0.0, 0.0);
-        for (const auto mm : nb) {
-          const auto m = static_cast<std::size_t>(mm);
-          if (!same_phase(phase, i, m)) continue;
-          double ox, oy;
-          offset(m, ox, oy);
-          consider(m, ox, oy);
-        }
+        for (const auto& o : cand) consider(o.m, o.x, o.y);
         if (wsum > 0.0) {
-          for (const auto& b : blend) {
-            if (rec.lopsided[b.m] > opt.edge_lopsidedness) edge = true;
-            const double hb = c.spacing[b.m];
-            rec.add_value(b.m, (nx - b.ox) / hb, (ny - b.oy) / hb, l[node_slot[a]] * b.w / wsum,
-                          row);
+          for (const auto& e : blend) {
+            if (lopsided_[e.m] > opt.edge_lopsidedness) edge = true;
+            const double hb = c.spacing[e.m];
+            row.push_back(taylor(e.m, (nx - e.ox) / hb, (ny - e.oy) / hb, l[node_slot[a]] * e.w / wsum));
           }
           continue;
         }
       }
-      if (rec.lopsided[j] > opt.edge_lopsidedness) edge = true;
+      // The expansion of the particle nearest to the node (point i itself for centre_taylor).
+      std::size_t j = i;
+      double jx = 0.0, jy = 0.0;
+      if (opt.nodes != MaflOptions::Nodes::centre_taylor) {
+        double best = nx * nx + ny * ny;
+        for (const auto& o : cand) {
+          const double d2 = (o.x - nx) * (o.x - nx) + (o.y - ny) * (o.y - ny);
+          if (d2 < best) {
+            best = d2;
+            j = o.m;
+            jx = o.x;
+            jy = o.y;
+          }
+        }
+      }
+      if (lopsided_[j] > opt.edge_lopsidedness) edge = true;
       const double hj = c.spacing[j];
-      rec.add_value(j, (nx - jx) / hj, (ny - jy) / hj, l[node_slot[a]], row);
+      row.push_back(taylor(j, (nx - jx) / hj, (ny - jy) / hj, l[node_slot[a]]));
     }
     if (edge) {
       row.clear();
       const double px = -q * h * ex, py = -q * h * ey;
       const double re = opt.limiter_radius * h;
       double wsum = c.kernel(q * h, re);
-      row.emplace_back(static_cast<std::int32_t>(i), wsum);
-      for (const auto mm : nb) {
-        const auto m = static_cast<std::size_t>(mm);
-        if (!same_phase(phase, i, m)) continue;
-        double ox, oy;
-        offset(m, ox, oy);
-        const double wm = c.kernel(std::hypot(ox - px, oy - py), re);
+      row.push_back(plain(i, wsum));
+      for (const auto& o : cand) {
+        const double wm = c.kernel(std::hypot(o.x - px, o.y - py), re);
         if (wm <= 0.0) continue;
-        row.emplace_back(mm, wm);
+        row.push_back(plain(o.m, wm));
         wsum += wm;
       }
-      for (auto& e : row) e.second /= wsum;
+      for (auto& e : row) e.weight /= wsum;
     }
-    touched.clear();
-    for (const auto& e : row) {
-      const auto col = static_cast<std::size_t>(e.first);
-      if (mark[col] != i + 1) {
-        mark[col] = i + 1;
-        acc[col] = 0.0;
-        touched.push_back(e.first);
-      }
-      acc[col] += e.second;
-    }
-    std::sort(touched.begin(), touched.end());
-    row.clear();
-    for (const auto col : touched) row.emplace_back(col, acc[static_cast<std::size_t>(col)]);
 
     if (opt.limiter == MaflOptions::Limiter::departure) {
       const double px = -q * h * ex, py = -q * h * ey;
       const double r2 = opt.limiter_radius * h * opt.limiter_radius * h;
       lim.push_back(static_cast<std::int32_t>(i));
-      for (const auto mm : nb) {
-        const auto m = static_cast<std::size_t>(mm);
-        if (!same_phase(phase, i, m)) continue;
-        double ox, oy;
-        offset(m, ox, oy);
-        if ((ox - px) * (ox - px) + (oy - py) * (oy - py) <= r2) lim.push_back(mm);
-      }
+      for (const auto& o : cand)
+        if ((o.x - px) * (o.x - px) + (o.y - py) * (o.y - py) <= r2) lim.push_back(static_cast<std::int32_t>(o.m));
     } else if (opt.limiter == MaflOptions::Limiter::stencil) {
-      for (const auto& e : row) lim.push_back(e.first);
+      // Every particle the value is built from: the expansion centres and their fits' neighbours.
+      for (const auto& e : row) {
+        lim.push_back(e.b);
+        if (!e.taylor) continue;
+        const auto m = static_cast<std::size_t>(e.b);
+        lim.insert(lim.end(), fit_index_.begin() + static_cast<std::ptrdiff_t>(fit_begin_[m]),
+                   fit_index_.begin() + static_cast<std::ptrdiff_t>(fit_begin_[m] + fit_count_[m]));
+      }
     }
   }
   }
 
-  row_.assign(n + 1, 0);
+  term_row_.assign(n + 1, 0);
   lim_row_.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    row_[i + 1] = row_[i] + rows[i].size();
+    term_row_[i + 1] = term_row_[i] + rows[i].size();
     lim_row_[i + 1] = lim_row_[i] + lims[i].size();
   }
-  col_.resize(row_[n]);
-  val_.resize(row_[n]);
+  terms_.resize(term_row_[n]);
   lim_col_.resize(lim_row_[n]);
+  needs_derivative_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t e = 0; e < rows[i].size(); ++e) {
-      col_[row_[i] + e] = rows[i][e].first;
-      val_[row_[i] + e] = rows[i][e].second;
-    }
+    std::copy(rows[i].begin(), rows[i].end(), terms_.begin() + static_cast<std::ptrdiff_t>(term_row_[i]));
+    for (const auto& e : rows[i])
+      if (e.taylor) needs_derivative_[static_cast<std::size_t>(e.b)] = 1;
     std::copy(lims[i].begin(), lims[i].end(),
               lim_col_.begin() + static_cast<std::ptrdiff_t>(lim_row_[i]));
   }
+  derivative_.resize(n * kTerms);
 }
 
 void MaflConvection::apply(std::span<const double> f_old, std::span<double> f_new) const {
   const std::size_t n = size();
   if (f_old.size() != n || f_new.size() != n)
     throw std::invalid_argument("mafl: field size does not match the operator");
-  const bool limit = limiter_ != MaflOptions::Limiter::none;
   const auto nn = static_cast<std::ptrdiff_t>(n);
+  // Fitted derivatives D_b = M_b⁻¹ Σ_e w_e p_e (f_e − f_b) of the expansion centres.
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t jj = 0; jj < nn; ++jj) {
+    const auto j = static_cast<std::size_t>(jj);
+    if (!needs_derivative_[j]) continue;
+    Vec5 rhs = Vec5::Zero();
+    for (std::size_t e = fit_begin_[j]; e < fit_begin_[j] + fit_count_[j]; ++e)
+      rhs += (f_old[static_cast<std::size_t>(fit_index_[e])] - f_old[j]) * Eigen::Map<const Vec5>(&fit_wp_[e * kTerms]);
+    Eigen::Map<Vec5> d(&derivative_[j * kTerms]);
+    d = Eigen::Map<const Mat5>(&fit_inverse_[j * kTerms * kTerms]) * rhs;
+  }
+  const bool limit = limiter_ != MaflOptions::Limiter::none;
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double v = 0.0;
-    for (std::size_t e = row_[i]; e < row_[i + 1]; ++e)
-      v += val_[e] * f_old[static_cast<std::size_t>(col_[e])];
+    for (std::size_t e = term_row_[i]; e < term_row_[i + 1]; ++e) {
+      const Term& t = terms_[e];
+      const auto b = static_cast<std::size_t>(t.b);
+      double fb = f_old[b];
+      if (t.taylor) fb += Eigen::Map<const Vec5>(t.p).dot(Eigen::Map<const Vec5>(&derivative_[b * kTerms]));
+      v += t.weight * fb;
+    }
     if (limit && lim_row_[i + 1] > lim_row_[i]) {
       double lo = f_old[static_cast<std::size_t>(lim_col_[lim_row_[i]])], hi = lo;
       for (std::size_t e = lim_row_[i] + 1; e < lim_row_[i + 1]; ++e) {

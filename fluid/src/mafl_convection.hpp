@@ -22,9 +22,8 @@
 //      (max f^{n+1} ≤ max f^n and min f^{n+1} ≥ min f^n exactly, not only to round-off).
 // Differences from the method.md reconstruction: the clip there is to [f_−1, f_0], where f_−1 is
 // itself a reconstructed value that can overshoot the data; here the bound is data only, so the
-// extremum guarantee is strict. Before the limiter the scheme is linear in f, so MaflConvection
-// assembles the operator once per (geometry, u^a, Δt) as a sparse matrix and then convects any
-// number of fields (u, v, T, colour…) for the cost of a sparse mat-vec and a clip each.
+// extremum guarantee is strict. MaflConvection builds the operator once per (geometry, u^a, Δt)
+// and then convects any number of fields (u, v, T, colour…).
 //
 // Requirements on the Cloud: `neighbours` built from the same x, y with search radii of at least
 // reconstruction_ratio·Δr_i (the node search reaches 2Δr_i + the distance to the nearest particle,
@@ -79,7 +78,13 @@ struct MaflOptions {
 double mafl_max_courant(std::span<const double> spacing, std::span<const double> ua,
                         std::span<const double> va, double dt);
 
-// The assembled convection operator for one (cloud, u^a, Δt). Reusable for any number of fields.
+// The convection operator for one (cloud, u^a, Δt), reusable for any number of fields. Before the
+// limiter it is linear in f, but it is not stored as a matrix: a row would gather ~400 entries
+// (3 nodes × ~4 blended expansions × ~30 fit neighbours) for ~40 distinct columns. build() keeps
+// each point's recipe instead — the expansion centres b with their weights and basis vectors p —
+// and each particle's least-squares fit (w·p per neighbour and the inverse normal matrix);
+// apply() computes the fitted derivatives D_b = M_b⁻¹ Σ_e w_e p_e (f_e − f_b) once per particle and
+// evaluates f_b + p·D_b at the nodes.
 class MaflConvection {
  public:
   // phase: per-point phase label, or empty for a single phase. Only same-phase particles enter a
@@ -87,27 +92,41 @@ class MaflConvection {
   void build(const Cloud& cloud, std::span<const std::int32_t> phase, std::span<const double> ua,
              std::span<const double> va, double dt, const MaflOptions& options = {});
 
-  // f_new_i = clip(Σ_j A_ij f_old_j). f_new must not alias f_old.
+  // f_new_i = clip(Σ_terms w (f_b + p·D_b)). f_new must not alias f_old.
   void apply(std::span<const double> f_old, std::span<double> f_new) const;
 
-  std::size_t size() const { return row_.empty() ? 0 : row_.size() - 1; }
-  std::size_t nonzeros() const { return col_.size(); }
+  std::size_t size() const { return term_row_.empty() ? 0 : term_row_.size() - 1; }
   // Per-point Courant number of the last build.
   std::span<const double> courant() const { return courant_; }
   double max_courant() const;
 
+  // One term of a point's value: weight·f_b, plus weight·p·D_b for an expansion about b.
+  struct Term {
+    std::int32_t b;
+    bool taylor;
+    double weight;
+    double p[5];
+  };
+
  private:
+  void fit(const Cloud& c, std::span<const std::int32_t> phase, double ratio, std::size_t j);
+
   MaflOptions::Limiter limiter_ = MaflOptions::Limiter::departure;
-  // Linear part, CSR.
-  std::vector<std::size_t> row_;
-  std::vector<std::int32_t> col_;
-  std::vector<double> val_;
-  // Limiter sets, CSR (empty rows when the limiter is off).
+  // Least-squares fits per particle: neighbours (CSR), w·p per neighbour, M⁻¹ (5 × 5, zero where
+  // the fit falls back to constant; the 2 × 2 block for a linear fit), lopsidedness.
+  std::vector<std::size_t> fit_begin_, fit_count_;
+  std::vector<std::int32_t> fit_index_;
+  std::vector<double> fit_wp_, fit_inverse_, lopsided_;
+  std::vector<char> needs_derivative_;
+  mutable std::vector<double> derivative_;  // D_b of the field being applied, 5 per particle
+  // Terms per point (CSR) and the limiter sets (CSR, empty rows when the limiter is off).
+  std::vector<std::size_t> term_row_;
+  std::vector<Term> terms_;
   std::vector<std::size_t> lim_row_;
   std::vector<std::int32_t> lim_col_;
   std::vector<double> courant_;
-  // Per-point row and limiter lists of build(), reused between builds.
-  std::vector<std::vector<std::pair<std::int32_t, double>>> row_scratch_;
+  // Per-point term and limiter lists of build(), reused between builds.
+  std::vector<std::vector<Term>> row_scratch_;
   std::vector<std::vector<std::int32_t>> lim_scratch_;
 };
 
