@@ -118,15 +118,23 @@ void static_bubble_step(benchmark::State& state, double density_ratio, const std
   FluidSolver s(c);
   for (int k = 0; k < warm_up_steps; ++k) s.step(1.0e-5);
   long iters = 0, steps = 0;
+  double t_lagrangian = 0.0, t_reconfiguration = 0.0, t_convection = 0.0;
   for (auto _ : state) {
     s.step(1.0e-5);
-    iters += s.last_step().pressure_iterations;
+    const StepStats& st = s.last_step();
+    iters += st.pressure_iterations;
+    t_lagrangian += st.t_neighbours + st.t_operators + st.t_assembly + st.t_solve;
+    t_reconfiguration += st.t_reconfiguration;
+    t_convection += st.t_convection;
     ++steps;
   }
   const double np = static_cast<double>(s.particles().size());
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(np * static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["pressure_iter_per_step"] = static_cast<double>(iters) / static_cast<double>(steps);
+  // MPS-MAFL phases R and C against the Lagrangian phase (0 in "lagrangian" motion).
+  state.counters["reconfiguration_over_lagrangian"] = t_reconfiguration / t_lagrangian;
+  state.counters["convection_over_lagrangian"] = t_convection / t_lagrangian;
 }
 
 }  // namespace

@@ -69,7 +69,10 @@ TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
 // r^n; shift C = 0.2). Runs to t = 12 L/U (reported stopping at t ≈ 0.22 s with the former
 // near-wall "fixed" rule) but misses Ghia, measured (OMP_NUM_THREADS=1; max |u − u_Ghia|/U, |v − v_Ghia|/U,
 // KE(12)/KE(10) − 1), with the concentration shift (the default shift_gradient, final main):
-// C = 0.2: 3.16 %, 1.64 %, −1.2e-2 (u fails by 0.16 %, and not steady to 1e-2); before the pair
+// C = 0.2: 4.66 %, 4.84 %, 8.0e-3 since the MAFL operator is evaluated rather than assembled
+// (mafl_convection.cpp; the same operator to round-off, 1.6e-15 on a jittered two-phase cloud,
+// scratch comparison of the two builds): 3.16 %, 1.64 %, −1.2e-2 before it. The ALE cavity is not
+// steady, and a round-off change moves it by 1.5–3 %: its figure is not a converged one. Before the pair
 // guard's shared excess, C = 0.05 / 0.1 / 0.4 / 0.8: 9.0 / 4.7 / 4.8 / 54.5 % in u; at 40 × 40,
 // C = 0.2: 6.5 %, 5.9 %, 5.4e-2. With the former "number_density" shift: C = 0.2: 4.4 %, 6.0 %, −5.9e-4; C = 0.05: 19.9 %, 12.1 %, 7.5e-2 (not
 // steady); C = 0.5: 23.1 %, 9.3 %, 5.0e-3. With truncated walls and γ = 0 (the Eulerian scheme)
