@@ -30,7 +30,7 @@
 // Run on to 2000 steps (scratch copy of this test, averaged over steps 1600–2000) the ratio-100
 // 45° case holds 40.79° (sd 0.22°), but the ratio-1603.5 one drifts to 39.48° (sd 0.06°, |u|max
 // 0.30 m/s) and 39.24° over steps 3600–4000: at R0/Δr = 10 it settles 5.5–5.8° short of 45°, so
-// the case is checked at R0/Δr = 15 (the last tests: 41.46°, and 41.47° at 4000 steps). A wetting bias
+// the case is checked at R0/Δr = 15 (the last tests: 41.52°, and 40.80° at 4000 steps). A wetting bias
 // of 2–6° at R0/Δr = 10 is common to all four cases.
 // Lagrangian MPS (history; the figures before the ALE motion): 40.06°, 117.79°, 116.67° for the
 // three enabled cases; the ratio-100 45° case not steady (below).
@@ -223,9 +223,10 @@ TEST(ContactAngle, BubbleSettlesTo45DegreesAtRatio100) { expect_settles(100.0, 4
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRatio100) { expect_settles(100.0, 120.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatio) { expect_settles(0.0, 120.0); }
 // The case, ρ_l/ρ_v = 1603.5 with θ = 45°, at R0/Δr = 15 (at R0/Δr = 10 it settles to
-// 39.2–39.5°, above), over steps 1600–2000 (84 s on the shared machine). Measured: 41.46° (sd 0.02°),
-// |u|max 0.089 m/s: within 5° (41.58° over 1200–1600). The disabled one runs on to 4000 steps (148 s)
-// to show it stays: 41.47° (sd 0.01°) over 3600–4000. The wetting bias shrinks with resolution
+// 39.2–39.5°, above), over steps 1600–2000 (84 s on the shared machine). Measured: 41.52° (sd 0.03°),
+// |u|max 0.14 m/s: within 5° (41.46° before the MAFL evaluation change, a round-off change). The disabled one runs on to 4000 steps (72 s):
+// 40.80° (sd 0.03°) over 3600–4000, still within 5° but drifting slowly toward wetting (41.47°
+// before that change). The wetting bias shrinks with resolution
 // (ratio 100, 45°, at R0/Δr = 15: 42.17° over steps 1200–1600, 40.68° over 3600–4000).
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatio) { expect_settles(0.0, 45.0, 15, 2000, 1600); }
 TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatioLong) { expect_settles(0.0, 45.0, 15, 4000, 3600); }

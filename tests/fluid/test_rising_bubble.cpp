@@ -165,11 +165,11 @@ SteamRise steam_rise() {
 // cases/rising_steam_bubble.toml). The particle count × Δr² cannot change without phase change
 // (checked too: no particle changes phase).
 // Measured in ALE motion (population off, as the scene; 1 thread, 1400 steps at the capillary
-// limit, 78 s on the shared machine): centroid 2.00 → 6.15 mm, particle-mean rise velocity 0.115
-// m/s at 50 ms, Voronoi area +0.04 % at 50 ms and at most 0.45 % off over the run (at 10 ms). The
+// limit, 40 s): centroid 2.00 → 6.15 mm, particle-mean rise velocity 0.113
+// m/s at 50 ms, Voronoi area −0.04 % at 50 ms and at most 0.45 % off over the run (at 10 ms). The
 // same set-up checked at every 0.5 ms frame (scratch copy of this test): at the limit 0.455 %; with
 // half and a quarter of the capillary Δt (steps fitted to the frames) stable, 0.39 % and 0.34 %,
-// centroid 6.09 and 5.88 mm; at R/Δr = 15 (2600 steps) 0.29 %, centroid 6.28 mm.
+// centroid 6.08 and 5.86 mm; at R/Δr = 15 (2600 steps) 0.29 %, centroid 6.28 mm.
 // Lagrangian MPS (history, the motion before): at the limit centroid 6.26 mm, area within 0.85 %,
 // but NOT ROBUST: with half the capillary Δt the run stopped at 31.0 ms: a vapour particle caught in
 // the water (1–2 vapour neighbours, 10–12 liquid) climbed from 17 to 1828 Pa and from 0.9 to 18.7
