@@ -208,6 +208,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       f.near_wall = ale.text("near_wall", defaults.near_wall, {"fixed", "tangential", "shifted"});
       f.surface_shift = ale.text("surface_shift", defaults.surface_shift, {"full", "tangential"});
       f.shift_gradient = ale.text("shift_gradient", defaults.shift_gradient, {"concentration", "number_density"});
+      f.shift_scaling = ale.text("shift_scaling", defaults.shift_scaling, {"step", "flow"});
       // Point insertion and merging (fluid/src/point_population.hpp): a square lattice of the
       // target spacing has diagonal gaps of √2 Δr_t, and the halves of a split point are Δr_t/√2
       // apart, so insertion needs a ratio above √2 and merging one below 1/√2.

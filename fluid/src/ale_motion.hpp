@@ -69,7 +69,7 @@ class AleMotion {
 
   // Phase R (reconfiguration.cpp): r^{n+1} from r^n (x_n, y_n), r^L (ps) and the mode; the
   // displacement r^{n+1} − r^L is kept for output. n0: lattice number density (radius k_nd).
-  void reconfigure(const ParticleSet& ps, std::span<const double> x_n, std::span<const double> y_n,
+  void reconfigure(const ParticleSet& ps, double dt, std::span<const double> x_n, std::span<const double> y_n,
                    const Periodicity& periodicity, const Kernel& kernel, double k_nd, double n0);
 
   // Phase C (convection_phase.cpp): u, v, T of fluid points convected from the cloud at r^L
@@ -117,6 +117,7 @@ class AleMotion {
   Motion motion_;
   double shift_coefficient_, max_shift_ratio_, max_courant_, guard_ratio_;
   bool fixed_near_wall_, tangential_near_wall_, tangential_near_surface_, concentration_shift_;
+  bool flow_scaled_shift_;
   std::array<bool, 5> free_slip_;  // by Side (free_slip_sides)
   NeighbourList neighbours_;
   MaflConvection operator_;

@@ -19,6 +19,8 @@ Motion motion_mode(const FluidConfig& c) {
   if (c.shift_gradient != "concentration" && c.shift_gradient != "number_density")
     throw ConfigError("fluid: shift_gradient must be \"concentration\" or \"number_density\" (got \"" +
                       c.shift_gradient + "\")");
+  if (c.shift_scaling != "step" && c.shift_scaling != "flow")
+    throw ConfigError("fluid: shift_scaling must be \"step\" or \"flow\" (got \"" + c.shift_scaling + "\")");
   if (c.surface_shift != "full" && c.surface_shift != "tangential")
     throw ConfigError("fluid: surface_shift must be \"full\" or \"tangential\" (got \"" + c.surface_shift + "\")");
   if (c.motion == "lagrangian") return Motion::lagrangian;
@@ -37,6 +39,7 @@ AleMotion::AleMotion(const FluidConfig& c)
       tangential_near_wall_(c.near_wall == "tangential"),
       tangential_near_surface_(c.surface_shift == "tangential"),
       concentration_shift_(c.shift_gradient == "concentration"),
+      flow_scaled_shift_(c.shift_scaling == "flow"),
       free_slip_(free_slip_sides(c)) {}
 
 void AleMotion::resize(std::size_t n) {
@@ -60,12 +63,20 @@ Cloud AleMotion::cloud(const ParticleSet& ps, const Periodicity& periodicity, co
   return Cloud{ps.x, ps.y, ps.spacing, &neighbours_, periodicity, kernel};
 }
 
-void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, std::span<const double> y_n,
+void AleMotion::reconfigure(const ParticleSet& ps, double dt, std::span<const double> x_n, std::span<const double> y_n,
                             const Periodicity& periodicity, const Kernel& kernel, double k_nd, double n0) {
   const std::size_t n = ps.size();
   const Cloud c = cloud(ps, periodicity, kernel);
   if (motion_ == Motion::ale) shift_gradient(c, k_nd);
   const double g_scale = concentration_shift_ ? 1.0 : n0;  // G_i = ⟨∇n⟩/n⁰ for "number_density"
+  // "flow" scaling: the step's shift times U Δt/Δr_i (U the largest fluid speed).
+  double flow_length = 0.0;
+  if (flow_scaled_shift_) {
+    double u2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (ps.kind[i] == Kind::fluid) u2 = std::max(u2, ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]);
+    flow_length = std::sqrt(u2) * dt;
+  }
   auto is_solid = [&](std::size_t j) { return ps.kind[j] != Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -78,7 +89,8 @@ void AleMotion::reconfigure(const ParticleSet& ps, std::span<const double> x_n, 
         if (!fixed) {
           const double dr = ps.spacing[i];
           double sx = 0.0, sy = 0.0;
-          shift(i, dr, g_scale, sx, sy);
+          const double strength = flow_scaled_shift_ ? flow_length / dr : 1.0;
+          if (strength > 0.0) shift(i, dr, g_scale / strength, sx, sy);
           if (tangential_near_surface_) along_surface(ps, c, i, k_nd, sx, sy);
           if (closes_a_pair(c, i, sx, sy)) sx = sy = 0.0;
           xn = periodicity.wrap(ps.x[i] + sx);

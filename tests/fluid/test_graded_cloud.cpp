@@ -263,18 +263,29 @@ TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRe
 // |u|max 1e-6 m/s): the points drift over 1 s by at most 0.154 Δr_i with "number_density" and
 // 0.117 Δr_i with "concentration" (tolerance 0.1), at y = 20.6 and 10.5 mm, in the grading; with
 // the concentration gradient's difference 1 or ½(Δr_i + Δr_j)/Δr_i instead of Δr_j/Δr_i a point
-// left through the wall at t = 0.44 s.
-TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRestInAle) {
+// left through the wall at t = 0.44 s. The shift is applied every step whatever the flow
+// (shift_scaling "step", the default), so a resting graded cloud, which is not the shift's own
+// equilibrium, keeps being re-arranged.
+void expect_graded_layer_rests_in_ale(const std::string& scaling, double coefficient) {
   for (const char* g : {"number_density", "concentration"}) {
-    const LayerResult r = graded_layer(g, [g](FluidConfig& c) {
+    const LayerResult r = graded_layer(g, [g, scaling, coefficient](FluidConfig& c) {
       c.pressure_laplacian = "conservative";
       c.pressure_first_moment = "hydrostatic";
       c.source_relaxation = 0.0;
       c.motion = "ale";
       c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
       c.shift_gradient = g;
+      c.shift_scaling = scaling;
+      c.shift_coefficient = coefficient;
     });
     EXPECT_LT(std::abs(r.slope), 0.01) << g;
     EXPECT_LT(r.drift, 0.1) << g;
   }
+}
+TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRestInAle) { expect_graded_layer_rests_in_ale("step", 0.05); }
+// With shift_scaling "flow" (δr ∝ U_max Δt, Xu et al. 2009) the shift vanishes with the flow, so
+// the resting graded layer keeps its points. Measured (C = 1, the coefficient that matches the
+// default's strength in Hysing case 1): drift 0.000 Δr_i with either gradient, dp/dy within 1e-5.
+TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRestInAleWithFlowScaledShift) {
+  expect_graded_layer_rests_in_ale("flow", 1.0);
 }

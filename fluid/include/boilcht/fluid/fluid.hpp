@@ -306,6 +306,11 @@ struct FluidConfig {
   // (Δt = 0.005, population off): "number_density" leaves 17 % of the points with a neighbour
   // nearer than 0.7 Δr at t = 1 (as Lagrangian MPS), "concentration" none.
   std::string shift_gradient = "concentration";
+  // Strength of the "ale" shift (reconfiguration.cpp): "step" (default), δr = −C Δr_i² G_i every
+  // step, so the shift per unit time grows as 1/Δt and a fluid at rest is still re-arranged; or
+  // "flow", δr = −C (U Δt) Δr_i G_i with U the largest fluid speed of the step (Xu et al. 2009:
+  // the shift scaled by U_max Δt), a displacement per unit time independent of Δt and nil at rest.
+  std::string shift_scaling = "step";
   // "ale" rule for the fluid points within the number-density radius of a wall (reconfiguration.cpp):
   // "shifted" (default: like the bulk, shifted from r^L), "fixed" (r^{n+1} = r^n) or "tangential"
   // (the displacement from r^n loses its components along the normals of the walls in reach).
