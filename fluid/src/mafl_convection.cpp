@@ -299,7 +299,7 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
   derivative_.resize(n * kTerms);
 }
 
-void MaflConvection::apply(std::span<const double> f_old, std::span<double> f_new) const {
+void MaflConvection::apply(std::span<const double> f_old, std::span<double> f_new) {
   const std::size_t n = size();
   if (f_old.size() != n || f_new.size() != n)
     throw std::invalid_argument("mafl: field size does not match the operator");

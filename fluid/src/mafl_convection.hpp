@@ -92,8 +92,9 @@ class MaflConvection {
   void build(const Cloud& cloud, std::span<const std::int32_t> phase, std::span<const double> ua,
              std::span<const double> va, double dt, const MaflOptions& options = {});
 
-  // f_new_i = clip(Σ_terms w (f_b + p·D_b)). f_new must not alias f_old.
-  void apply(std::span<const double> f_old, std::span<double> f_new) const;
+  // f_new_i = clip(Σ_terms w (f_b + p·D_b)). f_new must not alias f_old. Not const: it fills the
+  // operator's derivative scratch.
+  void apply(std::span<const double> f_old, std::span<double> f_new);
 
   std::size_t size() const { return term_row_.empty() ? 0 : term_row_.size() - 1; }
   // Per-point Courant number of the last build.
@@ -118,7 +119,7 @@ class MaflConvection {
   std::vector<std::int32_t> fit_index_;
   std::vector<double> fit_wp_, fit_inverse_, lopsided_;
   std::vector<char> needs_derivative_;
-  mutable std::vector<double> derivative_;  // D_b of the field being applied, 5 per particle
+  std::vector<double> derivative_;  // D_b of the field being applied, 5 per particle
   // Terms per point (CSR) and the limiter sets (CSR, empty rows when the limiter is off).
   std::vector<std::size_t> term_row_;
   std::vector<Term> terms_;
