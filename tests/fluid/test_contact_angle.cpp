@@ -225,8 +225,9 @@ TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatio) { expect_settles(0.0, 1
 // The case, ρ_l/ρ_v = 1603.5 with θ = 45°, at R0/Δr = 15 (at R0/Δr = 10 it settles to
 // 39.2–39.5°, above), over steps 1600–2000 (84 s on the shared machine). Measured: 41.52° (sd 0.03°),
 // |u|max 0.14 m/s: within 5° (41.46° before the MAFL evaluation change, a round-off change). The disabled one runs on to 4000 steps (72 s):
-// 40.80° (sd 0.03°) over 3600–4000, still within 5° but drifting slowly toward wetting (41.47°
-// before that change). The wetting bias shrinks with resolution
+// 40.80° (sd 0.03°) over 3600–4000 (41.47° before that change); a scratch copy run on to 8000
+// steps reads 40.96° / 40.98° / 41.07° over steps 4800–5200 / 6000–6400 / 7600–8000: it has
+// settled near 41°, within 5°. The wetting bias shrinks with resolution
 // (ratio 100, 45°, at R0/Δr = 15: 42.17° over steps 1200–1600, 40.68° over 3600–4000).
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatio) { expect_settles(0.0, 45.0, 15, 2000, 1600); }
 TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatioLong) { expect_settles(0.0, 45.0, 15, 4000, 3600); }
