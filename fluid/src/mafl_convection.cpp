@@ -61,10 +61,12 @@ void MaflConvection::fit(const Cloud& c, std::span<const std::int32_t> phase, do
   for_each_pair(c, ratio, j, [&](std::size_t o) { return same_phase(phase, j, o); },
                 [&](const Pair& pr) {
                   const Vec5 p = basis(pr.dx / h, pr.dy / h);
-                  m.noalias() += pr.w * p * p.transpose();
                   fit_index_[b + k] = static_cast<std::int32_t>(pr.j);
                   Eigen::Map<Vec5> wp(&fit_wp_[(b + k) * kTerms]);
                   wp = pr.w * p;
+                  // M += (w p) pᵀ, lower triangle only: LDLT reads no other part.
+                  for (int col = 0; col < kTerms; ++col)
+                    for (int row = col; row < kTerms; ++row) m(row, col) += wp(row) * p(col);
                   ++k;
                 });
   fit_count_[j] = k;
@@ -89,8 +91,8 @@ void MaflConvection::fit(const Cloud& c, std::span<const std::int32_t> phase, do
     inverse = ldlt.solve(Mat5::Identity());
     return;
   }
-  // Linear fit: the (d_x, d_y) block of M.
-  const Eigen::Matrix2d m1 = m.topLeftCorner<2, 2>();
+  // Linear fit: the (d_x, d_y) block of M, from its lower triangle.
+  const Eigen::Matrix2d m1 = m.topLeftCorner<2, 2>().selfadjointView<Eigen::Lower>();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig1(m1, Eigen::EigenvaluesOnly);
   const auto& ev1 = eig1.eigenvalues();
   if (ev1(1) > 0.0 && ev1(0) > min_rcond * ev1(1)) inverse.topLeftCorner<2, 2>() = m1.inverse();
