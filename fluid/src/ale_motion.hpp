@@ -102,7 +102,7 @@ class AleMotion {
   // near-wall rule applied to a candidate position (xn, yn) of a point that was at (xo, yo).
   // G_i of the shift, times g_scale, in gnx_, gny_ (FluidConfig::shift_gradient).
   void shift_gradient(const Cloud& c, double k_nd);
-  void shift(std::size_t i, double dr, double g_scale, double& sx, double& sy) const;
+  void shift(std::size_t i, double dr, double g_scale, double strength, double& sx, double& sy) const;
   bool closes_a_pair(const Cloud& c, std::size_t i, double sx, double sy) const;
   void along_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
                      double& sy) const;

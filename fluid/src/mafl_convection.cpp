@@ -6,7 +6,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <utility>
 
 namespace boilcht::fluid {
 
@@ -153,9 +152,11 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
   };
   std::vector<Offset> cand;
   auto plain = [](std::size_t m, double w) { return Term{static_cast<std::int32_t>(m), false, w, {}}; };
-  // weight·(expansion about m at the scaled offset (dx, dy)).
+  // weight·(expansion about m at the scaled offset (dx, dy)): the fit's basis there.
   auto taylor = [](std::size_t m, double dx, double dy, double w) {
-    return Term{static_cast<std::int32_t>(m), true, w, {dx, dy, 0.5 * dx * dx, dx * dy, 0.5 * dy * dy}};
+    Term t{static_cast<std::int32_t>(m), true, w, {}};
+    Eigen::Map<Vec5>(t.p) = basis(dx, dy);
+    return t;
   };
 #pragma omp for schedule(static)
   for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {

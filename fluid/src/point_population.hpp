@@ -126,9 +126,11 @@ class PointPopulation {
   FluidConfig::SpacingField field_;
   double spacing_m_;
   Rect domain_;
-  std::vector<double> target_, score_;  // Δr_t; per-point candidate score (find_merges / find_splits)
+  std::vector<double> target_, score_;  // Δr_t; per-point widest gap / Δr_t (find_splits)
   std::vector<double> gx_, gy_;          // per-point split direction (find_splits)
-  std::vector<std::int64_t> choice_;     // per-point candidate: partner index or sector, −1 for none
+  // Per-point candidate, −1 for none: the widest gap's sector (find_splits), or the first
+  // partner found, marking a point whose pairs find_merges then collects.
+  std::vector<std::int64_t> choice_;
   std::vector<std::uint8_t> used_, dead_;
   std::vector<Merge> merges_;
   std::vector<Split> splits_;

@@ -70,13 +70,7 @@ void AleMotion::reconfigure(const ParticleSet& ps, double dt, std::span<const do
   if (motion_ == Motion::ale) shift_gradient(c, k_nd);
   const double g_scale = concentration_shift_ ? 1.0 : n0;  // G_i = ⟨∇n⟩/n⁰ for "number_density"
   // "flow" scaling: the step's shift times U Δt/Δr_i (U the largest fluid speed).
-  double flow_length = 0.0;
-  if (flow_scaled_shift_) {
-    double u2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-      if (ps.kind[i] == Kind::fluid) u2 = std::max(u2, ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]);
-    flow_length = std::sqrt(u2) * dt;
-  }
+  const double flow_length = flow_scaled_shift_ ? largest_fluid_speed(ps) * dt : 0.0;
   auto is_solid = [&](std::size_t j) { return ps.kind[j] != Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -89,8 +83,7 @@ void AleMotion::reconfigure(const ParticleSet& ps, double dt, std::span<const do
         if (!fixed) {
           const double dr = ps.spacing[i];
           double sx = 0.0, sy = 0.0;
-          const double strength = flow_scaled_shift_ ? flow_length / dr : 1.0;
-          if (strength > 0.0) shift(i, dr, g_scale / strength, sx, sy);
+          shift(i, dr, g_scale, flow_scaled_shift_ ? flow_length / dr : 1.0, sx, sy);
           if (tangential_near_surface_) along_surface(ps, c, i, k_nd, sx, sy);
           if (closes_a_pair(c, i, sx, sy)) sx = sy = 0.0;
           xn = periodicity.wrap(ps.x[i] + sx);
@@ -131,11 +124,16 @@ void AleMotion::shift_gradient(const Cloud& c, double k_nd) {
   }
 }
 
-void AleMotion::shift(std::size_t i, double dr, double g_scale, double& sx, double& sy) const {
+void AleMotion::shift(std::size_t i, double dr, double g_scale, double strength, double& sx,
+                      double& sy) const {
   // Shift toward uniform spacing (method.md §3 R; particle shifting, Xu et al. 2009):
-  // δr = −C Δr² G_i (G_i from shift_gradient), capped so that q = |δr|/Δr ≤ max_shift_ratio.
-  sx = -shift_coefficient_ * dr * dr * gnx_[i] / g_scale;
-  sy = -shift_coefficient_ * dr * dr * gny_[i] / g_scale;
+  // δr = −C s Δr² G_i (G_i from shift_gradient, s = strength: 1, or U Δt/Δr for "flow"), capped
+  // so that q = |δr|/Δr ≤ max_shift_ratio.
+  sx = sy = 0.0;
+  if (!(strength > 0.0)) return;
+  const double scale = g_scale / strength;  // one divisor: "step" (s = 1) keeps its arithmetic
+  sx = -shift_coefficient_ * dr * dr * gnx_[i] / scale;
+  sy = -shift_coefficient_ * dr * dr * gny_[i] / scale;
   const double s = std::hypot(sx, sy), cap = max_shift_ratio_ * dr;
   if (s > cap) {
     sx *= cap / s;

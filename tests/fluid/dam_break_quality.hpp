@@ -6,7 +6,7 @@
 // the fluid points off the free surface. Until the ALE population review this sum used
 // w = r_e/r − 1 (the "standard" kernel) against the seed kernel's n⁰: a lattice read +0.07, and a
 // single pair at 0.52 Δr_t gave +0.45 where the solver's own n at r* read −0.02 (Lagrangian dam
-// break, T = 1.43); that reading is kept as nd_*_standard for comparison.
+// break, T = 1.43); the test comments give that reading in brackets, as history.
 #pragma once
 
 #include <algorithm>
@@ -37,7 +37,6 @@ struct QualityTrace {
   std::string failure;          // empty when the run reached T = 3
   double min_distance = std::numeric_limits<double>::infinity();  // min over the run, / Δr_t
   double nd_low = 0.0, nd_high = 0.0;  // min / max over the run of n_i/n⁰ − 1 (off the surface)
-  double nd_low_standard = 0.0, nd_high_standard = 0.0;  // the same with w = r_e/r − 1 (former measure)
   double mass_change = 0.0;     // |M − M₀|/M₀ at the end
   std::size_t inserted = 0, merged = 0;
   // Where and when the smallest distance and the largest n occurred (T, x/a, y/a; surface pair?).
@@ -56,7 +55,7 @@ inline void sample(const FluidSolver& s, const FluidConfig& c, NeighbourList& nl
   nl.build(ps.x, ps.y, radius, none);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    double n = 0.0, n_standard = 0.0;
+    double n = 0.0;
     for (const auto jj : nl.of(i)) {
       const auto j = static_cast<std::size_t>(jj);
       const double r = std::hypot(ps.x[j] - ps.x[i], ps.y[j] - ps.y[i]);
@@ -68,11 +67,8 @@ inline void sample(const FluidSolver& s, const FluidConfig& c, NeighbourList& nl
         q.min_on_surface = ps.free_surface[i] != 0 || ps.free_surface[j] != 0;
       }
       if (j != i) n += kernel(r, re);  // method.md §2
-      if (r < re && r > 0.0) n_standard += re / r - 1.0;
     }
     if (ps.free_surface[i]) continue;
-    q.nd_low_standard = std::min(q.nd_low_standard, n_standard / n0 - 1.0);
-    q.nd_high_standard = std::max(q.nd_high_standard, n_standard / n0 - 1.0);
     q.nd_low = std::min(q.nd_low, n / n0 - 1.0);
     if (n / n0 - 1.0 > q.nd_high) {
       q.nd_high = n / n0 - 1.0;
@@ -107,7 +103,6 @@ inline QualityTrace dam_break_quality(const FluidConfig& c) {
               c.motion.c_str(), q.t_reached, q.failure.empty() ? "" : (" (" + q.failure + ")").c_str(), q.min_distance,
               q.nd_low, q.nd_high, q.inserted, q.merged, q.mass_change);
   const double sc = std::sqrt(2.0 * 9.80665 / kDamA);
-  std::printf("  former measure (w = r_e/r - 1): n/n0 - 1 in [%.3f, %.3f]\n", q.nd_low_standard, q.nd_high_standard);
   std::printf("  smallest distance at T = %.3f, (x, y)/a = (%.2f, %.2f)%s; largest n at T = %.3f, (x, y)/a = (%.2f, %.2f)\n",
               q.min_at_t * sc, q.min_at_x, q.min_at_y, q.min_on_surface ? ", a free-surface pair" : "",
               q.high_at_t * sc, q.high_at_x, q.high_at_y);

@@ -11,7 +11,6 @@
 #include <string>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "largest_speed.hpp"
 #include "two_phase_blocks.hpp"
 #include "vapour_area.hpp"
 

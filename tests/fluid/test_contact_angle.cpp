@@ -91,7 +91,6 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "largest_speed.hpp"
 #include "two_phase_blocks.hpp"
 
 using namespace boilcht::fluid;
@@ -199,7 +198,7 @@ SessileResult sessile_bubble(double vapour_density, double theta_deg, double dr,
   }
   r.mean_deg = sum / samples;
   r.sd_deg = std::sqrt(std::max(0.0, sum2 / samples - r.mean_deg * r.mean_deg));
-  r.umax_m_s = boilcht::fluid::testing::largest_fluid_speed(p);
+  r.umax_m_s = boilcht::fluid::largest_fluid_speed(p);
   r.vapour1 = vapour_count(p);
   return r;
 }

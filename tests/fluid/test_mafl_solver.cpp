@@ -137,17 +137,32 @@ TEST(MaflSolver, RejectsBadMotionConfiguration) {
 // the sampled n field hardly sees the pair (both ends have nearly the same high n). (The pressure
 // separates the pair in either case over later steps.)
 namespace {
-double shift_opening_the_pair(const std::string& shift_gradient) {
+struct PairShift {
+  double opening;    // phase-R opening of the pair in one step, / Δr
+  double speed_m_s;  // largest fluid speed after the step
+};
+// The set-up above; with velocity_x_m_s > 0 the box is periodic in x (free-slip bottom and top)
+// and the whole fluid moves at that speed.
+PairShift shift_of_the_pair(const std::string& shift_gradient, const std::string& shift_scaling,
+                            double shift_coefficient, double velocity_x_m_s) {
   FluidConfig c;
   c.domain = {0.0, 0.0, 0.012, 0.012};
-  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.blocks.push_back({c.domain, 293.15, 0.0, 0.0});
+  c.bottom.present = c.top.present = true;
+  if (velocity_x_m_s > 0.0) {
+    c.periodic_x = true;
+    c.bottom.kind = c.top.kind = WallKind::free_slip;
+  } else {
+    c.left.present = c.right.present = true;
+  }
+  c.blocks.push_back({c.domain, 293.15, velocity_x_m_s, 0.0});
   c.spacing_m = 1.0e-3;
   c.gravity_y_m_s2 = 0.0;
   c.free_surface_detection = false;
   c.motion = "ale";
   c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
   c.shift_gradient = shift_gradient;
+  c.shift_scaling = shift_scaling;
+  c.shift_coefficient = shift_coefficient;
   c.threads = 1;
   FluidSolver s(c);
   FluidCheckpoint cp = s.checkpoint();
@@ -166,7 +181,11 @@ double shift_opening_the_pair(const std::string& shift_gradient) {
   p.x[a] = p.x[b] - 0.55 * c.spacing_m;
   s.restore(cp);
   s.step(1.0e-4);
-  return (s.displacement_x_m()[b] - s.displacement_x_m()[a]) / c.spacing_m;
+  return {(s.displacement_x_m()[b] - s.displacement_x_m()[a]) / c.spacing_m,
+          largest_fluid_speed(s.particles())};
+}
+double shift_opening_the_pair(const std::string& shift_gradient) {
+  return shift_of_the_pair(shift_gradient, "step", FluidConfig{}.shift_coefficient, 0.0).opening;
 }
 }  // namespace
 
@@ -177,4 +196,24 @@ TEST(MaflSolver, ConcentrationShiftOpensAClosePairTheNumberDensityShiftHardly) {
               conc, nd);
   EXPECT_GT(conc, 0.02);
   EXPECT_GT(conc, 5.0 * std::abs(nd));
+}
+
+// shift_scaling "flow" (δr = −C (U Δt) Δr G, U the step's largest fluid speed): the same close
+// pair, Δt = 1e-4 s, Δr = 1 mm, in a fluid moving at 0.5 m/s (periodic in x, free-slip bottom and
+// top). The flow-scaled shift must be the per-step one times (U Δt/Δr)(C_flow/C_step). U is read
+// after the step (0.6295 m/s: the pair's repulsion adds to the 0.5), which is the speed phase R
+// used to 1e-4 here. Measured: ratio 1.2591 against 1.2591. In the resting box the same reading
+// gives 0.8237 against 0.8132 (U = 0.41 m/s, the pair's own repulsion, changed more by the
+// convection), so it is not asserted. A fluid wholly at rest is not shifted:
+// GradedCloud.*WithFlowScaledShift.
+TEST(MaflSolver, FlowScaledShiftIsThePerStepShiftTimesTheFlowCourantNumber) {
+  const double dt = 1.0e-4, dr = 1.0e-3, u = 0.5, c_step = FluidConfig{}.shift_coefficient, c_flow = 1.0;
+  const PairShift step = shift_of_the_pair("concentration", "step", c_step, u);
+  const PairShift flow = shift_of_the_pair("concentration", "flow", c_flow, u);
+  const double expected = flow.speed_m_s * dt / dr * c_flow / c_step;
+  std::printf("pair opening, fluid at %.2f m/s: step %.5f dr, flow %.5f dr (ratio %.4f, expected %.4f from "
+              "U = %.4f m/s)\n", u, step.opening, flow.opening, flow.opening / step.opening, expected,
+              flow.speed_m_s);
+  EXPECT_GT(step.opening, 0.02);
+  EXPECT_NEAR(flow.opening / step.opening, expected, 0.005 * expected);
 }

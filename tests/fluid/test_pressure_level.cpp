@@ -19,7 +19,6 @@
 
 #include "boilcht/fluid/fluid.hpp"
 #include "hysing_bubble.hpp"
-#include "largest_speed.hpp"
 #include "vapour_area.hpp"
 
 using namespace boilcht::fluid;
@@ -86,7 +85,7 @@ double speed_after_resolved_acoustics(const std::string& density_error) {
   c.density_error = density_error;
   FluidSolver s(c);
   for (int k = 0; k < 120; ++k) s.step(4.2e-4);
-  return boilcht::fluid::testing::largest_fluid_speed(s.particles());
+  return boilcht::fluid::largest_fluid_speed(s.particles());
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // the kernel support. Units are SI, 2-D (per metre of depth).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -60,5 +62,13 @@ struct ParticleSet {
     f(wall_normal_x), f(wall_normal_y), f(wall_depth), f(wall_u), f(wall_v);
   }
 };
+
+// The largest speed |u| over the fluid particles (walls and dummies left out), m/s.
+inline double largest_fluid_speed(const ParticleSet& p) {
+  double umax = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid) umax = std::max(umax, std::hypot(p.u[i], p.v[i]));
+  return umax;
+}
 
 }  // namespace boilcht::fluid
