@@ -35,11 +35,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   corrected_gradient = cfg.pressure_gradient == "corrected";
   surface_both = cfg.surface_rule == "both";
   free_slip_side = free_slip_sides(cfg);
-  if (cfg.threads > 0) {
-#ifdef _OPENMP
-    omp_set_num_threads(cfg.threads);
-#endif
-  }
+  use_own_threads();
   ps = build_particles(cfg);
   if (ale.motion() == Motion::ale) put_solids_first();
   periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
@@ -93,7 +89,16 @@ void FluidSolver::Impl::put_solids_first() {
   remap(ps, order);
 }
 
+// OpenMP's thread count is per calling thread, not per solver: a solver with another count built
+// or stepped in between (a benchmark's warm-up, a second scene) must not change this one's.
+void FluidSolver::Impl::use_own_threads() const {
+#ifdef _OPENMP
+  if (cfg.threads > 0) omp_set_num_threads(cfg.threads);
+#endif
+}
+
 void FluidSolver::Impl::step(double dt) {
+  use_own_threads();
   check_time_step(dt);
   stats = StepStats{};
   stats.dt_s = dt;

@@ -86,6 +86,7 @@ struct FluidSolver::Impl {
   void size_work_arrays();
   void put_solids_first();
   void step(double dt);
+  void use_own_threads() const;
 
   static double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -74,14 +74,20 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   // At r*, where the number density was computed: its pair lists of either radius.
   const Cloud c_nd = nd_cloud(), c = cloud(lap_pairs);
   const std::size_t n = ps.size();
-  // Unknowns: fluid and wall particles off the free surface, numbered in particle order.
+  // Rows: every fluid and wall particle, numbered in particle order. A free-surface particle's
+  // row is P_i = 0 (identity, b_i = 0, no column elsewhere), so the system's size is the particle
+  // count's, not the surface's: a dam break's surface count changed every 2.7 steps (measured at
+  // 20k), and each change forced a new AMG hierarchy that amg_setup_interval meant to keep.
   std::int32_t m = 0;
+  std::size_t interior = 0;
   bool closed = true;  // no P = 0 particle fixes the level
   for (std::size_t i = 0; i < n; ++i) {
-    unknown[i] = (ps.kind[i] != Kind::dummy && !ps.free_surface[i]) ? m++ : -1;
-    if (ps.kind[i] != Kind::dummy && ps.free_surface[i]) closed = false;
+    unknown[i] = ps.kind[i] != Kind::dummy ? m++ : -1;
+    if (unknown[i] >= 0 && ps.free_surface[i]) closed = false;
+    if (unknown[i] >= 0 && !ps.free_surface[i]) ++interior;
   }
-  stats.pressure_unknowns = static_cast<std::size_t>(m);
+  auto solved = [&](std::size_t j) { return unknown[j] >= 0 && !ps.free_surface[j]; };
+  stats.pressure_unknowns = interior;
   // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
   auto uu = [&](std::size_t j) { return u_star[j]; };
   auto vv = [&](std::size_t j) { return v_star[j]; };
@@ -89,7 +95,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   auto div_from = [&](std::size_t j) { return !neu || ps.kind[j] == Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    div[i] = unknown[i] >= 0 && !(neu && ps.kind[i] == Kind::wall)
+    div[i] = solved(i) && !(neu && ps.kind[i] == Kind::wall)
                  ? divergence_at(c_nd, k_nd, i, u_star[i], v_star[i], ps.number_density[i], div_from,
                                  uu, vv)
                  : 0.0;
@@ -101,7 +107,8 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   for (std::size_t i = 0; i < n; ++i)
     if (unknown[i] >= 0)
       row_slot[static_cast<std::size_t>(unknown[i]) + 1] =
-          row_slot[static_cast<std::size_t>(unknown[i])] + static_cast<std::int64_t>(lap_pairs.of(i).size()) + 1;
+          row_slot[static_cast<std::size_t>(unknown[i])] +
+          (solved(i) ? static_cast<std::int64_t>(lap_pairs.of(i).size()) + 1 : 1);
   slot_col.resize(static_cast<std::size_t>(row_slot[static_cast<std::size_t>(m)]));
   slot_val.resize(slot_col.size());
   row_nnz.resize(static_cast<std::size_t>(m));
@@ -117,6 +124,15 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     if (r < 0) continue;
     int* inner = slot_col.data();
     double* val = slot_val.data();
+    if (!solved(i)) {  // free surface: P_i = 0
+      const std::int64_t at = row_slot[static_cast<std::size_t>(r)];
+      inner[at] = r;
+      val[at] = 1.0;
+      row_nnz[static_cast<std::size_t>(r)] = 1;
+      rhs[r] = 0.0;
+      sol[r] = 0.0;
+      continue;
+    }
     // "conservative": row i times V_i = Δr_i², pair weight ½(V_i N_i + V_j N_j).
     const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
     const std::span<const double> pair_norm = conservative ? std::span<const double>(heat_norm)
@@ -138,8 +154,8 @@ void FluidSolver::Impl::solve_pressure(double dt) {
       if (first_moment) ghost -= hydro();
       diag += a;
       if (two_phase) ghost -= a * capillary_jump(i, p.j);  // 0 with one phase
+      if (!solved(p.j)) return;  // P_j = 0 on the free surface
       const std::int32_t col = unknown[p.j];
-      if (col < 0) return;
       if (diag_pos < 0 && col > r) diag_pos = pos++;
       inner[pos] = col;
       val[pos] = -a;
@@ -193,7 +209,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   const bool clamp = cfg.clamp_negative_pressure;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    ps.pressure[i] = unknown[i] >= 0 ? (clamp ? std::max(sol[unknown[i]], 0.0) : sol[unknown[i]]) : 0.0;
+    ps.pressure[i] = solved(i) ? (clamp ? std::max(sol[unknown[i]], 0.0) : sol[unknown[i]]) : 0.0;
 }
 
 }  // namespace boilcht::fluid
