@@ -29,7 +29,8 @@ FluidFailure::FluidFailure(const std::string& what, std::ptrdiff_t particle, dou
       particle_(particle), x_(x_m), y_(y_m), time_(time_s) {}
 
 FluidSolver::Impl::Impl(const FluidConfig& c)
-    : cfg(c), kernel(make_kernel(c.kernel)), k_nd(c.re_number_density), k_lap(c.re_laplacian) {
+    : cfg(c), kernel(make_kernel(c.kernel)), k_nd(c.re_number_density), k_lap(c.re_laplacian),
+      k_src(c.re_source_density) {
   validate(cfg);
   neumann_walls = cfg.wall_pressure == "neumann";
   corrected_gradient = cfg.pressure_gradient == "corrected";
@@ -46,6 +47,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   linear_solver->set_setup_interval(cfg.amg_setup_interval);
   lat_nd = lattice_values(kernel, k_nd);
   lat_lap = lattice_values(kernel, k_lap);
+  lat_src = lattice_values(kernel, k_src);
   const std::size_t n = ps.size();
   wall_heat.assign(n, 0.0);
   size_work_arrays();
@@ -56,7 +58,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   search();
   compute_number_density();
   const bool initial = cfg.source_reference == "initial";
-  for (std::size_t i = 0; i < n; ++i) ps.reference_number_density[i] = initial ? ps.number_density[i] : lat_nd.n0;
+  for (std::size_t i = 0; i < n; ++i) ps.reference_number_density[i] = initial ? source_density[i] : lat_src.n0;
   detect_free_surface();
   detect_interface();
 }
@@ -66,7 +68,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
 void FluidSolver::Impl::size_work_arrays() {
   const std::size_t n = ps.size();
   for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                  &div, &asym, &du, &dv, &jump_curvature, &stress_x, &stress_y})
+                  &div, &asym, &source_density, &du, &dv, &jump_curvature, &stress_x, &stress_y})
     a->assign(n, 0.0);
   wall_heat.resize(n, 0.0);
   unknown.assign(n, -1);

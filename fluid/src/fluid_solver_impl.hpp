@@ -43,8 +43,8 @@ struct FluidSolver::Impl {
   std::vector<double> nd_weight;
   bool nd_weights_valid = false;
   std::unique_ptr<PressureLinearSolver> linear_solver;
-  double k_nd, k_lap, skin_ratio = 0.5;
-  LatticeValues lat_nd, lat_lap;
+  double k_nd, k_lap, k_src, skin_ratio = 0.5;
+  LatticeValues lat_nd, lat_lap, lat_src;
   double time = 0.0;
   StepStats stats;
   bool neumann_walls = false;  // cfg.wall_pressure == "neumann"
@@ -60,6 +60,7 @@ struct FluidSolver::Impl {
   // Work arrays (length N).
   std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
   std::vector<double> x0, y0, u_star, v_star, div, asym;
+  std::vector<double> source_density;  // n*_i at r_e = re_source_density (the γ source's)
   std::vector<double> wall_heat, du, dv, jump_curvature;
   std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
   std::vector<std::int32_t> unknown;

@@ -10,7 +10,7 @@ namespace {
 
 // The sums of one particle's pass.
 struct PairSums {
-  double nd = 0.0, ax = 0.0, ay = 0.0, nl = 0.0, num = 0.0;
+  double nd = 0.0, src = 0.0, ax = 0.0, ay = 0.0, nl = 0.0, num = 0.0;
   std::size_t len_nd = 0, len_lap = 0;
 };
 
@@ -21,7 +21,7 @@ struct PairSums {
 // stores alone.
 template <bool Periodic, bool NdSums, bool LapSums>
 void sum_pairs(const Cloud& c, std::span<const std::int32_t> list, std::size_t i, double k_nd,
-               double k_lap, std::int32_t* to_nd, std::int32_t* to_lap, double* w_nd, PairSums& s) {
+               double k_lap, double k_src, std::int32_t* to_nd, std::int32_t* to_lap, double* w_nd, PairSums& s) {
   const double xi = c.x[i], yi = c.y[i], si = c.spacing[i];
   std::size_t len_nd = 0, len_lap = 0;
   for (const auto jj : list) {
@@ -46,6 +46,8 @@ void sum_pairs(const Cloud& c, std::span<const std::int32_t> list, std::size_t i
           s.nd += w;
           s.ax += dx * w;
           s.ay += dy * w;
+          // The γ source's n (k_src ≤ k_nd, so within this pair list); the same w at k_src = k_nd.
+          s.src += k_src == k_nd ? w : c.kernel(r, pair_radius(k_src, si, c.spacing[j]));
         }
       }
       if (sum_lap) {
@@ -83,12 +85,13 @@ void FluidSolver::Impl::compute_number_density(bool nd_read) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       PairSums s;
-      sum_pairs<P, N, L>(c, neighbours.of(i), i, k_nd, k_lap, nd_pairs.slot(i), lap_pairs.slot(i),
+      sum_pairs<P, N, L>(c, neighbours.of(i), i, k_nd, k_lap, k_src, nd_pairs.slot(i), lap_pairs.slot(i),
                          N ? nd_weight.data() + nd_pairs.first(i) : nullptr, s);
       nd_pairs.set_length(i, s.len_nd);
       lap_pairs.set_length(i, s.len_lap);
       if (N) {
         ps.number_density[i] = s.nd;
+        source_density[i] = s.src;
         asym[i] = std::sqrt(s.ax * s.ax + s.ay * s.ay) / (lat_nd.n0 * ps.spacing[i]);
       }
       if (L) {

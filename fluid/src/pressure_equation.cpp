@@ -32,7 +32,7 @@ double FluidSolver::Impl::bulk_modulus(std::size_t i) const {
 // (in that order, so that "reference" is bit for bit the former (n* − n⁰)/(n⁰Δt²)).
 double FluidSolver::Impl::density_error(std::size_t i) const {
   const double n0i = ps.reference_number_density[i];
-  const double dn = ps.number_density[i] - n0i;
+  const double dn = source_density[i] - n0i;
   if (!eos_density_error) return dn;
   return dn - n0i * ps.pressure[i] / bulk_modulus(i);
 }

@@ -141,8 +141,9 @@ HydroResult hydro_measure(const FluidSolver& s, const FluidConfig& c, const std:
 // 32 /s ≈ 0.7 sqrt(|g|/Δr)) and a particle leaves the domain at t ≈ 0.95 s.
 // The resting column of width kHydroW and height kHydroH, settled for 0.3 s, then measured over
 // 1 s from the settled positions (constant Δt: a shortened last step biases dp/dy).
-static HydroResult settle_and_measure(bool side_walls, double& umax) {
+static HydroResult settle_and_measure(bool side_walls, double& umax, double re_source_density = FluidConfig{}.re_source_density) {
   FluidConfig c;
+  c.re_source_density = re_source_density;
   c.domain = {0.0, 0.0, kHydroW, 0.3};
   c.periodic_x = !side_walls;
   c.bottom.present = true;
@@ -188,7 +189,11 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
 //     moves from −2.0 % to −5.2 % of the a/Δr = 40 one at T = 2.95 and the ALE dam break's smallest
 //     spacing from 0.189 to 0.125 Δr_t; the same for the dummies failed the dam-break convergence
 //     (3.6 % against 2 %).
-//  2. A slow compaction of the resting lattice, not tied to the walls: the top rows sink with a
+//  2. (Now understood: a linear instability of the γ source, 2 % growth per step on the resting
+//     lattice, from the r = 2Δr shell of its number density; test_linear_stability.cpp. With
+//     re_source_density = 2.0 it is gone and the tank drifts 0.099 Δr at 5 mm, 0.156 Δr at
+//     2.5 mm, all in the corner particles of cause 1: HydrostaticColumnWithTheSource... below.)
+//     A slow compaction of the resting lattice, not tied to the walls: the top rows sink with a
 //     zig-zag (2Δr checkerboard) of the columns growing exponentially (2.5 mm: the top 20 rows sink
 //     0.1–0.25 Δr, KE 4e-5 J/m at 1.3 s). The periodic layer does the same once its symmetry is
 //     broken (1e-3 Δr random x offsets at the start: drift 0.022 Δr at 5 mm, 0.199 Δr at 2.5 mm).
@@ -224,6 +229,18 @@ TEST(FluidVerification, DISABLED_HydrostaticColumn) {
   const HydroResult r = settle_and_measure(true, umax);
   std::printf("hydrostatic tank: dp/dy / (rho g) - 1 = %+.5f (tol 0.01), drift over 1 s from t = 0.3 s "
               "%.3f dr (tol 0.1)\n", r.slope_rel, r.drift_dr);
+  EXPECT_LT(std::abs(r.slope_rel), 0.01);
+  EXPECT_LT(r.drift_dr, 0.1);
+}
+
+// The same tank with the γ source's number density at r_e = 2.0 Δr (re_source_density), where
+// the resting lattice is neutrally stable (test_linear_stability: largest amplification per step
+// 1.0013 against 1.0187 at 2.1).
+TEST(FluidVerification, HydrostaticColumnWithTheSourceRadiusOnTheSecondShell) {
+  double umax = 0.0;
+  const HydroResult r = settle_and_measure(true, umax, 2.0);
+  std::printf("hydrostatic tank, re_source_density 2.0: dp/dy / (rho g) - 1 = %+.5f (tol 0.01), drift "
+              "over 1 s from t = 0.3 s %.3f dr (tol 0.1), |u|max %.2e m/s\n", r.slope_rel, r.drift_dr, umax);
   EXPECT_LT(std::abs(r.slope_rel), 0.01);
   EXPECT_LT(r.drift_dr, 0.1);
 }

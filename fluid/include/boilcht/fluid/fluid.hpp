@@ -123,6 +123,17 @@ struct FluidConfig {
   } spacing_field;
   std::string kernel = "seed";        // "seed" (eq. 5, piecewise quadratic) | "standard" (r_e/r − 1)
   double re_number_density = 2.1;     // r_e/Δr for n_i, surface detection, gradient, divergence
+  // r_e/Δr of the number density n*_i that the γ source of the pressure equation corrects (and of
+  // its n⁰), at most re_number_density. 2.0 puts the lattice's r = 2Δr shell on the kernel's edge,
+  // where the seed kernel's w and w' both vanish. At 2.1 that shell enters n with a weight of
+  // 0.009 but a slope w' of −0.18/Δr, so the γ source reacts to grid-scale displacements that the
+  // gradient and divergence (weight w/r² = 0.002 there) hardly see, with the opposite sign for
+  // some wave numbers: the resting lattice grew by 2 % a step (largest eigenvalue of the
+  // linearised step 1.0187, closed box at rest, test_linear_stability; von Neumann analysis of
+  // the step on the square lattice 1.0227 at k = (0.78, 1.0) π/Δr, and 1.000000 with 2.0 for
+  // γ = 0.1–0.4). Growth per step, so the smaller Δt, the faster in time (hydrostatic tank,
+  // Δr = 2.5 mm: drift 0.52 / 1.16 / 14.5 Δr at 1, ½, ¼ of its Δt with 2.1).
+  double re_source_density = 2.1;
   double re_laplacian = 3.1;          // r_e/Δr for the Laplacians (viscosity, PPE, conduction)
   // Laplacian normalisation 2d/(λ n): "reference" uses the lattice n⁰, λ⁰ (scaled by Δr²; the
   // standard MPS choice), "local" the per-particle n_i, λ_i of eq. 10 (the seed's choice).
@@ -176,14 +187,15 @@ struct FluidConfig {
   std::string pressure_solver = "amg_cg";
   double pressure_tolerance = 1.0e-8;  // relative residual |b − AP|/|b|
   int pressure_max_iterations = 2000;
-  // "amg_cg": solves one AMG hierarchy serves before it is rebuilt (also rebuilt when the unknown
-  // count changes, and when a solve on a kept one fails). 1: a new one every solve, the result
-  // of a step depends on its matrix only. Above 1 results differ within pressure_tolerance, and a
+  // "amg_cg": solves one AMG hierarchy serves before it is rebuilt (also rebuilt when the system's
+  // size changes — free-surface particles keep an identity row, so only a population change does
+  // — and when a solve on a kept one fails). 1: a new one every solve, the result of a step
+  // depends on its matrix only. Above 1 results differ within pressure_tolerance, and a
   // checkpoint carries the kept hierarchy, so a restored run repeats bit for bit. Default 8,
-  // measured (dam break, 23k particles, 80 steps, 1 thread): 5.4e5 particle-steps/s against 4.9e5
-  // with 1, at 13.3 instead of 12.0 PCG iterations a step; 4, 16 and 1000 give the same (the
-  // unknown count changes within about 8 steps anyway); the a/Δr = 80 dam break 68 instead of 93
-  // CPU s, its front within 1.3 % of the interval-1 run.
+  // measured (dam break, 23k particles, 80 steps, 1 thread, 3 alternating pairs, scratch driver):
+  // 4.97–5.36e5 particle-steps/s against 4.32–4.38e5 with 1, at 12.0 PCG iterations a step either
+  // way (4, 16 and 32: 11.9 iterations). Before the identity rows the surface count changed every
+  // 2.7 steps and 8 saved little.
   int amg_setup_interval = 8;
   // false: the fluid fills a closed domain, so no particle is ever a free-surface (P = 0) particle
   // (a closed two-phase box flagged disordered interior liquid as surface and punched P = 0 holes

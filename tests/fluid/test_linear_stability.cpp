@@ -1,0 +1,108 @@
+// Linear stability of the Lagrangian MPS step at rest. Water fills a closed 16 × 16 box (Δr = 5 mm,
+// walls on every side, gravity off, free-surface detection off): P = 0 on the undisturbed lattice
+// is an exact steady state, so a growing disturbance is the scheme's own. The largest eigenvalue
+// of the linearised step map (positions and Δt·velocities of the fluid particles) is estimated by
+// power iteration on the real solver: restore the rest state plus ε times the current direction,
+// take one step, difference against the undisturbed step, normalise. CHOLMOD solves the pressure
+// equation exactly, so the difference is the linear response and not the iterative solver's.
+//
+// Measured (this test, 600 iterations; a von Neumann analysis of the same linearised step on an
+// unbounded square lattice, a scratch program, gives the same picture):
+//   γ source on the number density at r_e = 2.1 Δr (re_source_density = 2.1, the default):
+//     |λ| = 1.0187 (1.0205 on a 20 × 40 box after 1200 iterations; von Neumann 1.0227 at
+//     k = (0.78, 1.0) π/Δr, a 2Δr zig-zag of the columns). γ = 0.1 / 0.2 / 0.3 / 0.4 give 1.013 /
+//     1.023 / 1.031 / 1.038 (von Neumann): the γ source drives it; γ = 0 is neutral on the
+//     lattice. Growth per step, independent of Δt, so a smaller Δt makes it faster in time (the
+//     hydrostatic tank at Δr = 2.5 mm drifted 0.52 / 1.16 / 14.5 Δr at 1, ½ and ¼ of its Δt).
+//     Mechanism: the r = 2Δr shell enters the number density with a weight of 0.009 but a slope
+//     w' of −0.18/Δr, so the γ source sees grid-scale displacements that the gradient and
+//     divergence (weight w/r²: 0.002 there) barely see, with the opposite sign for some k.
+//   re_source_density = 2.0 (the r = 2Δr shell on the kernel's edge, w = w' = 0): |λ| =
+//     1.0013 and falling with more iterations; von Neumann 1.000000 for γ = 0.1–0.4 (the radius
+//     of the gradient and divergence, 2.1, does not matter: only the source's radius does).
+// 2.0 is not the default: it degrades the two-phase cases (cases/README.md, "Stability at rest").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "boilcht/fluid/fluid.hpp"
+
+using namespace boilcht::fluid;
+
+namespace {
+
+double largest_amplification(double re_source_density, int iterations) {
+  FluidConfig c;
+  const double dr = 5.0e-3, side = 16 * dr;
+  c.domain = {0.0, 0.0, side, side};
+  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
+  c.free_surface_detection = false;
+  c.gravity_y_m_s2 = 0.0;
+  c.blocks.push_back({{0.0, 0.0, side, side}, 293.15, 0.0, 0.0});
+  c.spacing_m = dr;
+  c.threads = 1;
+  c.pressure_solver = "cholmod";
+  c.re_source_density = re_source_density;
+  FluidSolver s(c);
+  const double dt = s.max_dt();
+  const FluidCheckpoint rest = s.checkpoint();
+  s.step(dt);
+  const ParticleSet base = s.particles();
+  std::vector<std::size_t> fluid;
+  for (std::size_t i = 0; i < base.size(); ++i)
+    if (base.kind[i] == Kind::fluid) fluid.push_back(i);
+  std::vector<double> d(4 * fluid.size());
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (double& e : d) e = normal(rng);
+  auto normalise = [&] {
+    double s2 = 0.0;
+    for (const double e : d) s2 += e * e;
+    const double norm = std::sqrt(s2);
+    for (double& e : d) e /= norm;
+    return norm;
+  };
+  normalise();
+  const double eps = 1.0e-6 * dr;
+  double lambda = 0.0;
+  for (int it = 0; it < iterations; ++it) {
+    FluidCheckpoint disturbed = rest;
+    ParticleSet& p0 = disturbed.particles;
+    for (std::size_t k = 0; k < fluid.size(); ++k) {
+      const std::size_t i = fluid[k];
+      p0.x[i] += eps * d[4 * k];
+      p0.y[i] += eps * d[4 * k + 1];
+      p0.u[i] += eps * d[4 * k + 2] / dt;
+      p0.v[i] += eps * d[4 * k + 3] / dt;
+    }
+    s.restore(disturbed);
+    s.step(dt);
+    const ParticleSet& p = s.particles();
+    for (std::size_t k = 0; k < fluid.size(); ++k) {
+      const std::size_t i = fluid[k];
+      d[4 * k] = (p.x[i] - base.x[i]) / eps;
+      d[4 * k + 1] = (p.y[i] - base.y[i]) / eps;
+      d[4 * k + 2] = (p.u[i] - base.u[i]) * dt / eps;
+      d[4 * k + 3] = (p.v[i] - base.v[i]) * dt / eps;
+    }
+    lambda = normalise();
+  }
+  std::printf("closed box at rest, re_source_density %.1f: largest amplification per step %.4f "
+              "(%d power iterations, dt %.2e s)\n", re_source_density, lambda, iterations, dt);
+  return lambda;
+}
+
+}  // namespace
+
+// With the γ source's number density off the r = 2Δr shell the resting lattice is neutral.
+TEST(LinearStability, ClosedBoxAtRestIsNeutralWithTheSourceRadiusOnTheSecondShell) {
+  EXPECT_LT(largest_amplification(2.0, 600), 1.003);
+}
+
+// The default re_source_density = 2.1: NOT PASSING (|λ| = 1.0187, see the file comment), disabled.
+TEST(LinearStability, DISABLED_ClosedBoxAtRestIsNeutral) {
+  EXPECT_LT(largest_amplification(FluidConfig{}.re_source_density, 600), 1.003);
+}
