@@ -42,6 +42,7 @@ boilcht_fluid_test(test_static_bubble verification)
 # The pressure level of a closed domain (pressure_compatibility).
 boilcht_fluid_test(test_pressure_level verification)
 boilcht_fluid_test(test_linear_stability verification)
+boilcht_fluid_test(test_von_neumann unit)
 boilcht_fluid_test(test_oscillating_drop verification)
 # Hysing et al. (2009) rising bubble, case 1 (40 particles per unit length, t = 3).
 boilcht_fluid_test(test_rising_bubble verification)
