@@ -34,20 +34,40 @@ using namespace boilcht::fluid;
 
 namespace {
 
-double largest_amplification(double re_source_density, int iterations) {
+constexpr double kSpacing = 5.0e-3, kSide = 16 * kSpacing;
+
+// Water filling a closed kSide × kSide box at rest, gravity off.
+FluidConfig closed_box(double re_source_density) {
   FluidConfig c;
-  const double dr = 5.0e-3, side = 16 * dr;
-  c.domain = {0.0, 0.0, side, side};
+  c.domain = {0.0, 0.0, kSide, kSide};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.free_surface_detection = false;
   c.gravity_y_m_s2 = 0.0;
-  c.blocks.push_back({{0.0, 0.0, side, side}, 293.15, 0.0, 0.0});
-  c.spacing_m = dr;
+  c.blocks.push_back({{0.0, 0.0, kSide, kSide}, 293.15, 0.0, 0.0});
+  c.spacing_m = kSpacing;
+  c.re_source_density = re_source_density;
+  return c;
+}
+
+// A layer kSide wide and deep, periodic in x over a bottom wall, gravity on, free surface on top:
+// the resting state is hydrostatic, reached after `settle_s`.
+FluidConfig periodic_layer() {
+  FluidConfig c;
+  c.domain = {0.0, 0.0, kSide, 2.0 * kSide};
+  c.periodic_x = true;
+  c.bottom.present = true;
+  c.blocks.push_back({{0.0, 0.0, kSide, kSide}, 293.15, 0.0, 0.0});
+  c.spacing_m = kSpacing;
+  return c;
+}
+
+// Largest |eigenvalue| of the linearised step map at the state reached after settle_s.
+double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.0) {
   c.threads = 1;
   c.pressure_solver = "cholmod";
-  c.re_source_density = re_source_density;
   FluidSolver s(c);
   const double dt = s.max_dt();
+  for (long k = 0; k < static_cast<long>(std::ceil(settle_s / dt - 1e-9)); ++k) s.step(dt);
   const FluidCheckpoint rest = s.checkpoint();
   s.step(dt);
   const ParticleSet base = s.particles();
@@ -66,7 +86,7 @@ double largest_amplification(double re_source_density, int iterations) {
     return norm;
   };
   normalise();
-  const double eps = 1.0e-6 * dr;
+  const double eps = 1.0e-6 * c.spacing_m;
   double lambda = 0.0;
   for (int it = 0; it < iterations; ++it) {
     FluidCheckpoint disturbed = rest;
@@ -90,8 +110,9 @@ double largest_amplification(double re_source_density, int iterations) {
     }
     lambda = normalise();
   }
-  std::printf("closed box at rest, re_source_density %.1f: largest amplification per step %.4f "
-              "(%d power iterations, dt %.2e s)\n", re_source_density, lambda, iterations, dt);
+  std::printf("%s at rest, re_source_density %.1f, first moment %s: largest amplification per step "
+              "%.4f (%d power iterations, dt %.2e s)\n", c.periodic_x ? "periodic layer" : "closed box",
+              c.re_source_density, c.pressure_first_moment.c_str(), lambda, iterations, dt);
   return lambda;
 }
 
@@ -99,10 +120,27 @@ double largest_amplification(double re_source_density, int iterations) {
 
 // With the γ source's number density off the r = 2Δr shell the resting lattice is neutral.
 TEST(LinearStability, ClosedBoxAtRestIsNeutralWithTheSourceRadiusOnTheSecondShell) {
-  EXPECT_LT(largest_amplification(2.0, 600), 1.003);
+  EXPECT_LT(largest_amplification(closed_box(2.0), 600), 1.003);
 }
 
 // The default re_source_density = 2.1: NOT PASSING (|λ| = 1.0187, see the file comment), disabled.
 TEST(LinearStability, DISABLED_ClosedBoxAtRestIsNeutral) {
-  EXPECT_LT(largest_amplification(FluidConfig{}.re_source_density, 600), 1.003);
+  EXPECT_LT(largest_amplification(closed_box(FluidConfig{}.re_source_density), 600), 1.003);
+}
+
+// Under gravity, the resting scheme of cases/hydrostatic.toml (the source at 2.0 and the
+// first-moment-corrected Laplacian) keeps the settled hydrostatic layer neutral; the source at 2.0
+// alone leaves a bulk mode growing (a displaced lattice's pair Laplacian of the hydrostatic field
+// is a spurious source). Measured (16 × 16 layer, Δr = 5 mm, settled 0.3 s, 600 iterations):
+// 1.0015 with both, 1.0089 with the source alone (a scratch copy on the 20 × 40 layer, 1000–1200
+// iterations: 1.0018, 1.0119, and 1.0213 with the defaults).
+TEST(LinearStability, HydrostaticLayerIsNeutralInTheRestingScheme) {
+  FluidConfig c = periodic_layer();
+  c.re_source_density = 2.0;
+  c.pressure_first_moment = "hydrostatic";
+  const double resting = largest_amplification(c, 600, 0.3);
+  c.pressure_first_moment = "none";
+  const double source_only = largest_amplification(c, 600, 0.3);
+  EXPECT_LT(resting, 1.003);
+  EXPECT_GT(source_only, resting);
 }
