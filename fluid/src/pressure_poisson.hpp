@@ -48,10 +48,17 @@ class PressureLinearSolver {
 // iterations instead of 10.3, solve 34.5 → 26.5 ms per step (20k, 1 thread, measured). l1
 // scaling (13 / 14) was 1 ms slower; the hybrid variants are exact Gauss-Seidel on one thread
 // and block-Jacobi between threads, on the same blocks on both legs.
+// Defaults by measurement (dam break, 1 thread, scratch driver, solve time over the rest of the
+// step, alternating runs; hierarchies kept 8 solves): no aggressive coarsening and a strong
+// threshold of 0.4 take 7.0 PCG iterations a step instead of 11.9 at 23k particles and 7.2
+// instead of 12.0 at 86k, solve/rest 0.97–1.00 against 1.08–1.14 (23k), 1.12–1.15 against
+// 1.14–1.22 (86k), 1.02 against 1.05 (6.5k). Aggressive coarsening on one level (the former
+// default) paid when the hierarchy was rebuilt every 2.7 steps (before the free-surface identity
+// rows); 2 levels: 18.8 iterations; PMIS (8): 16.1; threshold 0.25 / 0.7 (with aggressive): 14.2 / 14.0.
 struct AmgOptions {
   int coarsen_type = 10;          // 10 HMIS, 8 PMIS
-  int aggressive_levels = 1;      // levels coarsened aggressively
-  double strong_threshold = 0.5;
+  int aggressive_levels = 0;      // levels coarsened aggressively
+  double strong_threshold = 0.4;
   int interp_type = 6;            // extended+i
   int interp_max_elements = 4;
   int relax_down_type = 3;        // hybrid Gauss-Seidel, forward
