@@ -183,7 +183,8 @@ struct FluidConfig {
   // (bench_fluid dam break, 1 thread, best of 3 on a shared machine), particle-steps/s at 20k
   // fluid particles: AMG-CG 3.2e5 (10 iterations/step) vs 1.7e5 CG-Jacobi (318), 1.4e5 CG-IC,
   // 1.2e5 BiCGSTAB, 0.4e5 CHOLMOD; at 80k: 1.9e5–2.5e5 (11) vs 1.0e5 CG-Jacobi (614), 0.75e5
-  // CG-IC; at 5k AMG-CG and CG-Jacobi are level (3.2e5, 3.0e5).
+  // CG-IC; at 5k AMG-CG and CG-Jacobi are level (3.2e5, 3.0e5). Later (free-surface identity
+  // rows, the present AMG options): AMG-CG 5.1e5 at 7.0 iterations a step, 20k, 1 thread.
   std::string pressure_solver = "amg_cg";
   double pressure_tolerance = 1.0e-8;  // relative residual |b − AP|/|b|
   int pressure_max_iterations = 2000;
@@ -192,10 +193,11 @@ struct FluidConfig {
   // — and when a solve on a kept one fails). 1: a new one every solve, the result of a step
   // depends on its matrix only. Above 1 results differ within pressure_tolerance, and a
   // checkpoint carries the kept hierarchy, so a restored run repeats bit for bit. Default 8,
-  // measured (dam break, 23k particles, 80 steps, 1 thread, 3 alternating pairs, scratch driver):
-  // 4.97–5.36e5 particle-steps/s against 4.32–4.38e5 with 1, at 12.0 PCG iterations a step either
-  // way (4, 16 and 32: 11.9 iterations). Before the identity rows the surface count changed every
-  // 2.7 steps and 8 saved little.
+  // measured (dam break, 23k particles, 80 steps, 1 thread, 2 alternating pairs, scratch driver,
+  // the AMG options of pressure_poisson.hpp): solve time over the rest of the step 0.99–1.02
+  // against 2.11–2.15 with 1, at 7.0 and 6.9 PCG iterations a step; 16 and 32: 0.84–0.96 at
+  // 7.1 and 7.8 iterations (20k), but 1.14 against 1.10 at 86k over 32 steps. Before the
+  // free-surface identity rows the unknown count changed every 2.7 steps and 8 saved little.
   int amg_setup_interval = 8;
   // false: the fluid fills a closed domain, so no particle is ever a free-surface (P = 0) particle
   // (a closed two-phase box flagged disordered interior liquid as surface and punched P = 0 holes
