@@ -246,6 +246,14 @@ TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRest) {
 // (0.57 s; both temporary code changes, not kept); μ × 10 (0.73 s) or ÷ 100 (0.56 s). On a uniform
 // 2.5 mm cloud the same scheme rests: slope −0.00000, drift 0.000 Δr, |u|max 9.6e-7 m/s (the
 // current defaults there: drift 0.009 Δr, |u|max 2.5e-4 m/s).
+// A linear instability, as on the uniform lattice (test_linear_stability's power iteration, run
+// by a scratch copy on this layer settled 0.3 s, 600 iterations): largest amplification per step
+// 1.0257 with this scheme, the mode in the finest rows (y ≈ 4 mm, Δr_i 3 mm, mostly sideways);
+// 1.0128 with re_source_density = 2.0 (which makes the uniform lattice neutral), 1.0088 at 1.8,
+// 1.0084 with 2.0 and no first-moment correction, 1.0533 with 2.0 and the lattice n⁰, 1.0198
+// with the whole number density at 2.0, 1.0148 at γ = 0.1; γ = 0: 1.0016 (the enabled test's
+// scheme, which passes). On a graded cloud the pair radii r_e,ij put no shell on the kernel's
+// edge, so the γ source keeps a grid-scale mode there.
 TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRest) {
   const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, n0_i initial, gamma 0.2",
                                      [](FluidConfig& c) {
