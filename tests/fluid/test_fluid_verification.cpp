@@ -209,7 +209,8 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
 // pressure_first_moment = "hydrostatic" makes the hydrostatic field the discrete solution under
 // the surface (first-step excess 17 instead of 36 Pa): tank drift 0.090 Δr at 5 mm, 0.278 Δr at
 // 2.5 mm (0.092 / 0.341 Δr with the hydrostatic dry-wall ghosts). Not the default: it takes the
-// dam-break convergence beyond its tolerance (a/Δr = 20 against 40: 3.0 % at T = 2.0, tolerance 2 %).
+// dam-break convergence beyond its tolerance (a/Δr = 20 against 40: 3.0 % at T = 2.0, tolerance 2 %),
+// then; on the code of HydrostaticColumnStaysAtRestInTheRestingScheme it gives 0.54 % (scratch copy).
 // (Items 1–2 and this paragraph: measured with this test and a scratch driver of the same tank.)
 // Before: from 1.24 Δr (KE 2e-4 J/m, surface flags switching ~1500 times
 // a second): a free-surface particle of a liquid body is repelled only by neighbours closer than
