@@ -51,6 +51,7 @@ inline FluidConfig dam_break_tank(double a, int per_a) {
 
 struct FrontRun {
   std::vector<double> Z;           // at the reference times
+  std::vector<FrontPoint> trace;   // (T, Z) after every step, from (0, 1)
   long steps = 0;
   long pressure_iterations = 0;    // summed over the steps
   std::size_t particles = 0;       // all kinds
@@ -66,6 +67,7 @@ inline FrontRun dam_break_front(const FluidConfig& c, double a, const std::vecto
   FrontRun run;
   run.particles = p.size();
   double t_prev = 0.0, z_prev = 1.0;
+  run.trace.push_back({0.0, 1.0});
   while (run.Z.size() < ref.size()) {
     s.step(s.max_dt());
     ++run.steps;
@@ -74,6 +76,7 @@ inline FrontRun dam_break_front(const FluidConfig& c, double a, const std::vecto
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.kind[i] == Kind::fluid) xf = std::max(xf, p.x[i]);
     const double T = s.time_s() * scale, Z = (xf + 0.5 * dr) / a;
+    run.trace.push_back({T, Z});
     while (run.Z.size() < ref.size() && T >= ref[run.Z.size()].T) {
       const FrontPoint& r = ref[run.Z.size()];
       run.Z.push_back(z_prev + (Z - z_prev) * (r.T - t_prev) / (T - t_prev));
@@ -83,6 +86,31 @@ inline FrontRun dam_break_front(const FluidConfig& c, double a, const std::vecto
   }
   run.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return run;
+}
+
+// Z of a trace at time T (linear between steps; 1 before the start).
+inline double front_at(const std::vector<FrontPoint>& trace, double T) {
+  if (T <= trace.front().T) return trace.front().Z;
+  for (std::size_t k = 1; k < trace.size(); ++k)
+    if (trace[k].T >= T)
+      return trace[k - 1].Z + (trace[k].Z - trace[k - 1].Z) * (T - trace[k - 1].T) / (trace[k].T - trace[k - 1].T);
+  return trace.back().Z;
+}
+
+// The constant delay ΔT (0 … 1 in steps of 0.005) that best aligns a simulated front with the
+// reference, Z_sim(T − ΔT) against Z_ref(T), and the largest |Z_sim/Z_ref − 1| left with it.
+struct TimeShift {
+  double delay = 0.0, worst = 1e9;
+};
+inline TimeShift best_time_shift(const std::vector<FrontPoint>& trace, const std::vector<FrontPoint>& ref) {
+  TimeShift best;
+  for (int k = 0; k <= 200; ++k) {
+    const double delay = 0.005 * k;
+    double worst = 0.0;
+    for (const FrontPoint& r : ref) worst = std::max(worst, std::abs(front_at(trace, r.T - delay) / r.Z - 1.0));
+    if (worst < best.worst) best = {delay, worst};
+  }
+  return best;
 }
 
 // Largest |z_k/ref_k − 1| over the reference times.

@@ -317,6 +317,30 @@ TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
   EXPECT_LT(worst[1], worst[0]) << "the finer run must be closer";
 }
 
+// What the gap to Martin & Moyce is: the simulated front delayed by one constant ΔT (the best of
+// 0 … 1 in steps of 0.005, against both Martin–Moyce series at once) matches the experiment
+// within the 5 % at both resolutions, closer at the finer one, with nearly the same ΔT.
+// Not the comparison, which is undelayed (DISABLED_DamBreakFrontMartinMoyce: +16.9 % and
+// +19.6 %); the evidence that the gap is a lag of the experiment, its gate opening, which the
+// simulation does not model. Measured: a/Δr = 10 ΔT = 0.220, worst 3.2 %; a/Δr = 20 ΔT = 0.260,
+// worst 2.9 % (ΔT = 0.26 is 14 ms for the experiment's a = 2.25 in, 10 ms for 1.125 in).
+TEST(FluidVerification, DamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
+  namespace dam = boilcht::fluid::testing;
+  const std::vector<FrontPoint> ref = martin_moyce(3.0);
+  std::vector<dam::TimeShift> shifts;
+  for (const int per_a : {10, 20}) {
+    const dam::FrontRun run = dam::dam_break_front(dam::dam_break_tank(0.05, per_a), 0.05, ref);
+    shifts.push_back(dam::best_time_shift(run.trace, ref));
+    std::printf("dam break a/dr = %d: best constant delay dT = %.3f, largest front error with it %.1f %%\n",
+                per_a, shifts.back().delay, 100.0 * shifts.back().worst);
+    EXPECT_LT(shifts.back().worst, 0.05) << "a/dr = " << per_a;
+    EXPECT_GT(shifts.back().delay, 0.1);
+    EXPECT_LT(shifts.back().delay, 0.4);
+  }
+  EXPECT_LT(shifts[1].worst, shifts[0].worst) << "the finer run must be closer";
+  EXPECT_LT(std::abs(shifts[1].delay - shifts[0].delay), 0.1) << "one lag for both resolutions";
+}
+
 // The front converges with resolution: a/Δr = 20 and 40 agree within 2 % at every Martin–Moyce
 // time (measured: at most 1.4 %, at T = 1.997), closer than a/Δr = 10 and 20 do (at most 3.4 %,
 // at T = 1.602), and all three runs finish without a particle crossing a wall at impact (the
