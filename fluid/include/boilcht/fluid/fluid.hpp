@@ -364,7 +364,7 @@ struct StepStats {
   double dt_s = 0.0;
   int pressure_iterations = 0;
   double pressure_residual = 0.0;
-  std::size_t pressure_unknowns = 0;
+  std::size_t pressure_unknowns = 0;  // rows solved for (off the free surface; its P = 0 rows are identities)
   std::size_t free_surface_particles = 0;
   bool neighbours_refreshed = false;  // re-searched after the predictor (large displacement)
   // Wall-clock seconds of the phases.
