@@ -54,3 +54,22 @@ TEST_P(StaticBubble, LaplaceJumpParasiticCurrentsAreaAndNoDrift) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DensityRatio, StaticBubble, ::testing::Values(10.0, 1000.0, 1603.5));
+
+// The same bubble over 4000 steps, four times the test above. NOT PASSING, disabled (run with
+// --gtest_also_run_disabled_tests): the two-phase scheme at rest is not stable over long runs.
+// Measured (a scratch copy of this harness): ratio 10, 2000 steps: jump −3.95 %, Ca 2.8e-3,
+// drift 0.12 Δr; 4000 steps: blown up (jump 2.5e6 σ/R, Ca 471, drift 5.7 Δr, area +29 %); ratio
+// 1604, 4000 steps: jump −4.70 %, Ca 1.4e-3, drift 2.8 Δr. A power iteration of the step about
+// the ratio-10 state at t = 0.01 s (750 steps; the method of test_linear_stability.cpp) finds a
+// period-2 mode in the vapour, −1.319 per step (at t = 0.002 s: 1.0227, the γ mode); with γ = 0.1
+// it is gone (1.028), and the 4000-step run no longer blows up but still drifts (jump −7.8 %,
+// drift 6.9 Δr, area +8.5 %). re_source_density = 2.0 makes it worse (jump +246 % by 2000 steps).
+TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
+  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(10.0, 10, "mean_free", 4000);
+  std::printf("rho_l/rho_v = 10, 4000 steps: mean dp/(sigma/R) - 1 = %+.4f, Ca = %.3e, drift = %.4f dr, Voronoi area "
+              "change %+.4f\n", r.mean_dp_rel, r.ca, r.drift_dr, r.voronoi_area_change);
+  EXPECT_LT(std::abs(r.mean_dp_rel), 0.02);
+  EXPECT_LE(r.ca, 1e-3);
+  EXPECT_LT(r.drift_dr, 0.05);
+  EXPECT_LT(std::abs(r.voronoi_area_change), 0.005);
+}
