@@ -3,7 +3,6 @@
 // shared/reference/liquid_water_1atm.csv).
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -86,9 +85,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.re_number_density = t.real("re_number_density_ratio", defaults.re_number_density, Range::between(1.5, 5.0));
   f.re_laplacian = t.real("re_laplacian_ratio", defaults.re_laplacian, Range::between(1.5, 5.0));
   f.re_source_density =
-      t.real("re_source_density_ratio", std::min(defaults.re_source_density, f.re_number_density),
-             Range::between(1.5, 5.0));
-  if (f.re_source_density > f.re_number_density)
+      t.real("re_source_density_ratio", f.re_number_density, Range::between(1.5, 5.0));
+  if (*f.re_source_density > f.re_number_density)
     t.fail("re_source_density_ratio",
            fmt::format("must not exceed re_number_density_ratio = {}", f.re_number_density));
   f.laplacian_normalisation =

@@ -30,7 +30,7 @@ FluidFailure::FluidFailure(const std::string& what, std::ptrdiff_t particle, dou
 
 FluidSolver::Impl::Impl(const FluidConfig& c)
     : cfg(c), kernel(make_kernel(c.kernel)), k_nd(c.re_number_density), k_lap(c.re_laplacian),
-      k_src(c.re_source_density) {
+      k_src(c.re_source_density.value_or(c.re_number_density)) {
   validate(cfg);
   neumann_walls = cfg.wall_pressure == "neumann";
   corrected_gradient = cfg.pressure_gradient == "corrected";

@@ -46,7 +46,7 @@ void validate(const FluidConfig& c) {
   require(c.re_number_density > 1.0 && c.re_laplacian > 1.0 && c.re_number_density < 10.0 &&
               c.re_laplacian < 10.0,
           "kernel radius ratios must lie in (1, 10)");
-  require(c.re_source_density > 1.0 && c.re_source_density <= c.re_number_density,
+  require(!c.re_source_density || (*c.re_source_density > 1.0 && *c.re_source_density <= c.re_number_density),
           "re_source_density must lie in (1, re_number_density]");
   (void)make_kernel(c.kernel);
   require_one_of(c.viscous_stress, {"laplacian", "full"}, "viscous_stress");

@@ -49,6 +49,15 @@ inline FluidConfig dam_break_tank(double a, int per_a) {
   return c;
 }
 
+// Z of a trace at time T (linear between steps; 1 before the start).
+inline double front_at(const std::vector<FrontPoint>& trace, double T) {
+  if (T <= trace.front().T) return trace.front().Z;
+  for (std::size_t k = 1; k < trace.size(); ++k)
+    if (trace[k].T >= T)
+      return trace[k - 1].Z + (trace[k].Z - trace[k - 1].Z) * (T - trace[k - 1].T) / (trace[k].T - trace[k - 1].T);
+  return trace.back().Z;
+}
+
 struct FrontRun {
   std::vector<double> Z;           // at the reference times
   std::vector<FrontPoint> trace;   // (T, Z) after every step, from (0, 1)
@@ -66,35 +75,19 @@ inline FrontRun dam_break_front(const FluidConfig& c, double a, const std::vecto
   const double scale = std::sqrt(2.0 * 9.80665 / a), dr = c.spacing_m;
   FrontRun run;
   run.particles = p.size();
-  double t_prev = 0.0, z_prev = 1.0;
   run.trace.push_back({0.0, 1.0});
-  while (run.Z.size() < ref.size()) {
+  while (run.trace.back().T < ref.back().T) {
     s.step(s.max_dt());
     ++run.steps;
     run.pressure_iterations += s.last_step().pressure_iterations;
     double xf = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.kind[i] == Kind::fluid) xf = std::max(xf, p.x[i]);
-    const double T = s.time_s() * scale, Z = (xf + 0.5 * dr) / a;
-    run.trace.push_back({T, Z});
-    while (run.Z.size() < ref.size() && T >= ref[run.Z.size()].T) {
-      const FrontPoint& r = ref[run.Z.size()];
-      run.Z.push_back(z_prev + (Z - z_prev) * (r.T - t_prev) / (T - t_prev));
-    }
-    t_prev = T;
-    z_prev = Z;
+    run.trace.push_back({s.time_s() * scale, (xf + 0.5 * dr) / a});
   }
+  for (const FrontPoint& r : ref) run.Z.push_back(front_at(run.trace, r.T));
   run.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return run;
-}
-
-// Z of a trace at time T (linear between steps; 1 before the start).
-inline double front_at(const std::vector<FrontPoint>& trace, double T) {
-  if (T <= trace.front().T) return trace.front().Z;
-  for (std::size_t k = 1; k < trace.size(); ++k)
-    if (trace[k].T >= T)
-      return trace[k - 1].Z + (trace[k].Z - trace[k - 1].Z) * (T - trace[k - 1].T) / (trace[k].T - trace[k - 1].T);
-  return trace.back().Z;
 }
 
 // The constant delay ΔT (0 … 1 in steps of 0.005) that best aligns a simulated front with the

@@ -125,6 +125,11 @@ TEST(FluidSolverUnit, RejectsInvalidConfiguration) {
   c.surface_rule = "any";
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
+  c.re_source_density = c.re_number_density + 0.1;  // beyond the number density's pair list
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c.re_source_density = 1.0;
+  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  c = shear_channel(0);
   c.contact_angle_deg = 180.0;  // (0, 180) exclusive, or 0 for no wall adhesion
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c.contact_angle_deg = -10.0;

@@ -112,7 +112,7 @@ double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.
   }
   std::printf("%s at rest, re_source_density %.1f, first moment %s: largest amplification per step "
               "%.4f (%d power iterations, dt %.2e s)\n", c.periodic_x ? "periodic layer" : "closed box",
-              c.re_source_density, c.pressure_first_moment.c_str(), lambda, iterations, dt);
+              c.re_source_density.value_or(c.re_number_density), c.pressure_first_moment.c_str(), lambda, iterations, dt);
   return lambda;
 }
 
@@ -123,9 +123,9 @@ TEST(LinearStability, ClosedBoxAtRestIsNeutralWithTheSourceRadiusOnTheSecondShel
   EXPECT_LT(largest_amplification(closed_box(2.0), 600), 1.003);
 }
 
-// The default re_source_density = 2.1: NOT PASSING (|λ| = 1.0187, see the file comment), disabled.
+// The default (re_source_density unset: 2.1, the number density's): NOT PASSING (|λ| = 1.0187, see the file comment), disabled.
 TEST(LinearStability, DISABLED_ClosedBoxAtRestIsNeutral) {
-  EXPECT_LT(largest_amplification(closed_box(FluidConfig{}.re_source_density), 600), 1.003);
+  EXPECT_LT(largest_amplification(closed_box(FluidConfig{}.re_number_density), 600), 1.003);
 }
 
 // Under gravity, the resting scheme of cases/hydrostatic.toml (the source at 2.0 and the

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -124,7 +125,7 @@ struct FluidConfig {
   std::string kernel = "seed";        // "seed" (eq. 5, piecewise quadratic) | "standard" (r_e/r − 1)
   double re_number_density = 2.1;     // r_e/Δr for n_i, surface detection, gradient, divergence
   // r_e/Δr of the number density n*_i that the γ source of the pressure equation corrects (and of
-  // its n⁰), at most re_number_density. 2.0 puts the lattice's r = 2Δr shell on the kernel's edge,
+  // its n⁰), in (1, re_number_density]. 2.0 puts the lattice's r = 2Δr shell on the kernel's edge,
   // where the seed kernel's w and w' both vanish. At 2.1 that shell enters n with a weight of
   // 0.009 but a slope w' of −0.18/Δr, so the γ source reacts to grid-scale displacements that the
   // gradient and divergence (weight w/r² = 0.002 there) hardly see, with the opposite sign for
@@ -133,7 +134,7 @@ struct FluidConfig {
   // the step on the square lattice 1.0227 at k = (0.78, 1.0) π/Δr, and 1.000000 with 2.0 for
   // γ = 0.1–0.4). Growth per step, so the smaller Δt, the faster in time (hydrostatic tank,
   // Δr = 2.5 mm: drift 0.52 / 1.16 / 14.5 Δr at 1, ½, ¼ of its Δt with 2.1).
-  double re_source_density = 2.1;
+  std::optional<double> re_source_density;  // unset: re_number_density (the former scheme, bit for bit)
   double re_laplacian = 3.1;          // r_e/Δr for the Laplacians (viscosity, PPE, conduction)
   // Laplacian normalisation 2d/(λ n): "reference" uses the lattice n⁰, λ⁰ (scaled by Δr²; the
   // standard MPS choice), "local" the per-particle n_i, λ_i of eq. 10 (the seed's choice).
