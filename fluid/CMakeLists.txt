@@ -2,6 +2,7 @@
 # pressure, walls, free surface, liquid conduction), graded layouts, the re-configuration and MAFL
 # convection phases, and the liquid–vapour interface. Depends on no other boilcht module.
 add_library(boilcht_fluid
+  src/properties/water_properties.cpp
   src/setup.cpp
   src/spacing_field.cpp
   src/neighbour_search.cpp

@@ -226,8 +226,8 @@ class Run {
 
   void track_onset(double t) {
     const coupling::OnsetIndicators o = onset();
-    summary_.note_wall(t, o.wall_superheat_K + saturation_.saturation_temperature_K, heater_->max_temperature(),
-                       saturation_.saturation_temperature_K, o.hsu_met, o.davis_anderson_met);
+    summary_.note_wall(t, o.wall_superheat_K + saturation_.temperature_K, heater_->max_temperature(),
+                       saturation_.temperature_K, o.hsu_met, o.davis_anderson_met);
   }
 
   void write_frame(std::size_t frame, double t, output::Timeseries& series, output::PvdCollection& heater_pvd,
@@ -363,7 +363,7 @@ class Run {
   std::optional<fluid::FluidSolver> fluid_;
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;
-  coupling::SaturationProperties saturation_;
+  const fluid::water::Saturation& saturation_ = fluid::water::kSaturation1atm;
   coupling::WindowReport last_window_;
   output::Summary summary_;
   double fluid_energy0_ = 0.0;

@@ -6,12 +6,12 @@
 namespace boilcht::coupling {
 
 OnsetIndicators boiling_onset(double wall_temperature_K, double bulk_temperature_K, double heat_flux_W_m2,
-                              double liquid_conductivity_W_mK, const SaturationProperties& sat) {
+                              double liquid_conductivity_W_mK, const fluid::water::Saturation& sat) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   OnsetIndicators o;
-  const double t_sat = sat.saturation_temperature_K;
+  const double t_sat = sat.temperature_K;
   o.wall_superheat_K = wall_temperature_K - t_sat;
-  const double group = sat.surface_tension_N_m * t_sat / (sat.vapour_density_kg_m3 * sat.latent_heat_J_kg);
+  const double group = sat.surface_tension_N_m * t_sat / (sat.vapour.density_kg_m3 * sat.latent_heat_J_kg);
   const double theta_w = wall_temperature_K - bulk_temperature_K;
   if (heat_flux_W_m2 > 0.0 && theta_w > 0.0) {
     o.thermal_layer_m = liquid_conductivity_W_mK * theta_w / heat_flux_W_m2;

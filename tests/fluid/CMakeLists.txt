@@ -65,3 +65,8 @@ boilcht_fluid_test(test_contact_angle verification)
 
 # ALE particle quality: the dam break in "ale" against pure Lagrangian MPS (issue 5).
 boilcht_fluid_test(test_ale_particle_quality verification)
+
+# Water and steam at 1 atm (the one property module) against the IAPWS tables.
+boilcht_fluid_test(test_water_properties unit)
+target_compile_definitions(test_water_properties PRIVATE
+  BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference")

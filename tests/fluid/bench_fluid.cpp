@@ -106,7 +106,7 @@ void static_bubble_step(benchmark::State& state, double density_ratio, const std
   c.spacing_m = radius / 10.0;
   c.motion = motion;
   if (motion == "ale") c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
-  c.liquid = saturated_water_1atm();
+  c.liquid = water::kSaturation1atm.liquid;
   if (density_ratio > 0.0) {
     c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
     c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * side, 0.5 * side, radius, c.domain, 293.15);

@@ -33,14 +33,14 @@ inline FluidConfig static_bubble_config(double density_ratio, int per_radius, co
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
   // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv).
-  c.liquid = saturated_water_1atm();
+  c.liquid = water::kSaturation1atm.liquid;
   c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
   c.free_surface_detection = false;  // the box is full: no P = 0 particle anywhere
   c.spacing_m = radius / per_radius;
   c.threads = 1;
   c.pressure_compatibility = compatibility;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * side, 0.5 * side, radius, c.domain,
-                                                  kSaturationTemperature1atm_K);
+                                                  water::kSaturation1atm.temperature_K);
   return c;
 }
 

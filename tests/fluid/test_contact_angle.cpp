@@ -102,7 +102,7 @@ using namespace boilcht::fluid;
 namespace {
 
 constexpr double kR0 = 0.5e-3;
-const double kLiquidDensity = saturated_water_1atm().density_kg_m3;
+const double kLiquidDensity = water::kSaturation1atm.liquid.density_kg_m3;
 
 struct Circle {
   double xc = 0.0, yc = 0.0, r = 0.0;
@@ -167,13 +167,13 @@ long vapour_count(const ParticleSet& p) {
 }
 
 SessileResult sessile_bubble(double vapour_density, double theta_deg, double dr, int steps, int average_from) {
-  const double width = 5.0 * kR0, height = 2.0 * kR0, t_sat = kSaturationTemperature1atm_K;
+  const double width = 5.0 * kR0, height = 2.0 * kR0, t_sat = water::kSaturation1atm.temperature_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, width, height};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
   // Saturated water at 1 atm (IAPWS-95), viscosity × 100 (see the header).
-  c.liquid = saturated_water_1atm();
+  c.liquid = water::kSaturation1atm.liquid;
   c.liquid.viscosity_Pa_s *= 100.0;
   c.vapour.density_kg_m3 = vapour_density;
   c.free_surface_detection = false;  // the box is full
@@ -211,7 +211,7 @@ SessileResult sessile_bubble(double vapour_density, double theta_deg, double dr,
 // averaged over steps average_from … steps.
 void expect_settles(double density_ratio, double theta_deg, int per_radius = 10, int steps = 800,
                     int average_from = 400) {
-  const double rho_v = density_ratio > 0.0 ? kLiquidDensity / density_ratio : saturated_steam_1atm().density_kg_m3;
+  const double rho_v = density_ratio > 0.0 ? kLiquidDensity / density_ratio : water::kSaturation1atm.vapour.density_kg_m3;
   const SessileResult r = sessile_bubble(rho_v, theta_deg, kR0 / per_radius, steps, average_from);
   std::printf("rho_l/rho_v = %g, theta = %g deg, R0/dr = %d: apparent angle %.2f deg (sd %.2f over steps %d-%d), "
               "|u|max %.2e m/s\n", kLiquidDensity / rho_v, theta_deg, per_radius, r.mean_deg, r.sd_deg,

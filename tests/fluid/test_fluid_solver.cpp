@@ -527,10 +527,10 @@ TEST(FluidSolverUnit, VapourParticleCaughtInWaterRespondsLikeWater) {
     c.surface_tension_N_m = 0.0;
     c.free_surface_detection = false;
     c.pressure_compatibility = "mean_free";
-    c.liquid = saturated_water_1atm();
+    c.liquid = water::kSaturation1atm.liquid;
     // The one site at (10.5, 10.5) Δr steam (disc_in_box: the rest is water) or all water.
     c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 10.5 * dr, 10.5 * dr, 0.4 * dr, c.domain,
-                                                    kSaturationTemperature1atm_K);
+                                                    water::kSaturation1atm.temperature_K);
     if (!vapour) c.blocks.front().phase = Phase::liquid;
     c.spacing_m = dr;
     c.threads = 1;

@@ -21,7 +21,7 @@
 using namespace boilcht::fluid;
 
 TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
-  const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = kSaturationTemperature1atm_K;
+  const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = water::kSaturation1atm.temperature_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
@@ -30,7 +30,7 @@ TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   c.threads = 1;
   // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv); vapour: the
   // saturated-steam defaults.
-  c.liquid = saturated_water_1atm();
+  c.liquid = water::kSaturation1atm.liquid;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::liquid, 0.5 * side, 0.5 * side, radius, {0.0, 0.0, side, side}, t_sat);
   c.spacing_m = dr;
   FluidSolver s(c);

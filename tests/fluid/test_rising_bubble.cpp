@@ -122,7 +122,7 @@ struct SteamRise {
 // Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
 // 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml.
 SteamRise steam_rise() {
-  const double radius = 1.0e-3, t_sat = kSaturationTemperature1atm_K;
+  const double radius = 1.0e-3, t_sat = water::kSaturation1atm.temperature_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
@@ -130,7 +130,7 @@ SteamRise steam_rise() {
   c.threads = 1;
   c.pressure_compatibility = "mean_free";  // the box is closed (the scene sets it too)
   // Saturated water and steam at 1 atm (IAPWS-95); σ: the default.
-  c.liquid = saturated_water_1atm();
+  c.liquid = water::kSaturation1atm.liquid;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);
   c.spacing_m = radius / 10.0;
   // ALE, population off, as the scene: the bulk points shifted along the concentration gradient.

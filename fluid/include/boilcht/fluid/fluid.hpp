@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "boilcht/fluid/particles.hpp"
+#include "boilcht/fluid/water_properties.hpp"
 
 namespace boilcht::fluid {
 
@@ -62,32 +63,6 @@ struct WallSide {
   double temperature_K = 293.15;      // used when thermal == temperature
   double tangential_velocity_m_s = 0.0;  // wall velocity along the side (bottom/top: x; left/right: y)
 };
-
-// Properties of one phase. Defaults: liquid water at 1 atm, 293.15 K, from
-// shared/reference/liquid_water_1atm.csv (IAPWS-95 based table); sound speed 1482 m/s (IAPWS-95,
-// 293.15 K, 0.1 MPa), the physical water compressibility that MPS-Basic also uses.
-struct PhaseProperties {
-  double density_kg_m3 = 998.2060924679477;
-  double viscosity_Pa_s = 1.00159685462303e-3;
-  double conductivity_W_mK = 0.5980109948505555;
-  double specific_heat_J_kgK = 4184.794094775543;
-  double sound_speed_m_s = 1482.0;
-};
-
-// Saturation temperature of water at 1 atm (101325 Pa), IAPWS-95, shared/reference/sat_water_1atm.csv.
-inline constexpr double kSaturationTemperature1atm_K = 373.12429603877786;
-
-// Saturated steam at 1 atm (T_sat = 373.124 K), IAPWS-95, shared/reference/sat_water_1atm.csv;
-// sound speed 472 m/s (saturated vapour at 1 atm, IAPWS-95; method.md §4 quotes ≈ 470 m/s).
-inline PhaseProperties saturated_steam_1atm() {
-  return {0.5976567734628981, 1.223125938795241e-05, 0.024567736437490526, 2079.937082832666, 472.0};
-}
-
-// Saturated liquid water at 1 atm, IAPWS-95, shared/reference/sat_water_1atm.csv; sound speed
-// 1543 m/s (saturated liquid at 1 atm, IAPWS-95).
-inline PhaseProperties saturated_water_1atm() {
-  return {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009, 1543.0};
-}
 
 // A block of fluid of one phase, filled on the lattice x = domain.x_min + (i + 1/2) Δr (same in
 // y): the rectangle `region`, or the disc of `radius_m` about (centre_x_m, centre_y_m). Where
@@ -148,13 +123,13 @@ struct FluidConfig {
   std::string laplacian_normalisation = "reference";
 
   // Physics.
-  PhaseProperties liquid;
-  PhaseProperties vapour = saturated_steam_1atm();  // used by blocks of Phase::vapour
+  PhaseProperties liquid = water::liquid_at(293.15);
+  PhaseProperties vapour = water::kSaturation1atm.vapour;  // used by blocks of Phase::vapour
   // Surface tension of the liquid–vapour interface (seed eq. 14; applied as the pressure jump
   // σκ across liquid–vapour particle pairs, ghost-fluid form; acts only where both phases are
   // present). Default: water at T_sat, 1 atm (IAPWS,
   // shared/reference/sat_water_1atm.csv).
-  double surface_tension_N_m = 0.05891682234780747;
+  double surface_tension_N_m = water::kSaturation1atm.surface_tension_N_m;
   // Static contact angle at every wall, degrees, measured through the liquid; 0 = no adhesion
   // condition (the interface normal near a wall is the colour gradient's). Otherwise in (0, 180):
   // Brackbill, Kothe & Zemach (1992) wall adhesion (method.md §4; fluid/src/surface_tension.hpp),

@@ -1,0 +1,61 @@
+// Water and steam at 1 atm, the one source of the fluid's and the coupling's water properties:
+// saturation (IAPWS-95 row of shared/reference/sat_water_1atm.csv), the compressed liquid
+// 280–370 K and superheated steam 373.15–800 K (IAPWS-IF97 with the IAPWS 2008 viscosity and 2011
+// conductivity, shared/reference/liquid_water_1atm.csv, steam_1atm_superheated.csv).
+#pragma once
+
+namespace boilcht::fluid {
+
+// Properties of one phase, SI. The sound speed sets the pressure equation's compressibility term.
+struct PhaseProperties {
+  double density_kg_m3 = 0.0;
+  double viscosity_Pa_s = 0.0;
+  double conductivity_W_mK = 0.0;
+  double specific_heat_J_kgK = 0.0;
+  double sound_speed_m_s = 0.0;
+};
+
+namespace water {
+
+// Sound speeds (IAPWS-95): liquid at 293.15 K and 0.1 MPa (the compressibility MPS-Basic uses
+// too), saturated liquid and saturated vapour at 1 atm (method.md §4 quotes ≈ 470 m/s).
+inline constexpr double kLiquidSoundSpeed_m_s = 1482.0;
+inline constexpr double kSaturatedLiquidSoundSpeed_m_s = 1543.0;
+inline constexpr double kSteamSoundSpeed_m_s = 472.0;
+
+// Saturated water and steam at 101325 Pa (IAPWS-95 row of sat_water_1atm.csv).
+struct Saturation {
+  double pressure_Pa;
+  double temperature_K;
+  double surface_tension_N_m;
+  double latent_heat_J_kg;        // h_v − h_l
+  double liquid_enthalpy_J_kg, vapour_enthalpy_J_kg;
+  PhaseProperties liquid, vapour;
+};
+
+inline constexpr Saturation kSaturation1atm{
+    101325.0,
+    373.12429603877786,
+    0.05891682234780747,
+    2256471.591902442,
+    419057.73389986885,
+    2675529.325802311,
+    {958.3674966784074, 2.8165796231786026e-4, 0.6772008002788759, 4215.644106850009,
+     kSaturatedLiquidSoundSpeed_m_s},
+    {0.5976567734628981, 1.223125938795241e-05, 0.024567736437490526, 2079.937082832666,
+     kSteamSoundSpeed_m_s}};
+
+// Liquid water at 1 atm and T (linear interpolation of the table; throws std::out_of_range
+// outside 280–370 K). Exact at the table's temperatures (293.15 K is one).
+PhaseProperties liquid_at(double temperature_K);
+// Superheated steam at 1 atm and T (linear interpolation; std::out_of_range outside 373.15–800 K).
+PhaseProperties steam_at(double temperature_K);
+
+struct TableRange {
+  double min_K, max_K;
+};
+TableRange liquid_table_range();
+TableRange steam_table_range();
+
+}  // namespace water
+}  // namespace boilcht::fluid
