@@ -72,16 +72,15 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.spacing_m = t.real("spacing_m", Range::positive());
   // Graded initial spacing (method.md §2 variable particle size): spacing_m is then the finest row.
   const SceneTable spacing = t.table("spacing");
-  f.spacing_field.kind = spacing.text("kind", defaults.spacing_field.kind, {"uniform", "graded"});
-  if (f.spacing_field.kind == "graded") {
-    f.spacing_field.wall = spacing.text("wall", defaults.spacing_field.wall, {"bottom", "top"});
+  f.spacing_field.kind = spacing.choice("kind", defaults.spacing_field.kind);
+  if (f.spacing_field.kind == fluid::SpacingLayout::graded) {
+    f.spacing_field.wall = spacing.choice("wall", defaults.spacing_field.wall);
     f.spacing_field.spacing_max_m = spacing.real("spacing_max_m", Range::positive());
     if (f.spacing_field.spacing_max_m < f.spacing_m)
       spacing.fail("spacing_max_m", fmt::format("must be at least fluid.spacing_m = {}", f.spacing_m));
     f.spacing_field.growth_ratio =
         spacing.real("growth_ratio", defaults.spacing_field.growth_ratio, Range{1.0, 1.5, true, false});
   }
-  f.kernel = t.text("kernel", defaults.kernel, {"seed", "standard"});
   f.re_number_density = t.real("re_number_density_ratio", defaults.re_number_density, Range::between(1.5, 5.0));
   f.re_laplacian = t.real("re_laplacian_ratio", defaults.re_laplacian, Range::between(1.5, 5.0));
   f.re_source_density =
@@ -89,9 +88,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   if (*f.re_source_density > f.re_number_density)
     t.fail("re_source_density_ratio",
            fmt::format("must not exceed re_number_density_ratio = {}", f.re_number_density));
-  f.source_kernel = t.text("source_kernel", defaults.source_kernel, {"seed", "wendland"});
-  f.laplacian_normalisation =
-      t.text("laplacian_normalisation", defaults.laplacian_normalisation, {"reference", "local"});
+  f.source_kernel = t.choice("source_kernel", defaults.source_kernel);
+  f.laplacian_normalisation = t.choice("laplacian_normalisation", defaults.laplacian_normalisation);
   // Velocity condition of every wall unless its side table says otherwise ([fluid.left] kind).
   const std::string walls = t.text("walls", "no_slip", {"no_slip", "free_slip"});
   f.periodic_x = t.boolean("periodic_x", false);
@@ -156,39 +154,30 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   // Absent: no wall-adhesion condition (0 in the resolved scene). Given: θ through the liquid,
   // strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).
   f.contact_angle_deg = t.real("contact_angle_deg", defaults.contact_angle_deg, Range{0.0, 180.0, true, true});
-  f.viscous_stress = t.text("viscous_stress", defaults.viscous_stress, {"laplacian", "full"});
+  f.viscous_stress = t.choice("viscous_stress", defaults.viscous_stress);
 
   const SceneTable pressure = t.table("pressure");
-  f.pressure_solver =
-      pressure.text("solver", defaults.pressure_solver, {"cg_jacobi", "cg_ic", "bicgstab", "cholmod", "amg_cg"});
+  f.pressure_solver = pressure.choice("solver", defaults.pressure_solver);
   f.pressure_tolerance = pressure.real("tolerance", defaults.pressure_tolerance, Range{1e-14, 1e-2, false, false});
   f.pressure_max_iterations =
       static_cast<int>(pressure.integer("max_iterations", defaults.pressure_max_iterations, Range::between(1, 1e7)));
-  if (f.pressure_solver == "amg_cg")  // the only solver that keeps anything between solves
+  if (f.pressure_solver == fluid::PressureSolver::amg_cg)  // the only solver that keeps anything between solves
     f.amg_setup_interval =
         static_cast<int>(pressure.integer("amg_setup_interval", defaults.amg_setup_interval, Range::between(1, 1e6)));
   f.source_relaxation = pressure.real("source_relaxation", defaults.source_relaxation, Range::between(0.0, 1.0));
 
-  f.wall_pressure = pressure.text("wall_pressure", defaults.wall_pressure, {"truncated", "neumann"});
-  f.pressure_source = pressure.text("source", defaults.pressure_source, {"mixed", "number_density"});
-  f.density_error = pressure.text("density_error", defaults.density_error, {"reference", "equation_of_state"});
-  f.clamp_negative_pressure = pressure.boolean("clamp_negative", defaults.clamp_negative_pressure);
-  f.pressure_gradient = pressure.text("gradient", defaults.pressure_gradient, {"stabilised", "corrected"});
-  f.pressure_laplacian = pressure.text("laplacian", defaults.pressure_laplacian, {"pair_average", "conservative"});
-  f.pressure_first_moment =
-      pressure.text("first_moment", defaults.pressure_first_moment, {"none", "hydrostatic"});
-  f.source_reference = pressure.text("source_reference", defaults.source_reference, {"lattice", "initial"});
-  f.pressure_compatibility = pressure.text("compatibility", defaults.pressure_compatibility, {"none", "mean_free"});
+  f.wall_pressure = pressure.choice("wall_pressure", defaults.wall_pressure);
+  f.density_error = pressure.choice("density_error", defaults.density_error);
+  f.pressure_laplacian = pressure.choice("laplacian", defaults.pressure_laplacian);
+  f.pressure_first_moment = pressure.choice("first_moment", defaults.pressure_first_moment);
+  f.pressure_compatibility = pressure.choice("compatibility", defaults.pressure_compatibility);
 
   const SceneTable surface = t.table("free_surface");
   f.free_surface_detection = surface.boolean("detect", defaults.free_surface_detection);
   f.surface_beta = surface.real("beta", defaults.surface_beta, Range{0.5, 1.0, false, true});
   f.surface_asymmetry = surface.real("asymmetry", defaults.surface_asymmetry, Range::non_negative());
-  f.surface_rule = surface.text("rule", defaults.surface_rule, {"either", "both"});
-  if (f.surface_rule == "both") {
-    f.surface_asymmetry_min = surface.real("asymmetry_min", defaults.surface_asymmetry_min, Range::non_negative());
-    f.surface_beta_isolated = surface.real("beta_isolated", defaults.surface_beta_isolated, Range{0.0, 1.0, true, true});
-  }
+  f.surface_asymmetry_min = surface.real("asymmetry_min", defaults.surface_asymmetry_min, Range::non_negative());
+  f.surface_beta_isolated = surface.real("beta_isolated", defaults.surface_beta_isolated, Range{0.0, 1.0, true, true});
 
   const SceneTable collision = t.table("collision");
   f.collision_distance_ratio =
@@ -201,21 +190,18 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.dt_max_s = step.real("max_s", defaults.dt_max_s, Range::positive());
 
   // Computing-point motion (method.md §3 steps R and C); the [fluid.ale] keys only where they act.
-  f.motion = t.text("motion", defaults.motion, {"lagrangian", "eulerian", "ale"});
-  if (f.motion != "lagrangian") {
+  f.motion = t.choice("motion", defaults.motion);
+  if (f.motion != fluid::Motion::lagrangian) {
     const SceneTable ale = t.table("ale");
     f.mafl_max_courant = ale.real("max_courant", defaults.mafl_max_courant, Range{0.0, 1.0, true, false});
-    f.wall_extension = ale.text("wall_extension", defaults.wall_extension, {"mirror", "slip"});
-    if (f.motion == "ale") {
+    f.wall_extension = ale.choice("wall_extension", defaults.wall_extension);
+    if (f.motion == fluid::Motion::ale) {
       f.shift_coefficient = ale.real("shift_coefficient", defaults.shift_coefficient, Range::between(0.0, 1.0));
       f.max_shift_ratio = ale.real("max_shift_ratio", defaults.max_shift_ratio, Range::between(0.0, 1.0));
       if (f.max_shift_ratio > f.mafl_max_courant)
         ale.fail("max_shift_ratio", fmt::format("must not exceed max_courant = {} (q of a shifted point is "
                                                 "|δr|/Δr)", f.mafl_max_courant));
-      f.near_wall = ale.text("near_wall", defaults.near_wall, {"fixed", "tangential", "shifted"});
-      f.surface_shift = ale.text("surface_shift", defaults.surface_shift, {"full", "tangential", "none"});
-      f.shift_gradient = ale.text("shift_gradient", defaults.shift_gradient, {"concentration", "number_density"});
-      f.shift_scaling = ale.text("shift_scaling", defaults.shift_scaling, {"step", "flow"});
+      f.shift_scaling = ale.choice("shift_scaling", defaults.shift_scaling);
       // Point insertion and merging (fluid/src/point_population.hpp): a square lattice of the
       // target spacing has diagonal gaps of √2 Δr_t, and the halves of a split point are Δr_t/√2
       // apart, so insertion needs a ratio above √2 and merging one below 1/√2.
@@ -224,9 +210,6 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
         ale.fail("insert_spacing_ratio", "must be 0 (off) or above √2 = 1.414 (the diagonal gap of a square lattice)");
       f.merge_spacing_ratio =
           ale.real("merge_spacing_ratio", defaults.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
-      if (f.source_reference == "initial" && (f.insert_spacing_ratio != 0.0 || f.merge_spacing_ratio != 0.0))
-        t.table("pressure").fail("source_reference", "\"initial\" needs [fluid.ale] insert_spacing_ratio = "
-                                 "merge_spacing_ratio = 0 (an inserted or merged point has no initial number density)");
     }
   }
   return f;

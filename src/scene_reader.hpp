@@ -65,6 +65,17 @@ class SceneTable {
   std::string text(const std::string& key, const std::vector<std::string>& choices) const;
   std::string text(const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& choices) const;  // empty choices: any text
+  // A scheme choice read by name: the names and their values are the library's, choices(E{})
+  // (boilcht/fluid/schemes.hpp, found by argument-dependent lookup).
+  template <class E>
+  E choice(const std::string& key, E fallback) const {
+    std::vector<std::string> names;
+    for (const auto& c : choices(E{})) names.emplace_back(c.name);
+    const std::string v = text(key, std::string(name_of(fallback)), names);
+    for (const auto& c : choices(E{}))
+      if (c.name == v) return c.value;
+    return fallback;  // not reached: text() accepts only the names
+  }
   // Records a value in the resolved scene in place of what was read (e.g. an absolute path).
   void set_resolved(const std::string& key, const std::string& value) const;
   SceneTable table(const std::string& key) const;  // missing table: an empty view

@@ -8,15 +8,11 @@
 //   "lagrangian": u^c = u; neither phase runs (pure MPS, bit-for-bit the Lagrangian solver);
 //   "eulerian":   u^c = 0 for every fluid point, r^{n+1} = r^n;
 //   "ale":        free-surface points Lagrangian (r^{n+1} = r^L); the others shifted from r^L down
-//                 the number-density gradient, δr = −C Δr² ⟨∇n⟩/n⁰, |δr| ≤ max_shift_ratio·Δr,
-//                 next to the free surface not at all (surface_shift), nor where the
-//                 shift would close a pair below the collision distance. Points within the
-//                 number-density radius of a wall (near_wall): "shifted" like the bulk (default),
-//                 "fixed" (r^{n+1} = r^n, the "fixed boundaries in Eulerian coordinates" of the
-//                 NSE 1999 abstract) or "tangential" (normal part of r^{n+1} − r^n removed). The
-//                 held rules leave the points behind that the fluid leaves (the dam break stopped,
-//                 particles through a wall): in a flow that is not through-flow the wall layer
-//                 must follow the fluid.
+//                 the particle concentration gradient, δr = −C Δr² G_i, |δr| ≤ max_shift_ratio·Δr,
+//                 next to the free surface not at all, nor where the shift would close a pair
+//                 below the collision distance. Points next to walls shift like the bulk: rules
+//                 that held them (fixed, or only tangential) left behind the points the fluid
+//                 leaves, and the dam break stopped with particles through a wall (cases/README.md).
 // Wall and dummy particles never move. Work arrays are sized once (first step); the per-step
 // phases do not allocate except inside MaflConvection::build.
 #pragma once
@@ -35,11 +31,7 @@
 
 namespace boilcht::fluid {
 
-enum class Motion { lagrangian, eulerian, ale };
-// The "ale" shift of a point next to the free surface (FluidConfig::surface_shift).
-enum class SurfaceShift { full, tangential, none };
-
-// Parses FluidConfig::motion and checks the ALE keys; throws ConfigError naming the field.
+// Checks the ALE keys and returns FluidConfig::motion; throws ConfigError naming the field.
 Motion motion_mode(const FluidConfig& config);
 
 class AleMotion {
@@ -70,9 +62,9 @@ class AleMotion {
   void mirror_velocity(const ParticleSet& ps, std::span<double> u, std::span<double> v) const;
 
   // Phase R (reconfiguration.cpp): r^{n+1} from r^n (x_n, y_n), r^L (ps) and the mode; the
-  // displacement r^{n+1} − r^L is kept for output. n0: lattice number density (radius k_nd).
+  // displacement r^{n+1} − r^L is kept for output.
   void reconfigure(const ParticleSet& ps, double dt, std::span<const double> x_n, std::span<const double> y_n,
-                   const Periodicity& periodicity, const Kernel& kernel, double k_nd, double n0);
+                   const Periodicity& periodicity, const Kernel& kernel, double k_nd);
 
   // Phase C (convection_phase.cpp): u, v, T of fluid points convected from the cloud at r^L
   // to r^{n+1}, then the points moved there. Wall and dummy particles enter the reconstruction
@@ -100,17 +92,13 @@ class AleMotion {
   void ghost_velocity(const ParticleSet& ps, std::span<const double> u, std::span<const double> v,
                       std::size_t j, bool reflect, double& gu, double& gv) const;
   double ghost_temperature(const ParticleSet& ps, std::size_t j) const;
-  // Phase R helpers (reconfiguration.cpp): the capped shift of point i, and the "tangential"
-  // near-wall rule applied to a candidate position (xn, yn) of a point that was at (xo, yo).
-  // G_i of the shift, times g_scale, in gnx_, gny_ (FluidConfig::shift_gradient).
+  // Phase R helpers (reconfiguration.cpp): G_i of the shift (the particle concentration
+  // gradient) in gnx_, gny_; the capped shift of point i; the pair guard; the Lagrangian band
+  // next to the free surface.
   void shift_gradient(const Cloud& c, double k_nd);
-  void shift(std::size_t i, double dr, double g_scale, double strength, double& sx, double& sy) const;
+  void shift(std::size_t i, double dr, double strength, double& sx, double& sy) const;
   bool closes_a_pair(const Cloud& c, std::size_t i, double sx, double sy) const;
-  // surface_shift_ on the shift (sx, sy) of a point with free-surface neighbours.
-  void near_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double& sx,
-                    double& sy) const;
-  void hold_wall_distance(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd, double xo,
-                          double yo, double& xn, double& yn) const;
+  bool touches_free_surface(const ParticleSet& ps, const Cloud& c, std::size_t i, double k_nd) const;
   Cloud cloud(const ParticleSet& ps, const Periodicity& periodicity, const Kernel& kernel) const;
   // Fluid particle nearest to the mirror image of solid particle j (greedy walk over the
   // neighbour lists, which reaches images beyond one search radius); -1 if none.
@@ -119,10 +107,8 @@ class AleMotion {
 
   Motion motion_;
   double shift_coefficient_, max_shift_ratio_, max_courant_, guard_ratio_;
-  bool fixed_near_wall_, tangential_near_wall_, concentration_shift_;
-  SurfaceShift surface_shift_;
-  bool flow_scaled_shift_;
-  bool slip_extension_;  // FluidConfig::wall_extension == "slip"
+  bool flow_scaled_shift_;  // ShiftScaling::flow
+  bool slip_extension_;     // WallExtension::slip
   std::array<bool, 5> free_slip_;  // by Side (free_slip_sides)
   NeighbourList neighbours_;
   MaflConvection operator_;

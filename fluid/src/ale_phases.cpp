@@ -18,7 +18,7 @@ void FluidSolver::Impl::mirror_wall_velocity() {
 void FluidSolver::Impl::reconfigure_and_convect(double dt) {
   const double t0 = now();
   ale.search(ps, search_radius, periodicity);
-  ale.reconfigure(ps, dt, x0, y0, periodicity, kernel, k_nd, lat_nd.n0);
+  ale.reconfigure(ps, dt, x0, y0, periodicity, kernel, k_nd);
   const double t1 = now();
   ale.set_mirror_ratios([this](std::size_t i, std::size_t j) { return mirror_ratio(i, j); });
   ale.convect(ps, periodicity, kernel, dt, time);

@@ -29,8 +29,7 @@ void FluidSolver::Impl::collide(double dt) {
       const double vn = ((ps.u[i] - ps.u[j]) * dx + (ps.v[i] - ps.v[j]) * dy) / r;  // > 0: approaching
       if (vn <= 0.0) continue;
       // Momentum-conserving share m_j/(m_i + m_j) (½ within a phase; walls are immovable).
-      const double mi = ps.density[i] * ps.spacing[i] * ps.spacing[i];
-      const double mj = ps.density[j] * ps.spacing[j] * ps.spacing[j];
+      const double mi = ps.mass[i], mj = ps.mass[j];
       const double f = is_solid(j) ? (1.0 + e) : (1.0 + e) * (mj / (mi + mj));
       du[i] -= f * vn * dx / r;
       dv[i] -= f * vn * dy / r;

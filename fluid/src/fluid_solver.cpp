@@ -38,12 +38,9 @@ const FluidConfig& validated(const FluidConfig& c) {
 }  // namespace
 
 FluidSolver::Impl::Impl(const FluidConfig& c)
-    : cfg(validated(c)), kernel(make_kernel(cfg.kernel)), source_kernel(make_kernel(cfg.source_kernel)),
+    : cfg(validated(c)), kernel(KernelType::seed), source_kernel(cfg.source_kernel),
       k_nd(cfg.re_number_density), k_lap(cfg.re_laplacian),
       k_src(cfg.re_source_density.value_or(cfg.re_number_density)) {
-  neumann_walls = cfg.wall_pressure == "neumann";
-  corrected_gradient = cfg.pressure_gradient == "corrected";
-  surface_both = cfg.surface_rule == "both";
   free_slip_side = free_slip_sides(cfg);
   use_own_threads();
   ps = build_particles(cfg);
@@ -60,14 +57,9 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   const std::size_t n = ps.size();
   wall_heat.assign(n, 0.0);
   size_work_arrays();
-  for (std::size_t i = 0; i < n; ++i)
-    two_phase = two_phase || (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour);
-  full_stress = two_phase && cfg.viscous_stress == "full";
-  eos_density_error = cfg.density_error == "equation_of_state";
+  find_phases();
   search();
   compute_number_density();
-  const bool initial = cfg.source_reference == "initial";
-  for (std::size_t i = 0; i < n; ++i) ps.reference_number_density[i] = initial ? source_density[i] : lat_src.n0;
   detect_free_surface();
   detect_interface();
 }
@@ -108,8 +100,19 @@ void FluidSolver::Impl::use_own_threads() const {
 #endif
 }
 
+// Which phases the fluid holds, from its particles: a phase that appears or vanishes (phase
+// change, a restored state) switches the interface, surface tension and capillary limit with it.
+void FluidSolver::Impl::find_phases() {
+  bool vapour = false;
+  for (std::size_t i = 0; i < ps.size() && !vapour; ++i)
+    vapour = ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour;
+  two_phase = vapour;
+  full_stress = two_phase && cfg.viscous_stress == ViscousStress::full;
+}
+
 void FluidSolver::Impl::step(double dt) {
   use_own_threads();
+  find_phases();
   check_time_step(dt);
   stats = StepStats{};
   stats.dt_s = dt;
@@ -154,7 +157,7 @@ double FluidSolver::kinetic_energy_J_m() const {
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.kind[i] == Kind::fluid)
-      e += 0.5 * p.density[i] * p.spacing[i] * p.spacing[i] * (p.u[i] * p.u[i] + p.v[i] * p.v[i]);
+      e += 0.5 * p.mass[i] * (p.u[i] * p.u[i] + p.v[i] * p.v[i]);
   return e;
 }
 
@@ -183,7 +186,7 @@ double FluidSolver::fluid_mass_kg_m() const {
   const ParticleSet& p = impl_->ps;
   double m = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::fluid) m += p.density[i] * p.spacing[i] * p.spacing[i];
+    if (p.kind[i] == Kind::fluid) m += p.mass[i];
   return m;
 }
 
@@ -223,6 +226,7 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   }
   // Leave the solver as the constructor / a completed step does: neighbours, n_i and the free
   // surface of the restored positions (step() recomputes them anyway before reading them).
+  m.find_phases();
   m.search();
   m.compute_number_density();
   m.detect_free_surface();

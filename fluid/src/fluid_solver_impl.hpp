@@ -48,13 +48,9 @@ struct FluidSolver::Impl {
   LatticeValues lat_nd, lat_lap, lat_src;
   double time = 0.0;
   StepStats stats;
-  bool neumann_walls = false;  // cfg.wall_pressure == "neumann"
-  bool corrected_gradient = false;  // cfg.pressure_gradient == "corrected"
-  bool surface_both = false;  // cfg.surface_rule == "both"
-  bool two_phase = false;     // vapour particles present: interface, surface tension, pair densities
+  bool two_phase = false;     // vapour particles present (find_phases): interface, surface tension
   std::array<bool, 5> free_slip_side{};  // by Side: the wall is left out of the viscous sum
-  bool eos_density_error = false;  // cfg.density_error == "equation_of_state"
-  bool full_stress = false;   // cfg.viscous_stress == "full" and two phases present
+  bool full_stress = false;   // ViscousStress::full and two phases present
   InterfaceGeometry interface_geometry_;
   SurfaceTensionOptions surface_tension_options;
 
@@ -87,6 +83,7 @@ struct FluidSolver::Impl {
   // Set-up and bookkeeping (fluid_solver.cpp).
   void size_work_arrays();
   void put_solids_first();
+  void find_phases();
   void step(double dt);
   void use_own_threads() const;
 

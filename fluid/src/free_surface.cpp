@@ -15,11 +15,9 @@ void FluidSolver::Impl::detect_free_surface() {
     bool s = false;
     if (cfg.free_surface_detection && ps.kind[i] == Kind::fluid) {
       const double nd = ps.number_density[i];
-      if (surface_both)  // deficient AND one-sided, or nearly isolated, or strongly one-sided
-        s = (nd < cfg.surface_beta * n0 && asym[i] > cfg.surface_asymmetry_min) ||
-            nd < cfg.surface_beta_isolated * n0 || asym[i] > cfg.surface_asymmetry;
-      else
-        s = nd < cfg.surface_beta * n0 || asym[i] > cfg.surface_asymmetry;
+      // Deficient AND one-sided, or nearly isolated, or strongly one-sided.
+      s = (nd < cfg.surface_beta * n0 && asym[i] > cfg.surface_asymmetry_min) ||
+          nd < cfg.surface_beta_isolated * n0 || asym[i] > cfg.surface_asymmetry;
     }
     ps.free_surface[i] = s ? 1 : 0;
     count += s ? 1 : 0;
@@ -37,7 +35,7 @@ void FluidSolver::Impl::detect_free_surface() {
     }
     if (!cfg.free_surface_detection || ps.kind[i] != Kind::wall) continue;
     bool s = ps.number_density[i] < cfg.surface_beta * n0;
-    if (neumann_walls) {
+    if (cfg.wall_pressure == WallPressure::neumann) {
       // P = 0 also on a wall particle that no liquid below the surface touches: dry, or touched
       // only by free-surface particles (a splash particle sliding along a dry wall made it
       // "wet", and its solve with hydrostatic ghosts gave P ≈ −400 Pa that sucked the particle

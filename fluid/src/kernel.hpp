@@ -1,14 +1,10 @@
-// MPS weight functions (method.md §2). Written once; selected by name through make_kernel().
+// MPS weight functions (method.md §2), written once.
 //   seed (eq. 5):  w = 2 − (2r/r_e)²        for 0 ≤ r < r_e/2
 //                  w = (2r/r_e − 2)²        for r_e/2 ≤ r < r_e,   0 beyond
 //                  (C¹, w(0) = 2, w(r_e/2) = 1, w'(r_e) = 0)
-//   standard (Koshizuka & Oka 1996): w = r_e/r − 1 for 0 < r < r_e, 0 beyond (singular at 0).
 //   wendland (Wendland 1995, C²): w = (1 − q)⁴ (1 + 4q), q = r/r_e < 1, 0 beyond; positive
 //                  definite in 2-D (its Fourier transform is nowhere negative), w(0) = 1.
 #pragma once
-
-#include <string>
-#include <string_view>
 
 #include "boilcht/fluid/fluid.hpp"
 
@@ -16,7 +12,7 @@ namespace boilcht::fluid {
 
 class Kernel {
  public:
-  enum class Type { seed, standard, wendland };
+  using Type = KernelType;
 
   explicit Kernel(Type type) : type_(type) {}
   Type type() const { return type_; }
@@ -25,7 +21,6 @@ class Kernel {
   double operator()(double r, double re) const {
     switch (type_) {
       case Type::seed: return eval<Type::seed>(r, re);
-      case Type::standard: return eval<Type::standard>(r, re);
       case Type::wendland: return eval<Type::wendland>(r, re);
     }
     return 0.0;
@@ -39,26 +34,14 @@ class Kernel {
       if (s < 1.0) return 2.0 - s * s;
       const double t = s - 2.0;
       return t * t;
-    } else if constexpr (T == Type::wendland) {
+    } else {
       const double q = r / re, t = 1.0 - q;
       return t * t * t * t * (1.0 + 4.0 * q);
-    } else {
-      constexpr double r_min = 1.0e-12;  // coincident points: keep the weight finite
-      return re / (r > r_min * re ? r : r_min * re) - 1.0;
     }
   }
 
  private:
   Type type_;
 };
-
-// The one factory: "seed" | "standard" | "wendland" (throws ConfigError otherwise).
-inline Kernel make_kernel(std::string_view name) {
-  if (name == "seed") return Kernel(Kernel::Type::seed);
-  if (name == "standard") return Kernel(Kernel::Type::standard);
-  if (name == "wendland") return Kernel(Kernel::Type::wendland);
-  throw ConfigError("fluid: unknown kernel '" + std::string(name) +
-                    "' (expected \"seed\", \"standard\" or \"wendland\")");
-}
 
 }  // namespace boilcht::fluid

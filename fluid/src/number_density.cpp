@@ -76,7 +76,7 @@ void FluidSolver::Impl::compute_number_density(bool nd_read) {
   const double t0 = now();
   const Cloud c = cloud();
   const std::size_t n = ps.size();
-  const bool local = cfg.laplacian_normalisation == "local";
+  const bool local = cfg.laplacian_normalisation == LaplacianNormalisation::local;
   const bool nd_sums = nd_read, lap_sums = local;  // what this call must sum
   nd_pairs.start_subset(neighbours);
   lap_pairs.start_subset(neighbours);

@@ -91,12 +91,10 @@ inline void for_each_pair(const Cloud& c, double ratio, std::size_t i, Include&&
     }
   };
   using Seed = std::integral_constant<Kernel::Type, Kernel::Type::seed>;
-  using Standard = std::integral_constant<Kernel::Type, Kernel::Type::standard>;
   using Wendland = std::integral_constant<Kernel::Type, Kernel::Type::wendland>;
   auto with_kernel = [&](auto periodic) {
     switch (c.kernel.type()) {
       case Kernel::Type::seed: loop(periodic, Seed{}); break;
-      case Kernel::Type::standard: loop(periodic, Standard{}); break;
       case Kernel::Type::wendland: loop(periodic, Wendland{}); break;
     }
   };

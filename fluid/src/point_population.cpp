@@ -50,8 +50,8 @@ PointPopulation::PointPopulation(const FluidConfig& c)
 }
 
 double PointPopulation::target_spacing(double y) const {
-  if (field_.kind != "graded") return spacing_m_;
-  const double d = field_.wall == "top" ? domain_.y_max - y : y - domain_.y_min;
+  if (field_.kind != SpacingLayout::graded) return spacing_m_;
+  const double d = field_.wall == GradedFrom::top ? domain_.y_max - y : y - domain_.y_min;
   return fluid::target_spacing({spacing_m_, field_.spacing_max_m, field_.growth_ratio}, std::max(d, 0.0));
 }
 
@@ -250,8 +250,7 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
   appended_.clear();
   for (const Merge& m : merges_) {
     const std::size_t a = m.a, b = m.b;  // a < b: a survives
-    const double ma = ps.density[a] * ps.spacing[a] * ps.spacing[a];
-    const double mb = ps.density[b] * ps.spacing[b] * ps.spacing[b];
+    const double ma = ps.mass[a], mb = ps.mass[b];
     const double mc = ma + mb, wb = mb / mc, wa = ma / mc;
     const double ea = ma * ps.specific_heat[a] * ps.temperature[a];
     const double eb = mb * ps.specific_heat[b] * ps.temperature[b];
@@ -263,6 +262,7 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
                (ea + eb) / (mc * ps.specific_heat[a]),
                wa * ps.pressure[a] + wb * ps.pressure[b],
                std::sqrt(mc / ps.density[a]),
+               mc,
                wa * ps.curvature[a] + wb * ps.curvature[b],
                static_cast<std::uint8_t>(ps.free_surface[a] | ps.free_surface[b]),
                static_cast<std::uint8_t>(ps.interface[a] | ps.interface[b])};
@@ -273,7 +273,8 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
     const std::size_t i = s.i;
     const double dr = ps.spacing[i] / std::numbers::sqrt2, half = 0.5 * dr;
     NewPoint a{i, per.wrap(ps.x[i] + half * s.ex), ps.y[i] + half * s.ey, ps.u[i], ps.v[i],
-               ps.temperature[i], ps.pressure[i], dr, ps.curvature[i], ps.free_surface[i], ps.interface[i]};
+               ps.temperature[i], ps.pressure[i], dr, 0.5 * ps.mass[i], ps.curvature[i], ps.free_surface[i],
+               ps.interface[i]};
     NewPoint b = a;
     b.x = per.wrap(ps.x[i] - half * s.ex);
     b.y = ps.y[i] - half * s.ey;
@@ -296,6 +297,7 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
     ps.temperature[k] = p.temperature;
     ps.pressure[k] = p.pressure;
     ps.spacing[k] = p.spacing;
+    ps.mass[k] = p.mass;
     ps.effective_radius[k] = kernel_ratio_ * p.spacing;
     ps.curvature[k] = p.curvature;
     ps.free_surface[k] = p.free_surface;

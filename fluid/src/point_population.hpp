@@ -112,7 +112,7 @@ class PointPopulation {
   // State written onto a point after the re-indexing.
   struct NewPoint {
     std::size_t old_index;  // the point whose other fields it inherits
-    double x, y, u, v, temperature, pressure, spacing, curvature;
+    double x, y, u, v, temperature, pressure, spacing, mass, curvature;
     std::uint8_t free_surface, interface;
   };
 

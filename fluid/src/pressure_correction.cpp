@@ -26,7 +26,7 @@ inline double FluidSolver::Impl::pair_density_weight(std::size_t i, std::size_t 
 // jump (ghost fluid, capillary_jump). Inline: called per pair, used in this file only.
 inline double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
   const bool ghost = ps.kind[j] == Kind::dummy ||
-                     (ps.kind[j] == Kind::wall && neumann_walls && ps.free_surface[j] && attached[i]);
+                     (ps.kind[j] == Kind::wall && cfg.wall_pressure == WallPressure::neumann && ps.free_surface[j] && attached[i]);
   if (!ghost) return ps.pressure[j] - capillary_jump(i, j);
   const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
   return ps.pressure[i] + ps.density[i] * (gx() * dx + gy() * dy);
@@ -112,13 +112,13 @@ void FluidSolver::Impl::correct(double dt) {
     auto pmin = [&] {
       double m = ps.pressure[i];
       for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
-        if (neumann_walls && ps.kind[p.j] == Kind::dummy) return;
+        if (cfg.wall_pressure == WallPressure::neumann && ps.kind[p.j] == Kind::dummy) return;
         m = std::min(m, pressure_seen_by(i, p.j));
       });
       return m;
     };
     double gpx = 0.0, gpy = 0.0;
-    if (!corrected_gradient || !corrected_pressure_gradient(c, i, gpx, gpy))
+    if (!corrected_pressure_gradient(c, i, gpx, gpy))  // the stabilised eq. 6 where the moment matrix is singular
       gradient_at(c, k_nd, i, pmin(), ps.number_density[i], all_neighbours, value, gpx, gpy);
     du[i] = u_star[i] - dt / ps.density[i] * gpx;
     dv[i] = v_star[i] - dt / ps.density[i] * gpy;

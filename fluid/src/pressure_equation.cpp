@@ -31,9 +31,9 @@ double FluidSolver::Impl::bulk_modulus(std::size_t i) const {
 // c → ∞). In number-density units, n* − n⁰ or n* − n⁰(1 + P^n/(ρc²)); the source divides by n⁰
 // (in that order, so that "reference" is bit for bit the former (n* − n⁰)/(n⁰Δt²)).
 double FluidSolver::Impl::density_error(std::size_t i) const {
-  const double n0i = ps.reference_number_density[i];
+  const double n0i = lat_src.n0;
   const double dn = source_density[i] - n0i;
-  if (!eos_density_error) return dn;
+  if (cfg.density_error == DensityError::reference) return dn;
   return dn - n0i * ps.pressure[i] / bulk_modulus(i);
 }
 
@@ -64,11 +64,11 @@ void FluidSolver::Impl::make_sources_mean_free(double dt, bool conservative) {
 //   a_ij = ½(N_i + N_j) · 2/(ρ_i + ρ_j) · w_ij over fluid and wall particles (dummies excluded:
 //   the wall condition enters through the wall velocity in ⟨∇·u*⟩),
 // written as the SPD system A P = b with A_ii = Σ_j a_ij + 1/(ρc²Δt²), A_ij = −a_ij.
-// Graded clouds (FluidConfig::pressure_laplacian, pressure_first_moment, source_reference):
+// Graded clouds (FluidConfig::pressure_laplacian, pressure_first_moment):
 // "conservative" multiplies row i by V_i = Δr_i² and takes a_ij with ½(V_i N_i + V_j N_j) (A
 // stays symmetric); "hydrostatic" subtracts m_i·ρ_i g, m_i = Σ_j a_ij r_ij (the first moment of
 // operators.hpp, summed here in the assembly's own pair loop), on the right-hand side; n⁰ of
-// the γ term is the particle's reference_number_density.
+// the γ term is the lattice's, of the source kernel and radius.
 void FluidSolver::Impl::solve_pressure(double dt) {
   double t0 = now();
   // At r*, where the number density was computed: its pair lists of either radius.
@@ -91,7 +91,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
   auto uu = [&](std::size_t j) { return u_star[j]; };
   auto vv = [&](std::size_t j) { return v_star[j]; };
-  const bool neu = neumann_walls;
+  const bool neu = cfg.wall_pressure == WallPressure::neumann;
   auto div_from = [&](std::size_t j) { return !neu || ps.kind[j] == Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
@@ -115,9 +115,8 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   rhs.resize(m);
   sol.resize(m);
   const double gamma = cfg.source_relaxation;
-  const bool nd_source = cfg.pressure_source == "number_density";
-  const bool first_moment = cfg.pressure_first_moment == "hydrostatic";
-  const bool conservative = cfg.pressure_laplacian == "conservative";
+  const bool first_moment = cfg.pressure_first_moment == FirstMoment::hydrostatic;
+  const bool conservative = cfg.pressure_laplacian == PressureLaplacian::conservative;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t r = unknown[i];
@@ -165,8 +164,8 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     inner[diag_pos] = r;
     val[diag_pos] = diag;
     row_nnz[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(pos - first);
-    const double n0i = ps.reference_number_density[i];
-    rhs[r] = ghost + vol * (-(nd_source ? 0.0 : div[i] / dt) + gamma * density_error(i) / (n0i * dt * dt)) +
+    const double n0i = lat_src.n0;
+    rhs[r] = ghost + vol * (-(div[i] / dt) + gamma * density_error(i) / (n0i * dt * dt)) +
              comp * ps.pressure[i];
     sol[r] = ps.pressure[i];  // warm start
   }
@@ -185,7 +184,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     std::copy_n(slot_col.begin() + from, row_nnz[static_cast<std::size_t>(r)], inner + outer[r]);
     std::copy_n(slot_val.begin() + from, row_nnz[static_cast<std::size_t>(r)], val + outer[r]);
   }
-  if (cfg.pressure_compatibility == "mean_free" && closed) make_sources_mean_free(dt, conservative);
+  if (cfg.pressure_compatibility == Compatibility::mean_free && closed) make_sources_mean_free(dt, conservative);
   stats.t_assembly += now() - t0;
   t0 = now();
   const LinearSolveResult res = linear_solver->solve(matrix, rhs, sol);
@@ -206,10 +205,9 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     throw FluidFailure(s.str(), pi, pi >= 0 ? ps.x[static_cast<std::size_t>(pi)] : 0.0,
                        pi >= 0 ? ps.y[static_cast<std::size_t>(pi)] : 0.0, time);
   }
-  const bool clamp = cfg.clamp_negative_pressure;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    ps.pressure[i] = solved(i) ? (clamp ? std::max(sol[unknown[i]], 0.0) : sol[unknown[i]]) : 0.0;
+    ps.pressure[i] = solved(i) ? sol[unknown[i]] : 0.0;
 }
 
 }  // namespace boilcht::fluid

@@ -1,7 +1,6 @@
 #include "pressure_poisson.hpp"
 
 #include <Eigen/CholmodSupport>
-#include <Eigen/IterativeLinearSolvers>
 
 #include "boilcht/fluid/fluid.hpp"
 
@@ -13,28 +12,6 @@ double relative_residual(const SparseMatrixR& a, const Eigen::VectorXd& b, const
   const Eigen::VectorXd r = b - a * x;
   return nb > 0.0 ? r.norm() / nb : r.norm();
 }
-
-template <class Solver>
-class EigenIterative final : public PressureLinearSolver {
- public:
-  EigenIterative(std::string name, double tol, int maxit) : name_(std::move(name)) {
-    solver_.setTolerance(tol);
-    solver_.setMaxIterations(maxit);
-  }
-  LinearSolveResult solve(const SparseMatrixR& a, const Eigen::VectorXd& b,
-                          Eigen::VectorXd& x) override {
-    solver_.compute(a);
-    if (solver_.info() != Eigen::Success) return {false, 0, 0.0};
-    x = solver_.solveWithGuess(b, x);
-    return {solver_.info() == Eigen::Success, static_cast<int>(solver_.iterations()),
-            solver_.error()};
-  }
-  std::string name() const override { return name_; }
-
- private:
-  std::string name_;
-  Solver solver_;
-};
 
 class Cholmod final : public PressureLinearSolver {
  public:
@@ -62,25 +39,10 @@ class Cholmod final : public PressureLinearSolver {
 
 }  // namespace
 
-std::unique_ptr<PressureLinearSolver> make_pressure_solver(std::string_view name, double tolerance,
+std::unique_ptr<PressureLinearSolver> make_pressure_solver(PressureSolver kind, double tolerance,
                                                            int max_iterations) {
-  constexpr int Up = Eigen::Lower | Eigen::Upper;
-  if (name == "cg_jacobi")
-    return std::make_unique<EigenIterative<
-        Eigen::ConjugateGradient<SparseMatrixR, Up, Eigen::DiagonalPreconditioner<double>>>>(
-        "cg_jacobi", tolerance, max_iterations);
-  if (name == "cg_ic")
-    return std::make_unique<EigenIterative<Eigen::ConjugateGradient<
-        SparseMatrixR, Up, Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>>(
-        "cg_ic", tolerance, max_iterations);
-  if (name == "bicgstab")
-    return std::make_unique<
-        EigenIterative<Eigen::BiCGSTAB<SparseMatrixR, Eigen::DiagonalPreconditioner<double>>>>(
-        "bicgstab", tolerance, max_iterations);
-  if (name == "cholmod") return std::make_unique<Cholmod>(tolerance);
-  if (name == "amg_cg") return make_hypre_amg_cg(tolerance, max_iterations, AmgOptions{});
-  throw ConfigError("fluid: unknown pressure_solver '" + std::string(name) +
-                    "' (expected cg_jacobi, cg_ic, bicgstab, cholmod or amg_cg)");
+  if (kind == PressureSolver::cholmod) return std::make_unique<Cholmod>(tolerance);
+  return make_hypre_amg_cg(tolerance, max_iterations, AmgOptions{});
 }
 
 }  // namespace boilcht::fluid

@@ -1,17 +1,16 @@
 // Linear solvers for the pressure Poisson equation A P = b (A symmetric positive definite: the
 // pair-averaged MPS Laplacian, Dirichlet P = 0 on the free surface, plus the compressibility
-// diagonal 1/(ρc²Δt²)). Swappable behind one interface, built by one factory from the scene name:
-//   "cg_jacobi"  Eigen ConjugateGradient, diagonal preconditioner, warm-started
-//   "cg_ic"      Eigen ConjugateGradient, IncompleteCholesky (AMD ordering), warm-started
-//   "bicgstab"   Eigen BiCGSTAB, diagonal preconditioner, warm-started
-//   "cholmod"    SuiteSparse CHOLMOD supernodal LLᵀ (direct; warm start irrelevant)
-//   "amg_cg"     Hypre PCG, one BoomerAMG V-cycle as preconditioner, warm-started
+// diagonal 1/(ρc²Δt²)), behind one interface, built once from FluidConfig::pressure_solver:
+//   amg_cg   Hypre PCG, one BoomerAMG V-cycle as preconditioner, warm-started (the default:
+//            fastest by measurement against Eigen's CG-Jacobi, CG-IC and BiCGSTAB, cases/README.md)
+//   cholmod  SuiteSparse CHOLMOD supernodal LLᵀ (direct: the exact reference of the tests)
 #pragma once
 
 #include <Eigen/Sparse>
 #include <memory>
 #include <string>
-#include <string_view>
+
+#include "boilcht/fluid/schemes.hpp"
 
 namespace boilcht::fluid {
 
@@ -69,7 +68,7 @@ struct AmgOptions {
 std::unique_ptr<PressureLinearSolver> make_hypre_amg_cg(double tolerance, int max_iterations,
                                                         const AmgOptions& options);
 
-std::unique_ptr<PressureLinearSolver> make_pressure_solver(std::string_view name, double tolerance,
+std::unique_ptr<PressureLinearSolver> make_pressure_solver(PressureSolver kind, double tolerance,
                                                            int max_iterations);
 
 }  // namespace boilcht::fluid

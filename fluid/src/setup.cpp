@@ -16,22 +16,22 @@ void ParticleSet::resize(std::size_t n) {
   for_each_array([n](auto& a) { a.resize(n); });
 }
 
+void ParticleSet::set_phase(std::size_t i, Phase p, const PhaseProperties& properties) {
+  phase[i] = p;
+  density[i] = properties.density_kg_m3;
+  mass[i] = density[i] * spacing[i] * spacing[i];
+  viscosity[i] = properties.viscosity_Pa_s;
+  conductivity[i] = properties.conductivity_W_mK;
+  specific_heat[i] = properties.specific_heat_J_kgK;
+  sound_speed[i] = properties.sound_speed_m_s;
+}
+
 namespace {
 void require(bool ok, const std::string& what) {
   if (!ok) throw ConfigError("fluid: " + what);
 }
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
-// A model chosen by name: `value` must be one of `names`; the message lists them.
-void require_one_of(const std::string& value, std::initializer_list<const char*> names, const char* key) {
-  std::string list;
-  for (const char* n : names) {
-    if (value == n) return;
-    list += (list.empty() ? "\"" : " or \"") + std::string(n) + "\"";
-  }
-  throw ConfigError("fluid: " + std::string(key) + " must be " + list + " (got \"" + value + "\")");
-}
-
-bool graded(const FluidConfig& c) { return c.spacing_field.kind == "graded"; }
+bool graded(const FluidConfig& c) { return c.spacing_field.kind == SpacingLayout::graded; }
 GradedSpacing graded_spec(const FluidConfig& c) {
   return {c.spacing_m, c.spacing_field.spacing_max_m, c.spacing_field.growth_ratio};
 }
@@ -48,23 +48,6 @@ void validate(const FluidConfig& c) {
           "kernel radius ratios must lie in (1, 10)");
   require(!c.re_source_density || (*c.re_source_density > 1.0 && *c.re_source_density <= c.re_number_density),
           "re_source_density must lie in (1, re_number_density]");
-  require_one_of(c.kernel, {"seed", "standard"}, "kernel");
-  require_one_of(c.source_kernel, {"seed", "wendland"}, "source_kernel");
-  require_one_of(c.viscous_stress, {"laplacian", "full"}, "viscous_stress");
-  require_one_of(c.laplacian_normalisation, {"reference", "local"}, "laplacian_normalisation");
-  require_one_of(c.pressure_source, {"mixed", "number_density"}, "pressure_source");
-  require_one_of(c.density_error, {"reference", "equation_of_state"}, "density_error");
-  require_one_of(c.wall_pressure, {"truncated", "neumann"}, "wall_pressure");
-  require_one_of(c.pressure_gradient, {"stabilised", "corrected"}, "pressure_gradient");
-  require_one_of(c.pressure_laplacian, {"pair_average", "conservative"}, "pressure_laplacian");
-  require_one_of(c.pressure_first_moment, {"none", "hydrostatic"}, "pressure_first_moment");
-  require_one_of(c.source_reference, {"lattice", "initial"}, "source_reference");
-  require_one_of(c.pressure_compatibility, {"none", "mean_free"}, "pressure_compatibility");
-  require(c.source_reference == "lattice" || c.motion != "ale" ||
-              (c.insert_spacing_ratio == 0.0 && c.merge_spacing_ratio == 0.0),
-          "source_reference = \"initial\" with motion = \"ale\" needs insert_spacing_ratio = merge_spacing_ratio = 0 "
-          "(an inserted or merged point has no initial number density)");
-  require_one_of(c.surface_rule, {"either", "both"}, "surface_rule");
   require(c.surface_asymmetry_min >= 0.0 && c.surface_beta_isolated >= 0.0 &&
               c.surface_beta_isolated <= c.surface_beta,
           "surface_asymmetry_min must be >= 0 and surface_beta_isolated lie in [0, surface_beta]");
@@ -93,12 +76,8 @@ void validate(const FluidConfig& c) {
   require(c.diffusion_factor > 0.0 && c.diffusion_factor <= 1.0, "diffusion_factor must lie in (0, 1]");
   require(positive_finite(c.dt_max_s), "dt_max_s must be > 0");
   require(c.threads >= 0, "threads must be >= 0");
-  require(c.spacing_field.kind == "uniform" || c.spacing_field.kind == "graded",
-          "spacing_field.kind must be \"uniform\" or \"graded\"");
   double largest = c.spacing_m;  // largest row thickness of the layout
   if (graded(c)) {
-    require(c.spacing_field.wall == "bottom" || c.spacing_field.wall == "top",
-            "spacing_field.wall must be \"bottom\" or \"top\"");
     try {
       const std::vector<double> rows = graded_rows(graded_spec(c), d.y_max - d.y_min);
       largest = *std::max_element(rows.begin(), rows.end());
@@ -152,14 +131,9 @@ std::size_t add_particle(ParticleSet& ps, const FluidConfig& c, double x, double
   ps.x[k] = x;
   ps.y[k] = y;
   ps.kind[k] = kind;
-  ps.phase[k] = phase;
-  ps.density[k] = p.density_kg_m3;
-  ps.viscosity[k] = p.viscosity_Pa_s;
-  ps.conductivity[k] = p.conductivity_W_mK;
-  ps.specific_heat[k] = p.specific_heat_J_kgK;
-  ps.sound_speed[k] = p.sound_speed_m_s;
   ps.spacing[k] = dr;
   ps.effective_radius[k] = kmax * dr;
+  ps.set_phase(k, phase, p);
   return k;
 }
 
@@ -272,7 +246,7 @@ ParticleSet build_graded(const FluidConfig& c) {
   const long layers = wall_layers(kmax);
   const Rect& d = c.domain;
   const double width = d.x_max - d.x_min;
-  const bool from_top = c.spacing_field.wall == "top";
+  const bool from_top = c.spacing_field.wall == GradedFrom::top;
   const GradedLayout g = lay_out_graded(graded_spec(c), d.x_min, d.x_max, 0.0, d.y_max - d.y_min);
   auto y_at = [&](double distance) { return from_top ? d.y_max - distance : d.y_min + distance; };
 

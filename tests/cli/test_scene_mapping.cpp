@@ -6,6 +6,8 @@
 #include "lid_driven_cavity.hpp"
 #include "scene.hpp"
 
+using namespace boilcht::fluid;
+
 namespace {
 
 boilcht::Scene load(const std::string& name, const std::vector<std::string>& sets) {
@@ -15,21 +17,21 @@ boilcht::Scene load(const std::string& name, const std::vector<std::string>& set
 TEST(SceneMapping, FluidKeysReachFluidConfig) {
   const boilcht::Scene s = load(
       "conjugate_contact.toml",
-      {"fluid.kernel=\"standard\"", "fluid.re_number_density_ratio=2.3", "fluid.re_laplacian_ratio=3.3", "fluid.re_source_density_ratio=2.0",
+      {"fluid.re_number_density_ratio=2.3", "fluid.re_laplacian_ratio=3.3", "fluid.re_source_density_ratio=2.0",
        "fluid.source_kernel=\"wendland\"",
        "fluid.laplacian_normalisation=\"local\"", "fluid.walls=\"free_slip\"", "fluid.bottom.kind=\"no_slip\"", "fluid.gravity_x_m_s2=0.5",
        "fluid.gravity_y_m_s2=-1.5", "fluid.bottom.tangential_velocity_m_s=0.25", "fluid.top.bc=\"temperature\"",
        "fluid.top.temperature_K=310.0", "fluid.liquid.sound_speed_m_s=1200.0", "fluid.pressure.solver=\"cholmod\"",
        "fluid.pressure.tolerance=1e-9", "fluid.pressure.max_iterations=77", "fluid.pressure.source_relaxation=0.3",
-       "fluid.pressure.wall_pressure=\"truncated\"", "fluid.pressure.source=\"number_density\"",
-       "fluid.pressure.clamp_negative=true", "fluid.pressure.gradient=\"stabilised\"", "fluid.free_surface.detect=false", "fluid.free_surface.beta=0.95",
-       "fluid.free_surface.asymmetry=0.3", "fluid.free_surface.rule=\"both\"", "fluid.free_surface.asymmetry_min=0.07",
+       "fluid.pressure.wall_pressure=\"truncated\"", "fluid.pressure.density_error=\"equation_of_state\"",
+       "fluid.free_surface.detect=false", "fluid.free_surface.beta=0.95",
+       "fluid.free_surface.asymmetry=0.3", "fluid.free_surface.asymmetry_min=0.07",
        "fluid.free_surface.beta_isolated=0.7", "fluid.collision.distance_ratio=0.4", "fluid.collision.restitution=0.3",
        "fluid.time_step.courant=0.1", "fluid.time_step.diffusion_factor=0.4", "fluid.time_step.max_s=1e-3",
        "fluid.blocks[0].velocity_x_m_s=0.01", "fluid.blocks[0].velocity_y_m_s=-0.02", "fluid.motion=\"ale\"",
        "fluid.ale.max_courant=0.7", "fluid.ale.shift_coefficient=0.02", "fluid.ale.max_shift_ratio=0.15",
        "fluid.ale.insert_spacing_ratio=1.8", "fluid.ale.merge_spacing_ratio=0.4",
-       "fluid.ale.near_wall=\"tangential\"", "fluid.ale.surface_shift=\"full\"", "fluid.ale.shift_gradient=\"number_density\"", "fluid.ale.shift_scaling=\"flow\"",
+       "fluid.ale.shift_scaling=\"flow\"",
        "fluid.ale.wall_extension=\"slip\"",
        "fluid.pressure.laplacian=\"conservative\"", "fluid.pressure.first_moment=\"hydrostatic\"",
        "fluid.pressure.compatibility=\"mean_free\"",
@@ -37,12 +39,11 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
        "fluid.spacing.growth_ratio=1.3"});
   ASSERT_TRUE(s.fluid.has_value());
   const boilcht::fluid::FluidConfig& f = *s.fluid;
-  EXPECT_EQ(f.kernel, "standard");
   EXPECT_EQ(f.re_number_density, 2.3);
   EXPECT_EQ(f.re_laplacian, 3.3);
   EXPECT_EQ(f.re_source_density, 2.0);
-  EXPECT_EQ(f.source_kernel, "wendland");
-  EXPECT_EQ(f.laplacian_normalisation, "local");
+  EXPECT_EQ(f.source_kernel, KernelType::wendland);
+  EXPECT_EQ(f.laplacian_normalisation, LaplacianNormalisation::local);
   // [fluid] walls is the default of every side; a side's own kind overrides it.
   EXPECT_EQ(f.bottom.kind, boilcht::fluid::WallKind::no_slip);
   EXPECT_EQ(f.top.kind, boilcht::fluid::WallKind::free_slip);
@@ -57,18 +58,15 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_FALSE(f.left.present);  // periodic
   EXPECT_EQ(f.liquid.sound_speed_m_s, 1200.0);
   EXPECT_EQ(f.liquid.conductivity_W_mK, 0.6097396362519268);
-  EXPECT_EQ(f.pressure_solver, "cholmod");
+  EXPECT_EQ(f.pressure_solver, PressureSolver::cholmod);
   EXPECT_EQ(f.pressure_tolerance, 1e-9);
   EXPECT_EQ(f.pressure_max_iterations, 77);
   EXPECT_EQ(f.source_relaxation, 0.3);
-  EXPECT_EQ(f.wall_pressure, "truncated");
-  EXPECT_EQ(f.pressure_source, "number_density");
-  EXPECT_TRUE(f.clamp_negative_pressure);
-  EXPECT_EQ(f.pressure_gradient, "stabilised");
+  EXPECT_EQ(f.wall_pressure, WallPressure::truncated);
+  EXPECT_EQ(f.density_error, DensityError::equation_of_state);
   EXPECT_FALSE(f.free_surface_detection);
   EXPECT_EQ(f.surface_beta, 0.95);
   EXPECT_EQ(f.surface_asymmetry, 0.3);
-  EXPECT_EQ(f.surface_rule, "both");
   EXPECT_EQ(f.surface_asymmetry_min, 0.07);
   EXPECT_EQ(f.surface_beta_isolated, 0.7);
   EXPECT_EQ(f.collision_distance_ratio, 0.4);
@@ -82,22 +80,19 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.blocks[0].velocity_y_m_s, -0.02);
   EXPECT_EQ(f.spacing_m, 5e-6);
   EXPECT_EQ(f.domain.y_max, 4e-4);
-  EXPECT_EQ(f.motion, "ale");
+  EXPECT_EQ(f.motion, Motion::ale);
   EXPECT_EQ(f.mafl_max_courant, 0.7);
   EXPECT_EQ(f.shift_coefficient, 0.02);
   EXPECT_EQ(f.max_shift_ratio, 0.15);
   EXPECT_EQ(f.insert_spacing_ratio, 1.8);
   EXPECT_EQ(f.merge_spacing_ratio, 0.4);
-  EXPECT_EQ(f.near_wall, "tangential");
-  EXPECT_EQ(f.surface_shift, "full");
-  EXPECT_EQ(f.shift_gradient, "number_density");
-  EXPECT_EQ(f.shift_scaling, "flow");
-  EXPECT_EQ(f.wall_extension, "slip");
-  EXPECT_EQ(f.pressure_laplacian, "conservative");
-  EXPECT_EQ(f.pressure_first_moment, "hydrostatic");
-  EXPECT_EQ(f.pressure_compatibility, "mean_free");
-  EXPECT_EQ(f.spacing_field.kind, "graded");
-  EXPECT_EQ(f.spacing_field.wall, "top");
+  EXPECT_EQ(f.shift_scaling, ShiftScaling::flow);
+  EXPECT_EQ(f.wall_extension, WallExtension::slip);
+  EXPECT_EQ(f.pressure_laplacian, PressureLaplacian::conservative);
+  EXPECT_EQ(f.pressure_first_moment, FirstMoment::hydrostatic);
+  EXPECT_EQ(f.pressure_compatibility, Compatibility::mean_free);
+  EXPECT_EQ(f.spacing_field.kind, SpacingLayout::graded);
+  EXPECT_EQ(f.spacing_field.wall, GradedFrom::top);
   EXPECT_EQ(f.spacing_field.spacing_max_m, 1e-5);
   EXPECT_EQ(f.spacing_field.growth_ratio, 1.3);
 }
@@ -108,7 +103,7 @@ TEST(SceneMapping, CavitySceneIsTheVerifiedCavity) {
   const boilcht::Scene s = load("cavity_re100.toml", {});
   ASSERT_TRUE(s.fluid.has_value());
   const boilcht::fluid::FluidConfig& f = *s.fluid;
-  boilcht::fluid::FluidConfig t = boilcht::fluid::testing::lid_driven_cavity(40, 100.0, "eulerian");
+  boilcht::fluid::FluidConfig t = boilcht::fluid::testing::lid_driven_cavity(40, 100.0, boilcht::fluid::Motion::eulerian);
   t.liquid.sound_speed_m_s = 1.0;
   EXPECT_EQ(f.motion, t.motion);
   EXPECT_DOUBLE_EQ(f.spacing_m, t.spacing_m);
@@ -133,7 +128,6 @@ TEST(SceneMapping, CavitySceneIsTheVerifiedCavity) {
   EXPECT_EQ(f.courant, t.courant);
   EXPECT_EQ(f.mafl_max_courant, t.mafl_max_courant);
   EXPECT_EQ(f.pressure_solver, t.pressure_solver);
-  EXPECT_EQ(f.pressure_gradient, t.pressure_gradient);
   EXPECT_EQ(f.wall_pressure, t.wall_pressure);
   ASSERT_EQ(f.blocks.size(), 1u);
   EXPECT_EQ(f.blocks[0].region.x_max, t.domain.x_max);
@@ -148,14 +142,12 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
        "fluid.vapour.conductivity_W_mK=0.03", "fluid.vapour.specific_heat_J_kgK=2100.0",
        "fluid.vapour.sound_speed_m_s=400.0", "fluid.blocks[0].centre_x_m=9e-4", "fluid.blocks[0].centre_y_m=1.1e-3",
        "fluid.blocks[0].radius_m=4e-4", "fluid.blocks[1].phase=\"liquid\"", "fluid.blocks[1].shape=\"rectangle\"",
-       "fluid.contact_angle_deg=45.0", "fluid.viscous_stress=\"full\"",
-       "fluid.pressure.source_reference=\"initial\""});
+       "fluid.contact_angle_deg=45.0", "fluid.viscous_stress=\"full\""});
   ASSERT_TRUE(s.fluid.has_value());
   const boilcht::fluid::FluidConfig& f = *s.fluid;
   EXPECT_EQ(f.surface_tension_N_m, 0.07);
   EXPECT_EQ(f.contact_angle_deg, 45.0);
-  EXPECT_EQ(f.viscous_stress, "full");
-  EXPECT_EQ(f.source_reference, "initial");
+  EXPECT_EQ(f.viscous_stress, ViscousStress::full);
   EXPECT_EQ(f.vapour.density_kg_m3, 1.5);
   EXPECT_EQ(f.vapour.viscosity_Pa_s, 2e-5);
   EXPECT_EQ(f.vapour.conductivity_W_mK, 0.03);

@@ -28,7 +28,7 @@ constexpr int warm_up_steps = 10;
 // amg_cg is timed with the default amg_setup_interval and with a new hierarchy every solve.
 const int kDefaultAmgSetupInterval = FluidConfig{}.amg_setup_interval;
 
-FluidConfig dam_break(int per_a, const std::string& solver, int threads, int setup_interval) {
+FluidConfig dam_break(int per_a, PressureSolver solver, int threads, int setup_interval) {
   FluidConfig c = boilcht::fluid::testing::dam_break_tank(column_width_m, per_a);
   c.pressure_solver = solver;
   c.threads = threads;
@@ -48,13 +48,13 @@ using WarmStates = std::map<int, FluidCheckpoint>;
 const FluidCheckpoint& warm_state(WarmStates& cache, int per_a) {
   auto it = cache.find(per_a);
   if (it != cache.end()) return it->second;
-  FluidSolver s(dam_break(per_a, "amg_cg", 2, 1));
+  FluidSolver s(dam_break(per_a, PressureSolver::amg_cg, 2, 1));
   for (int k = 0; k < warm_up_steps; ++k) s.step(s.max_dt());
   return cache.emplace(per_a, s.checkpoint()).first->second;
 }
 
 void dam_break_step(benchmark::State& state, WarmStates& cache, int per_a,
-                    const std::string& solver, int threads, int setup_interval) {
+                    PressureSolver solver, int threads, int setup_interval) {
   FluidSolver s(dam_break(per_a, solver, threads, setup_interval));
   s.restore(warm_state(cache, per_a));
   long iters = 0, steps = 0;
@@ -95,7 +95,7 @@ void dam_break_step(benchmark::State& state, WarmStates& cache, int per_a,
 // 1604, and the same box all liquid; Δt = 1e-5 s for every case (below the capillary limit).
 // Motion "lagrangian" (the static-bubble test's) or "ale" without point population (the rising
 // bubble scenes'): the latter adds the re-configuration and MAFL convection phases.
-void static_bubble_step(benchmark::State& state, double density_ratio, const std::string& motion) {
+void static_bubble_step(benchmark::State& state, double density_ratio, Motion motion) {
   const double radius = 0.5e-3, side = 4.0 * radius;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
@@ -105,7 +105,7 @@ void static_bubble_step(benchmark::State& state, double density_ratio, const std
   c.threads = 1;
   c.spacing_m = radius / 10.0;
   c.motion = motion;
-  if (motion == "ale") c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  if (motion == Motion::ale) c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
   c.liquid = water::kSaturation1atm.liquid;
   if (density_ratio > 0.0) {
     c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
@@ -148,12 +148,12 @@ int main(int argc, char** argv) {
   // runs one per 8).
   const std::map<int, int> timed_steps = {{50, 40}, {100, 16}, {200, 8}};
   for (const auto& [per_a, steps] : timed_steps) {
-    for (const char* solver : {"cg_jacobi", "cg_ic", "amg_cg", "bicgstab", "cholmod"}) {
-      const std::string sv = solver;
-      const bool secondary = sv == "bicgstab" || sv == "cholmod";
+    for (const PressureSolver solver : {PressureSolver::amg_cg, PressureSolver::cholmod}) {
+      const std::string sv(name_of(solver));
+      const bool secondary = solver == PressureSolver::cholmod;
       if (per_a == 200 && secondary) continue;  // too slow
       for (const int interval : {kDefaultAmgSetupInterval, 1}) {
-        if (interval != kDefaultAmgSetupInterval && sv != "amg_cg") continue;
+        if (interval != kDefaultAmgSetupInterval && solver != PressureSolver::amg_cg) continue;
         for (const int threads : {1, 2}) {
           if (secondary && threads == 2) continue;  // keeps the run short
           const std::string name = "DamBreakStep/" + sv +
@@ -161,8 +161,8 @@ int main(int argc, char** argv) {
                                    "/fluid:" + std::to_string(2 * per_a * per_a) +
                                    "/threads:" + std::to_string(threads);
           benchmark::RegisterBenchmark(name.c_str(),
-                                       [cache, per_a, sv, threads, interval](benchmark::State& st) {
-                                         dam_break_step(st, *cache, per_a, sv, threads, interval);
+                                       [cache, per_a, solver, threads, interval](benchmark::State& st) {
+                                         dam_break_step(st, *cache, per_a, solver, threads, interval);
                                        })
               ->Iterations(steps)
               ->Unit(benchmark::kMillisecond)
@@ -171,9 +171,9 @@ int main(int argc, char** argv) {
       }
     }
   }
-  for (const std::string motion : {"lagrangian", "ale"})
+  for (const Motion motion : {Motion::lagrangian, Motion::ale})
     for (const double ratio : {0.0, 10.0, 1000.0, 1604.0}) {
-      const std::string name = "StaticBubbleStep/" + motion +
+      const std::string name = "StaticBubbleStep/" + std::string(name_of(motion)) +
                                (ratio > 0.0 ? "/density_ratio:" + std::to_string(static_cast<int>(ratio))
                                             : std::string("/single_phase"));
       benchmark::RegisterBenchmark(name.c_str(), [ratio, motion](benchmark::State& st) { static_bubble_step(st, ratio, motion); })

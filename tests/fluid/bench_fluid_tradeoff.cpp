@@ -59,13 +59,16 @@ void dam_break_table() {
   }
   std::printf("\n| motion | a/dr | max front diff. from the reference | Martin-Moyce, best delay: dT, max diff. | "
               "steps | CPU s | particle-steps per CPU s |\n|---|---|---|---|---|---|---|\n");
-  struct Motion {
+  using boilcht::fluid::Motion;
+  using boilcht::fluid::WallExtension;
+  struct MotionCase {
     const char* label;
-    const char* motion;
-    const char* wall_extension;
+    Motion motion;
+    WallExtension wall_extension;
   };
-  for (const Motion m : {Motion{"lagrangian", "lagrangian", "mirror"}, Motion{"ale", "ale", "mirror"},
-                         Motion{"ale, slip wall extension", "ale", "slip"}}) {
+  for (const MotionCase m : {MotionCase{"lagrangian", Motion::lagrangian, WallExtension::mirror},
+                             MotionCase{"ale", Motion::ale, WallExtension::mirror},
+                             MotionCase{"ale, slip wall extension", Motion::ale, WallExtension::slip}}) {
     for (const int per_a : {10, 20, 40}) {
       boilcht::fluid::FluidConfig c = dam::dam_break_tank(a, per_a);
       c.motion = m.motion;
@@ -90,7 +93,7 @@ void conduction_table() {
   for (const double factor : {0.5, 0.25}) {
     double previous = 0.0;
     for (const double dr : {2e-3, 1e-3, 0.5e-3}) {
-      const dam::ConductionResult r = dam::conduction_erf(dr, "reference", factor);
+      const dam::ConductionResult r = dam::conduction_erf(dr, boilcht::fluid::LaplacianNormalisation::reference, factor);
       const std::string order = previous > 0.0 ? std::to_string(std::log2(previous / r.error)).substr(0, 5) : "-";
       std::printf("| %.1f | %.2f | %.2e | %s | %.1e | %d | %.2f |\n", 1e3 * dr, factor, r.error, order.c_str(),
                   r.balance, r.steps, r.cpu_s);
@@ -107,15 +110,16 @@ void static_bubble_table() {
               "|---|---|---|---|---|---|---|---|\n");
   for (const double ratio : {10.0, 1000.0, 1603.5}) {
     for (const int per_radius : {5, 10, 20}) {
-      for (const char* compatibility : {"none", "mean_free"}) {
+      for (const auto compatibility : {boilcht::fluid::Compatibility::none, boilcht::fluid::Compatibility::mean_free}) {
+        const std::string label(boilcht::fluid::name_of(compatibility));
         try {
           // The same physical time at every R/Δr: the capillary Δt scales as Δr^1.5 (1000 steps at 10).
           const int steps = 100 * static_cast<int>(std::lround(10.0 * std::pow(per_radius / 10.0, 1.5)));
           const dam::BubbleResult r = dam::static_bubble(ratio, per_radius, compatibility, steps);
-          std::printf("| %g | %d | %s | %+.4f | %.2e | %.3f | %+.4f | %.1f |\n", ratio, per_radius, compatibility,
+          std::printf("| %g | %d | %s | %+.4f | %.2e | %.3f | %+.4f | %.1f |\n", ratio, per_radius, label.c_str(),
                       r.mean_dp_rel, r.ca, r.drift_dr, r.voronoi_area_change, r.cpu_s);
         } catch (const boilcht::fluid::FluidFailure& e) {
-          std::printf("| %g | %d | %s | failed: %s | | | | |\n", ratio, per_radius, compatibility, e.what());
+          std::printf("| %g | %d | %s | failed: %s | | | | |\n", ratio, per_radius, label.c_str(), e.what());
         }
         std::fflush(stdout);
       }

@@ -27,7 +27,7 @@ struct ConductionResult {
 // Δr = dr; the liquid layer is 60 mm deep and 8 particles wide; run to t_end = 64 (1 mm)²/α
 // (diffusion length 2 sqrt(αt) = 16 mm, a quarter of the depth). diffusion_factor scales the
 // thermal time-step limit (method.md §7).
-inline ConductionResult conduction_erf(double dr, const std::string& normalisation, double diffusion_factor = 0.5) {
+inline ConductionResult conduction_erf(double dr, LaplacianNormalisation normalisation, double diffusion_factor = 0.5) {
   const double t_wall = 353.15, t0 = 293.15, depth = 0.06;
   FluidConfig c = periodic_channel(dr, 8, static_cast<int>(std::lround(depth / dr)));
   c.laplacian_normalisation = normalisation;

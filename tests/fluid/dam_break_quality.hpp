@@ -30,7 +30,7 @@ namespace boilcht::fluid::testing {
 
 constexpr double kDamA = 0.05715;  // column width a, m
 
-inline FluidConfig dam_break_config(const std::string& motion) {
+inline FluidConfig dam_break_config(Motion motion) {
   FluidConfig c = dam_break_tank(kDamA, 20);
   c.domain.y_max = 4.0 * kDamA;  // room for the splash at the far wall
   c.motion = motion;
@@ -56,7 +56,7 @@ struct QualityTrace {
 inline void sample(const FluidSolver& s, const FluidConfig& c, NeighbourList& nl, std::vector<double>& radius,
                    QualityTrace& q) {
   const ParticleSet& ps = s.particles();
-  const Kernel kernel = make_kernel(c.kernel);
+  const Kernel kernel(KernelType::seed);
   const double dr = c.spacing_m, re = c.re_number_density * dr, n0 = s.reference_number_density();
   radius.assign(ps.size(), re);
   const Periodicity none;
@@ -118,7 +118,7 @@ inline QualityTrace dam_break_quality(const FluidConfig& c) {
   q.mass_change = std::abs(s.fluid_mass_kg_m() - mass0) / mass0;
   std::printf("dam break, motion %s: reached T = %.3f%s; min distance %.4f Δr_t, n/n0 - 1 in [%.3f, %.3f] off the "
               "surface, RMS at most %.4f (mean %.4f); %zu inserted, %zu merged, mass change %.2e\n",
-              c.motion.c_str(), q.t_reached, q.failure.empty() ? "" : (" (" + q.failure + ")").c_str(), q.min_distance,
+              std::string(name_of(c.motion)).c_str(), q.t_reached, q.failure.empty() ? "" : (" (" + q.failure + ")").c_str(), q.min_distance,
               q.nd_low, q.nd_high, q.nd_rms_max, q.samples ? q.nd_rms_sum / static_cast<double>(q.samples) : 0.0, q.inserted, q.merged, q.mass_change);
   const double sc = std::sqrt(2.0 * 9.80665 / kDamA);
   std::printf("  smallest distance at T = %.3f, (x, y)/a = (%.2f, %.2f)%s; largest n at T = %.3f, (x, y)/a = (%.2f, %.2f)\n",

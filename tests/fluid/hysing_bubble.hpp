@@ -27,7 +27,7 @@ inline FluidConfig hysing_bubble(int test_case, int per_unit) {
   c.surface_tension_N_m = test_case == 1 ? 24.5 : 1.96;
   // Case 1: (∇u)ᵀ·∇μ at the interface (without it: circularity 0.847 of 0.9013); at ratio 1000
   // the explicit term blew up at t = 0.02.
-  if (test_case == 1) c.viscous_stress = "full";
+  if (test_case == 1) c.viscous_stress = ViscousStress::full;
   c.blocks = disc_in_box(Phase::vapour, 0.5, 0.5, 0.25, c.domain, 293.15);
   c.spacing_m = 1.0 / per_unit;
   return c;

@@ -22,7 +22,7 @@ namespace boilcht::fluid::testing {
 
 constexpr double kCavityL = 0.01, kCavityU = 0.01;
 
-inline FluidConfig lid_driven_cavity(int n_per_side, double reynolds, const std::string& motion) {
+inline FluidConfig lid_driven_cavity(int n_per_side, double reynolds, Motion motion) {
   FluidConfig c;
   c.domain = {0.0, 0.0, kCavityL, kCavityL};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
@@ -39,7 +39,7 @@ inline FluidConfig lid_driven_cavity(int n_per_side, double reynolds, const std:
   // gives 7.0 % / 9.0 %, γ = 0.2 with truncated walls 5.5 % / 18 %, neumann walls with γ = 0
   // 18.5 % / 29 %: with the points returned to r^n every step, the number-density correction acts on
   // predicted positions that are never kept.
-  c.wall_pressure = "truncated";
+  c.wall_pressure = WallPressure::truncated;
   c.source_relaxation = 0.0;
   return c;
 }

@@ -26,7 +26,7 @@ struct BubbleResult {
 // The set-up: a steam disc of radius kStaticBubbleRadius_m in the middle of a closed box of four
 // radii of saturated water, 1 thread.
 inline constexpr double kStaticBubbleRadius_m = 0.5e-3;
-inline FluidConfig static_bubble_config(double density_ratio, int per_radius, const std::string& compatibility) {
+inline FluidConfig static_bubble_config(double density_ratio, int per_radius, Compatibility compatibility) {
   const double radius = kStaticBubbleRadius_m, side = 4.0 * radius;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
@@ -44,7 +44,7 @@ inline FluidConfig static_bubble_config(double density_ratio, int per_radius, co
   return c;
 }
 
-inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, const std::string& compatibility = "none",
+inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, Compatibility compatibility = Compatibility::none,
                                   int steps = 1000) {
   const FluidConfig c = static_bubble_config(density_ratio, per_radius, compatibility);
   const double radius = kStaticBubbleRadius_m, dr = c.spacing_m, side = c.domain.x_max - c.domain.x_min;

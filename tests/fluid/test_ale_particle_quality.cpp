@@ -16,13 +16,13 @@ namespace {
 class AleParticleQuality : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    lag_ = dam::dam_break_quality(dam::dam_break_config("lagrangian"));
-    FluidConfig c = dam::dam_break_config("ale");
+    lag_ = dam::dam_break_quality(dam::dam_break_config(Motion::lagrangian));
+    FluidConfig c = dam::dam_break_config(Motion::ale);
     ale_ = dam::dam_break_quality(c);
     c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
     ale_fixed_count_ = dam::dam_break_quality(c);
-    c = dam::dam_break_config("ale");
-    c.wall_extension = "slip";
+    c = dam::dam_break_config(Motion::ale);
+    c.wall_extension = WallExtension::slip;
     ale_slip_ = dam::dam_break_quality(c);
   }
   static dam::QualityTrace lag_, ale_, ale_fixed_count_, ale_slip_;

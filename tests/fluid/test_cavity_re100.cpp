@@ -41,7 +41,7 @@ cavity::CavityError run_cavity(FluidConfig c, int n_per_side) {
   const cavity::CavityError e = cavity::cavity_error(s.particles(), ghia, true);
   std::printf("cavity Re = 100, motion %s, %d x %d = %zu fluid particles (%zu in all), %ld steps to t = 12 L/U, %.1f s wall: "
               "max |u - u_Ghia|/U = %.4f, max |v - v_Ghia|/U = %.4f, KE(12)/KE(10) - 1 = %.1e\n",
-              c.motion.c_str(), n_per_side, n_per_side, s.fluid_particle_count(), s.particles().size(), steps, wall, e.u, e.v,
+              std::string(name_of(c.motion)).c_str(), n_per_side, n_per_side, s.fluid_particle_count(), s.particles().size(), steps, wall, e.u, e.v,
               s.kinetic_energy_J_m() / ke10 - 1.0);
   EXPECT_LT(std::abs(s.kinetic_energy_J_m() / ke10 - 1.0), 1e-2);  // steady
   return e;
@@ -51,7 +51,7 @@ cavity::CavityError run_cavity(FluidConfig c, int n_per_side) {
 
 // 20 × 20 particles (~30 s at one thread).
 TEST(CavityRe100, EulerianCentrelinesMatchGhia) {
-  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(20, 100.0, "eulerian"), 20);
+  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(20, 100.0, Motion::eulerian), 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
 }
@@ -61,8 +61,8 @@ TEST(CavityRe100, EulerianCentrelinesMatchGhia) {
 // still drives the cavity through the viscous term alone. Measured: 1.41 % / 1.49 % (1.26 % /
 // 1.80 % with the default "mirror").
 TEST(CavityRe100, EulerianCentrelinesMatchGhiaWithSlipWallExtension) {
-  FluidConfig c = cavity::lid_driven_cavity(20, 100.0, "eulerian");
-  c.wall_extension = "slip";
+  FluidConfig c = cavity::lid_driven_cavity(20, 100.0, Motion::eulerian);
+  c.wall_extension = WallExtension::slip;
   const cavity::CavityError e = run_cavity(c, 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
@@ -71,7 +71,7 @@ TEST(CavityRe100, EulerianCentrelinesMatchGhiaWithSlipWallExtension) {
 // 40 × 40 particles, the resolution of cases/cavity_re100.toml (~2 min at one thread): run with
 // --gtest_also_run_disabled_tests --gtest_filter='*Fine*'.
 TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
-  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(40, 100.0, "eulerian"), 40);
+  const cavity::CavityError e = run_cavity(cavity::lid_driven_cavity(40, 100.0, Motion::eulerian), 40);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
 }
@@ -96,9 +96,9 @@ TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
 // 5.78 / 3.65 % ("slip" 6.73 / 3.77 %), C = 0.1 2.17 / 3.23 % ("slip" 14.5 / 9.4 %): not steady
 // either way, and the scatter between neighbouring settings is larger than the target.
 TEST(CavityRe100, DISABLED_AleCentrelinesMatchGhia) {
-  FluidConfig c = cavity::lid_driven_cavity(20, 100.0, "ale");
+  FluidConfig c = cavity::lid_driven_cavity(20, 100.0, Motion::ale);
   c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
-  c.wall_pressure = "neumann";
+  c.wall_pressure = WallPressure::neumann;
   c.source_relaxation = 0.2;
   c.shift_coefficient = 0.2;
   const cavity::CavityError e = run_cavity(c, 20);

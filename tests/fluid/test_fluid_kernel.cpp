@@ -1,4 +1,4 @@
-// Kernels (method.md §2, eq. 5 and r_e/r − 1) and their square-lattice sums n⁰, λ⁰ against the
+// Kernels (method.md §2: the seed's eq. 5, Wendland's C²) and the seed kernel's square-lattice sums n⁰, λ⁰ against the
 // values tabulated in method.md §2 (quoted there to 3 significant figures, hence ±0.006).
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 using namespace boilcht::fluid;
 
 TEST(FluidKernel, SeedKernelShape) {
-  const Kernel w = make_kernel("seed");
+  const Kernel w = Kernel(KernelType::seed);
   const double re = 3.0;
   EXPECT_DOUBLE_EQ(w(0.0, re), 2.0);
   EXPECT_DOUBLE_EQ(w(re / 2, re), 1.0);
@@ -24,15 +24,8 @@ TEST(FluidKernel, SeedKernelShape) {
   EXPECT_NEAR((w(re, re) - w(re - h, re)) / h, 0.0, 1e-4);
 }
 
-TEST(FluidKernel, StandardKernelShape) {
-  const Kernel w = make_kernel("standard");
-  EXPECT_DOUBLE_EQ(w(1.0, 2.0), 1.0);
-  EXPECT_DOUBLE_EQ(w(2.0, 2.0), 0.0);
-  EXPECT_TRUE(std::isfinite(w(0.0, 2.0)));
-}
-
 TEST(FluidKernel, WendlandKernelShape) {
-  const Kernel w = make_kernel("wendland");
+  const Kernel w = Kernel(KernelType::wendland);
   const double re = 2.1, h = 1e-6;
   EXPECT_DOUBLE_EQ(w(0.0, re), 1.0);
   EXPECT_DOUBLE_EQ(w(re, re), 0.0);
@@ -43,10 +36,6 @@ TEST(FluidKernel, WendlandKernelShape) {
   for (double r = 0.0; r < re; r += 0.01) EXPECT_GT(w(r, re), 0.0);
 }
 
-TEST(FluidKernel, FactoryRejectsUnknownName) {
-  EXPECT_THROW((void)make_kernel("gaussian"), ConfigError);
-}
-
 struct LatticeCase {
   const char* kernel;
   double re, n0, lambda;
@@ -54,10 +43,9 @@ struct LatticeCase {
 
 TEST(FluidKernel, LatticeValuesMatchMethodTable) {
   const LatticeCase cases[] = {
-      {"seed", 2.1, 6.11, 1.30},     {"seed", 3.1, 15.64, 2.38},    {"seed", 4.0, 27.31, 3.81},
-      {"standard", 2.1, 6.54, 1.39}, {"standard", 3.1, 18.98, 2.45}, {"standard", 4.0, 35.61, 3.71}};
+      {"seed", 2.1, 6.11, 1.30}, {"seed", 3.1, 15.64, 2.38}, {"seed", 4.0, 27.31, 3.81}};
   for (const auto& c : cases) {
-    const LatticeValues v = lattice_values(make_kernel(c.kernel), c.re);
+    const LatticeValues v = lattice_values(Kernel(KernelType::seed), c.re);
     std::printf("kernel %-8s r_e = %.1f: n0 = %.4f (table %.2f), lambda = %.4f (table %.2f)\n", c.kernel,
                 c.re, v.n0, c.n0, v.lambda0, c.lambda);
     EXPECT_NEAR(v.n0, c.n0, 0.006) << c.kernel << " " << c.re;

@@ -49,10 +49,10 @@ TestCloud make(int n, double jitter, double kmax, unsigned seed = 7) {
 }
 }  // namespace
 
-class FluidOperatorsLattice : public ::testing::TestWithParam<const char*> {};
+class FluidOperatorsLattice : public ::testing::TestWithParam<KernelType> {};
 
 TEST_P(FluidOperatorsLattice, ExactOnLattice) {
-  const Kernel kernel = make_kernel(GetParam());
+  const Kernel kernel(GetParam());
   const double k_nd = 2.1, k_lap = 3.1;
   TestCloud c = make(32, 0.0, k_lap);
   const Cloud cl = c.cloud(kernel);
@@ -83,7 +83,7 @@ TEST_P(FluidOperatorsLattice, ExactOnLattice) {
     e_lap = std::max(e_lap, std::abs(lap[i] - 2.0));
   }
   std::printf("%s lattice: |n - n0| %.2e, |lambda - lambda0| %.2e, grad %.2e, div %.2e, lap(x^2) - 2 %.2e\n",
-              GetParam(), e_n, e_l, e_g, e_d, e_lap);
+              std::string(name_of(GetParam())).c_str(), e_n, e_l, e_g, e_d, e_lap);
   EXPECT_LT(e_n, 1e-12);
   EXPECT_LT(e_l, 1e-12);
   EXPECT_LT(e_g, 1e-10);
@@ -93,10 +93,10 @@ TEST_P(FluidOperatorsLattice, ExactOnLattice) {
 
 // "wendland" (the γ source's optional kernel) through the same pair loops: for_each_pair dispatches
 // on the kernel type, and a missing branch would run another kernel silently.
-INSTANTIATE_TEST_SUITE_P(Kernels, FluidOperatorsLattice, ::testing::Values("seed", "standard", "wendland"));
+INSTANTIATE_TEST_SUITE_P(Kernels, FluidOperatorsLattice, ::testing::Values(KernelType::seed, KernelType::wendland));
 
 TEST(FluidOperatorsJittered, ConvergenceRates) {
-  const Kernel kernel = make_kernel("seed");
+  const Kernel kernel = Kernel(KernelType::seed);
   const double k_nd = 2.1, k_lap = 3.1, jitter = 0.2;
   auto f = [](double x, double y) { return std::sin(2.0 * x) * std::cos(1.5 * y); };
   auto fx = [](double x, double y) { return 2.0 * std::cos(2.0 * x) * std::cos(1.5 * y); };
@@ -151,7 +151,7 @@ TEST(FluidOperatorsJittered, ConvergenceRates) {
 // Σ N_ij (φ_j − φ_i) w_ij − m_i·∇φ_i is 0 for a linear field (to round-off), and for y² (exact 2)
 // leaves the second-moment error alone.
 TEST(FluidOperatorsGraded, FirstMomentCorrectedLaplacian) {
-  const Kernel kernel = make_kernel("seed");
+  const Kernel kernel = Kernel(KernelType::seed);
   const double k_lap = 3.1, dr = 0.01, dr_max = 0.04;
   TestCloud c;
   for (int k = 0; k < 30; ++k)
@@ -209,7 +209,7 @@ TEST(FluidOperatorsGraded, FirstMomentCorrectedLaplacian) {
 // particle's band neighbours, surface_tension.hpp) span one direction only, and a near-line
 // arrangement is caught at the ratio it has.
 TEST(FluidOperatorsLattice, CorrectedGradientSpanningCheck) {
-  const Kernel k = make_kernel("seed");
+  const Kernel k = Kernel(KernelType::seed);
   auto sums_of = [&](const std::vector<std::pair<double, double>>& offsets) {
     CorrectedGradientSums s;
     for (const auto& [dx, dy] : offsets) {
@@ -235,7 +235,7 @@ TEST(FluidOperatorsLattice, CorrectedGradientSpanningCheck) {
 // surface_tension.cpp): exact for a linear vector field on a jittered cloud, and undefined (false,
 // 0) where the included neighbours lie on one line, as a detached particle's band neighbours do.
 TEST(FluidOperatorsJittered, CorrectedDivergenceExactForLinearField) {
-  const Kernel kernel = make_kernel("seed");
+  const Kernel kernel = Kernel(KernelType::seed);
   const double k_nd = 2.1;
   TestCloud c = make(20, 0.2, k_nd, 5);
   const Cloud cl = c.cloud(kernel);

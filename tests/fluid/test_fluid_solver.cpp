@@ -104,12 +104,6 @@ TEST(FluidSolverUnit, ParticleLeavingDomainThrowsWithWhereAndWhen) {
 
 TEST(FluidSolverUnit, RejectsInvalidConfiguration) {
   FluidConfig c = shear_channel(0);
-  c.kernel = "cubic";
-  EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c = shear_channel(0);
-  c.pressure_solver = "gmres";
-  EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c = shear_channel(0);
   c.left.present = true;  // periodic with a side wall
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
@@ -119,48 +113,32 @@ TEST(FluidSolverUnit, RejectsInvalidConfiguration) {
   c.blocks.clear();
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
-  c.pressure_gradient = "plain";
-  EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c = shear_channel(0);
-  c.surface_rule = "any";
-  EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c = shear_channel(0);
   c.re_source_density = c.re_number_density + 0.1;  // beyond the number density's pair list
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c.re_source_density = 1.0;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c = shear_channel(0);
-  c.source_kernel = "standard";  // only "seed" or "wendland"; validated before any kernel is made
-  try {
-    FluidSolver s{c};
-    ADD_FAILURE() << "an unknown source_kernel was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("source_kernel"), std::string::npos) << e.what();
-  }
   c = shear_channel(0);
   c.contact_angle_deg = 180.0;  // (0, 180) exclusive, or 0 for no wall adhesion
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c.contact_angle_deg = -10.0;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
-  c.surface_rule = "both";
   c.surface_beta_isolated = 0.99;  // above surface_beta
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
-  c.pressure_gradient = "corrected";
-  c.surface_rule = "both";
   EXPECT_NO_THROW(FluidSolver{c});
 }
 
 TEST(FluidSolverUnit, PressureSolversAgree) {
   double p_ref = 0.0;
-  for (const char* name : {"cholmod", "cg_ic", "cg_jacobi", "bicgstab", "amg_cg"}) {
+  for (const PressureSolver kind : {PressureSolver::cholmod, PressureSolver::amg_cg}) {
+    const std::string name(name_of(kind));
     FluidConfig c = shear_channel(0);
     c.gravity_y_m_s2 = -9.80665;
     c.top.present = false;
     c.domain.y_max = 24e-3;  // free surface at 16 Δr
     c.blocks[0].region.y_max = 16e-3;
-    c.pressure_solver = name;
+    c.pressure_solver = kind;
     FluidSolver s(c);
     s.step(1.0e-4);
     double pb = 0.0;  // mean bottom-row fluid pressure
@@ -172,7 +150,7 @@ TEST(FluidSolverUnit, PressureSolversAgree) {
       }
     pb /= m;
     if (p_ref == 0.0) p_ref = pb;
-    std::printf("%-9s: bottom-row pressure %.6f Pa, %d iterations, residual %.1e\n", name, pb,
+    std::printf("%-9s: bottom-row pressure %.6f Pa, %d iterations, residual %.1e\n", name.c_str(), pb,
                 s.last_step().pressure_iterations, s.last_step().pressure_residual);
     EXPECT_NEAR(pb, p_ref, 1e-5 * std::abs(p_ref));
   }
@@ -204,13 +182,13 @@ TEST(FluidSolverUnit, AmgCgMatchesCholmodOnCollapsingColumn) {
   const FluidCheckpoint& start = column.start;
   const double dt = column.dt;
   std::vector<std::vector<double>> p;
-  for (const char* name : {"cholmod", "amg_cg"}) {
-    c.pressure_solver = name;
+  for (const PressureSolver kind : {PressureSolver::cholmod, PressureSolver::amg_cg}) {
+    c.pressure_solver = kind;
     FluidSolver s(c);
     s.restore(start);
     s.step(dt);
     p.push_back(s.particles().pressure);
-    if (std::string(name) == "amg_cg") {
+    if (kind == PressureSolver::amg_cg) {
       EXPECT_GT(s.last_step().pressure_iterations, 0);
       EXPECT_LE(s.last_step().pressure_residual, c.pressure_tolerance);
     }
@@ -292,8 +270,8 @@ TEST(FluidSolverUnit, AmgCgHandlesSizeChangeWarmStartAndZeroRhs) {
     return a;
   };
   const double tol = 1e-8;
-  auto amg = make_pressure_solver("amg_cg", tol, 500);
-  auto direct = make_pressure_solver("cholmod", tol, 1);
+  auto amg = make_pressure_solver(PressureSolver::amg_cg, tol, 500);
+  auto direct = make_pressure_solver(PressureSolver::cholmod, tol, 1);
   EXPECT_EQ(amg->name(), "amg_cg");
   for (const int n : {30, 41}) {
     const SparseMatrixR a = laplacian(n);
@@ -374,19 +352,16 @@ TEST(FluidSolverUnit, RestoredStepRepeatsBitForBit) {
 }
 
 // wall_pressure = "neumann" reduces the corner pressure deficit of the truncated wall rows: one
-// step from rest in a tank with the stabilised gradient and eq. 12 (γ = 0), the scheme this
-// deficit was found in, the spurious speed next to the bottom corners drops by > 2.5x
-// (measured 1.39e-2 -> 4.40e-3 m/s; g dt = 4.4e-2 m/s). Under the default scheme (corrected
-// gradient, γ = 0.2) the first step lifts the whole column at ≈ 1e-2 m/s (the γ source of the
-// rows under the surface, whose number density is short of n⁰), so corner speed does not
-// isolate the wall model there.
+// step from rest in a tank with eq. 12 (γ = 0: the γ source of the rows under the surface, whose
+// number density is short of n⁰, lifts the whole column at ≈ 1e-2 m/s in the first step and
+// would hide the wall model), the spurious speed next to the bottom corners drops by > 2.5x
+// (measured 1.49e-2 -> 7.6e-4 m/s with the corrected gradient; 1.39e-2 -> 4.40e-3 with the
+// former stabilised one; g dt = 4.4e-2 m/s).
 TEST(FluidSolverUnit, NeumannWallsKeepTankCornersAtRestAfterOneStep) {
-  auto corner_speed = [](const std::string& model) {
+  auto corner_speed = [](WallPressure model) {
     const double dr = 5.0e-3;
     FluidConfig c = open_tank(0.1, 0.3, 0.1, 0.2, dr);
-    c.pressure_gradient = "stabilised";
     c.source_relaxation = 0.0;
-    c.surface_rule = "either";
     c.wall_pressure = model;
     FluidSolver s(c);
     s.step(s.max_dt());
@@ -397,7 +372,7 @@ TEST(FluidSolverUnit, NeumannWallsKeepTankCornersAtRestAfterOneStep) {
         umax = std::max(umax, std::hypot(p.u[i], p.v[i]));
     return umax;
   };
-  const double trunc = corner_speed("truncated"), neu = corner_speed("neumann");
+  const double trunc = corner_speed(WallPressure::truncated), neu = corner_speed(WallPressure::neumann);
   std::printf("|u| max in the bottom corners after one step (g dt = 4.4e-2 m/s): truncated %.2e, "
               "neumann %.2e m/s\n", trunc, neu);
   EXPECT_LT(neu, 5e-3);
@@ -526,7 +501,7 @@ TEST(FluidSolverUnit, VapourParticleCaughtInWaterRespondsLikeWater) {
     c.gravity_y_m_s2 = 0.0;
     c.surface_tension_N_m = 0.0;
     c.free_surface_detection = false;
-    c.pressure_compatibility = "mean_free";
+    c.pressure_compatibility = Compatibility::mean_free;
     c.liquid = water::kSaturation1atm.liquid;
     // The one site at (10.5, 10.5) Δr steam (disc_in_box: the rest is water) or all water.
     c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 10.5 * dr, 10.5 * dr, 0.4 * dr, c.domain,

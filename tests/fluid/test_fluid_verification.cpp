@@ -30,19 +30,20 @@ FluidConfig channel(double dr, int nx, int ny) { return boilcht::fluid::testing:
 }  // namespace
 
 // Both Laplacian normalisations (lattice n⁰, λ⁰ and the particle's own n_i, λ_i of eq. 10).
-class ConductionErf : public ::testing::TestWithParam<std::string> {};
+class ConductionErf : public ::testing::TestWithParam<LaplacianNormalisation> {};
 
 TEST_P(ConductionErf, SuddenlyHeatedWallMatchesErf) {
   const boilcht::fluid::testing::ConductionResult r = boilcht::fluid::testing::conduction_erf(1.0e-3, GetParam());
   std::printf("conduction (%s): %d steps to t = %.1f s, max |T - T_erf|/(Tw - T0) = %.4f (tol 0.01), "
               "stored %.6e J/m, wall pair fluxes %.6e J/m, balance %.2e (tol 1e-6), |u|max %.1e\n",
-              GetParam().c_str(), r.steps, r.t_end, r.error, r.stored_J_m, r.wall_J_m, r.balance, r.u_max);
+              std::string(name_of(GetParam())).c_str(), r.steps, r.t_end, r.error, r.stored_J_m, r.wall_J_m, r.balance, r.u_max);
   EXPECT_LT(r.error, 0.01);
   EXPECT_LT(r.balance, 1e-6);
   EXPECT_GT(r.wall_J_m, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(FluidVerification, ConductionErf, ::testing::Values("reference", "local"));
+INSTANTIATE_TEST_SUITE_P(FluidVerification, ConductionErf,
+                         ::testing::Values(LaplacianNormalisation::reference, LaplacianNormalisation::local));
 
 TEST(FluidVerification, PoiseuilleStartUpMatchesSeries) {
   const double dr = 0.5e-3, h = 20 * dr, nu = 1.0e-4, u_max = 0.01;
@@ -91,14 +92,12 @@ TEST(FluidVerification, PoiseuilleStartUpMatchesSeries) {
 namespace {
 constexpr double kHydroDr = 5.0e-3, kHydroW = 0.1, kHydroH = 0.2;
 
-// The scheme that keeps a resting column at rest (see FluidConfig::pressure_gradient): corrected
-// gradient with the hydrostatic-deviation repulsion, hydrostatic-ghost walls, the mixed source
-// with γ = 0.2, and the "both" free-surface rule.
+// The scheme that keeps a resting column at rest (the defaults, set here explicitly): the
+// corrected gradient with the hydrostatic-deviation repulsion, hydrostatic-ghost walls, the mixed
+// source with γ = 0.2.
 void use_resting_scheme(FluidConfig& c) {
-  c.pressure_gradient = "corrected";
-  c.wall_pressure = "neumann";
+  c.wall_pressure = WallPressure::neumann;
   c.source_relaxation = 0.2;
-  c.surface_rule = "both";
 }
 
 void run_for(FluidSolver& s, double dt, double duration) {
@@ -281,7 +280,7 @@ TEST(FluidVerification, HydrostaticColumnStaysAtRestInTheRestingScheme) {
       "resting scheme",
       [](FluidConfig& c) {
         c.re_source_density = 2.0;
-        c.pressure_first_moment = "hydrostatic";
+        c.pressure_first_moment = FirstMoment::hydrostatic;
       },
       1.0);
 }
@@ -292,7 +291,7 @@ TEST(FluidVerification, HydrostaticColumnStaysAtRestInTheRestingScheme) {
 // 0.067 Δr at 5 mm and 0.071 Δr at 2.5 mm, |u|max 4.8e-4 / 3.4e-4 m/s; kinetic energy decaying
 // (scratch driver: 6.5e-8 → 2.8e-8 J/m at 5 mm over t = 0.5–1.3 s).
 TEST(FluidVerification, HydrostaticColumnStaysAtRestWithTheWendlandSource) {
-  expect_tank_rests("Wendland source", [](FluidConfig& c) { c.source_kernel = "wendland"; }, 0.3);
+  expect_tank_rests("Wendland source", [](FluidConfig& c) { c.source_kernel = KernelType::wendland; }, 0.3);
 }
 
 // Dam break (Martin & Moyce 1952, n² = 2): a column a wide and 2a high collapses into a tank 4a
@@ -388,7 +387,7 @@ TEST(FluidVerification, DamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
 // 40, where points kicked off the surge's tip at the floor run ahead of it ("tangential": 4.6 % and
 // 3.1 %).
 TEST(FluidVerification, AleDamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
-  expect_martin_moyce_with_one_lag("ale", {10, 20}, [](FluidConfig& c) { c.motion = "ale"; });
+  expect_martin_moyce_with_one_lag("ale", {10, 20}, [](FluidConfig& c) { c.motion = Motion::ale; });
 }
 
 // The same in ALE with the convection phase's slip wall extension (FluidConfig::wall_extension
@@ -399,8 +398,8 @@ TEST(FluidVerification, AleDamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
 // into spray and the front, set by it, is 10.0 % off.
 TEST(FluidVerification, AleDamBreakWithSlipWallExtensionIsMartinMoyceDelayedUpToTheFinest) {
   expect_martin_moyce_with_one_lag("ale, slip wall extension", {10, 20, 40}, [](FluidConfig& c) {
-    c.motion = "ale";
-    c.wall_extension = "slip";
+    c.motion = Motion::ale;
+    c.wall_extension = WallExtension::slip;
   });
 }
 

@@ -28,8 +28,8 @@ using namespace boilcht::fluid;
 namespace {
 
 void make_graded(FluidConfig& c, double dr_max, double growth) {
-  c.spacing_field.kind = "graded";
-  c.spacing_field.wall = "bottom";
+  c.spacing_field.kind = SpacingLayout::graded;
+  c.spacing_field.wall = GradedFrom::bottom;
   c.spacing_field.spacing_max_m = dr_max;
   c.spacing_field.growth_ratio = growth;
 }
@@ -109,7 +109,7 @@ TEST(GradedCloud, ConductionNextToHeatedWallMatchesErf) {
   c.dt_max_s = 1.0e3;  // stagnant: the viscous and thermal limits of method.md §7 set Δt
   c.threads = 1;
   c.source_relaxation = 0.0;
-  c.laplacian_normalisation = "local";
+  c.laplacian_normalisation = LaplacianNormalisation::local;
   FluidSolver s(c);
   const ParticleSet& p = s.particles();
   const double alpha = c.liquid.conductivity_W_mK / (c.liquid.density_kg_m3 * c.liquid.specific_heat_J_kgK);
@@ -218,29 +218,31 @@ LayerResult graded_layer(const char* label, const std::function<void(FluidConfig
 //     boundary flux, so a number-density source in the 2.5 mm rows acts ~16 = (10/2.5)² times too
 //     strongly on the 10 mm rows: +4.1 kPa against +0.49 kPa for the same first step on a uniform
 //     2.5 mm cloud. laplacian = "conservative" (rows times Δr_i², pair weight ½(V_i N_i + V_j N_j))
-//     gives +0.53 kPa (with source_reference = "initial").
+//     gives +0.53 kPa (with the former per-particle n⁰_i of the initial cloud).
 // With both and γ = 0 (this test): slope 0.00000, drift 0.000 Δr_i, |u|max 1.4e-6 m/s; with
 // "conservative" and no first-moment correction, γ = 0, a particle leaves at 0.115 s.
 // γ = 0 as in the graded conduction test: the γ source needs a resting reference n⁰ that a graded
 // cloud does not have (see the disabled test below).
 TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRest) {
   const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, gamma 0", [](FluidConfig& c) {
-    c.pressure_laplacian = "conservative";
-    c.pressure_first_moment = "hydrostatic";
+    c.pressure_laplacian = PressureLaplacian::conservative;
+    c.pressure_first_moment = FirstMoment::hydrostatic;
     c.source_relaxation = 0.0;
   });
   EXPECT_LT(std::abs(r.slope), 0.01);
   EXPECT_LT(r.drift, 0.1);
 }
 
-// The same with the resting scheme's γ = 0.2 (and the per-particle reference n⁰_i = n_i of the
-// initial cloud). NOT PASSING, disabled (run with --gtest_also_run_disabled_tests). Measured: a
-// particle leaves through the bottom wall at t = 0.568 s. The pressure stays hydrostatic to a few
+// The same with the resting scheme's γ = 0.2 (the target of [rest-stability]). NOT PASSING,
+// disabled (run with --gtest_also_run_disabled_tests). Measured with the lattice n⁰: a particle
+// leaves at t = 0.30 s; with the former option of a per-particle reference n⁰_i = n_i of the
+// initial cloud (removed: no point inserted or merged by the ALE population has one) it left
+// through the bottom wall at t = 0.568 s. The pressure stays hydrostatic to a few
 // Pa (|P − ρg(h − y)| ≤ 3.5 Pa after 30 and 100 steps), but the particles of the finest rows
 // (y < 5 mm, Δr 2.5–3 mm) pick up velocities growing from 1e-3 m/s at step 30 to 5e-3 m/s at step
 // 160, with n/n⁰_i − 1 reaching ±1.8 % there: an arrangement instability of the wall rows, not a
 // pressure defect. What does not remove it (all measured, time of the first particle out): γ =
-// 0.05 (1.05 s), 0.1 (0.77 s); source_reference "lattice" (0.30 s); no first-moment correction
+// 0.05 (1.05 s), 0.1 (0.77 s); the lattice n⁰ (0.30 s); no first-moment correction
 // (0.74 s); laplacian_normalisation = "local" (0.55 s); no collisions (0.57 s); the corrected
 // gradient's repulsion term dropped (0.60 s), the viscous term in the volume-weighted form
 // (0.57 s; both temporary code changes, not kept); μ × 10 (0.73 s) or ÷ 100 (0.56 s). On a uniform
@@ -258,12 +260,10 @@ TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRest) {
 // row drifts 0.290 Δr_i over the second (y = 1.2 mm, |u|max 1.2e-3 m/s; this test, temporarily
 // changed): still failing.
 TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRest) {
-  const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, n0_i initial, gamma 0.2",
-                                     [](FluidConfig& c) {
-                                       c.pressure_laplacian = "conservative";
-                                       c.pressure_first_moment = "hydrostatic";
-                                       c.source_reference = "initial";
-                                     });
+  const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, gamma 0.2", [](FluidConfig& c) {
+    c.pressure_laplacian = PressureLaplacian::conservative;
+    c.pressure_first_moment = FirstMoment::hydrostatic;
+  });
   EXPECT_LT(std::abs(r.slope), 0.01);
   EXPECT_LT(r.drift, 0.1);
 }
@@ -271,32 +271,31 @@ TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRe
 // The graded layer of HydrostaticPeriodicLayerStaysAtRest in ALE motion (population off, γ = 0):
 // the bulk shift must leave the points of a resting graded cloud where they are. NOT PASSING,
 // disabled (run with --gtest_also_run_disabled_tests). Measured (1 thread, the fluid at rest,
-// |u|max 1e-6 m/s): the points drift over 1 s by at most 0.154 Δr_i with "number_density" and
-// 0.117 Δr_i with "concentration" (tolerance 0.1), at y = 20.6 and 10.5 mm, in the grading; with
+// |u|max 1e-6 m/s): the points drift over 1 s by at most 0.117 Δr_i (tolerance 0.1; 0.154 Δr_i
+// with the former number-density shift gradient), at y = 10.5 mm, in the grading; with
 // the concentration gradient's difference 1 or ½(Δr_i + Δr_j)/Δr_i instead of Δr_j/Δr_i a point
 // left through the wall at t = 0.44 s. The shift is applied every step whatever the flow
 // (shift_scaling "step", the default), so a resting graded cloud, which is not the shift's own
 // equilibrium, keeps being re-arranged.
-void expect_graded_layer_rests_in_ale(const std::string& scaling, double coefficient) {
-  for (const char* g : {"number_density", "concentration"}) {
-    const LayerResult r = graded_layer(g, [g, scaling, coefficient](FluidConfig& c) {
-      c.pressure_laplacian = "conservative";
-      c.pressure_first_moment = "hydrostatic";
+void expect_graded_layer_rests_in_ale(ShiftScaling scaling, double coefficient) {
+  {
+    const LayerResult r = graded_layer("ale", [scaling, coefficient](FluidConfig& c) {
+      c.pressure_laplacian = PressureLaplacian::conservative;
+      c.pressure_first_moment = FirstMoment::hydrostatic;
       c.source_relaxation = 0.0;
-      c.motion = "ale";
+      c.motion = Motion::ale;
       c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
-      c.shift_gradient = g;
       c.shift_scaling = scaling;
       c.shift_coefficient = coefficient;
     });
-    EXPECT_LT(std::abs(r.slope), 0.01) << g;
-    EXPECT_LT(r.drift, 0.1) << g;
+    EXPECT_LT(std::abs(r.slope), 0.01);
+    EXPECT_LT(r.drift, 0.1);
   }
 }
-TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRestInAle) { expect_graded_layer_rests_in_ale("step", 0.05); }
+TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerStaysAtRestInAle) { expect_graded_layer_rests_in_ale(ShiftScaling::step, 0.05); }
 // With shift_scaling "flow" (δr ∝ U_max Δt, Xu et al. 2009) the shift vanishes with the flow, so
 // the resting graded layer keeps its points. Measured (C = 1, the coefficient that matches the
-// default's strength in Hysing case 1): drift 0.000 Δr_i with either gradient, dp/dy within 1e-5.
+// default's strength in Hysing case 1): drift 0.000 Δr_i, dp/dy within 1e-5.
 TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRestInAleWithFlowScaledShift) {
-  expect_graded_layer_rests_in_ale("flow", 1.0);
+  expect_graded_layer_rests_in_ale(ShiftScaling::flow, 1.0);
 }

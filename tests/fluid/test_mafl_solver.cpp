@@ -14,7 +14,7 @@ using namespace boilcht::fluid;
 namespace {
 
 // A water column collapsing in a tank: free surface, walls, collisions, every Lagrangian phase.
-FluidConfig column(const std::string& motion) {
+FluidConfig column(Motion motion) {
   FluidConfig c;
   c.domain = {0.0, 0.0, 0.02, 0.02};
   c.bottom.present = c.left.present = c.right.present = true;
@@ -41,9 +41,9 @@ void expect_same_state(const ParticleSet& a, const ParticleSet& b) {
 // "lagrangian" is the default, the ALE keys are ignored there and the new phases never run: the
 // state after 60 steps is identical, bit for bit, to that of a solver built without the keys.
 TEST(MaflSolver, LagrangianMotionIsBitForBitPureMps) {
-  FluidConfig plain = column("lagrangian");
+  FluidConfig plain = column(Motion::lagrangian);
   FluidConfig keyed = plain;
-  keyed.motion = "lagrangian";
+  keyed.motion = Motion::lagrangian;
   keyed.shift_coefficient = 0.3;
   keyed.max_shift_ratio = 0.1;
   keyed.mafl_max_courant = 0.9;
@@ -64,7 +64,7 @@ TEST(MaflSolver, LagrangianMotionIsBitForBitPureMps) {
 // Eulerian motion: every fluid point is back at its initial position after each step (bit for bit),
 // while the flow develops; the re-configuration shift is r^n − r^L = −Δt u^L and q = |u^L|Δt/Δr.
 TEST(MaflSolver, EulerianPointsStayFixed) {
-  const FluidConfig c = boilcht::fluid::testing::lid_driven_cavity(12, 100.0, "eulerian");
+  const FluidConfig c = boilcht::fluid::testing::lid_driven_cavity(12, 100.0, Motion::eulerian);
   FluidSolver s(c);
   const ParticleSet p0 = s.particles();
   double qmax = 0.0;
@@ -100,11 +100,11 @@ TEST(MaflSolver, EulerianPointsStayFixed) {
 // −mU and every remap slows the wall row: the friction of the remap alone, which the ALE dam
 // break showed (cases/README.md, [fluid.ale]).
 namespace {
-double wall_row_speed_after_remaps(const std::string& extension, int steps) {
+double wall_row_speed_after_remaps(WallExtension extension, int steps) {
   FluidConfig c = boilcht::fluid::testing::periodic_channel(1.0e-3, 16, 12);
   c.blocks.front().velocity_x_m_s = 0.1;
   c.liquid.viscosity_Pa_s = 1.0e-9;
-  c.motion = "eulerian";
+  c.motion = Motion::eulerian;
   c.wall_extension = extension;
   c.source_relaxation = 0.0;  // the γ term answers the fluid rows sliding past the wall rows (1e-4 of U here)
   c.threads = 1;
@@ -119,21 +119,21 @@ double wall_row_speed_after_remaps(const std::string& extension, int steps) {
       ++n;
     }
   std::printf("uniform stream along no-slip walls, %s ghosts, %d Eulerian remaps: wall-row u/U = %.6f\n",
-              extension.c_str(), steps, sum / n / 0.1);
+              std::string(name_of(extension)).c_str(), steps, sum / n / 0.1);
   return sum / n / 0.1;
 }
 }  // namespace
 
 // Measured: "slip" 1.000000 (|u/U − 1| 1.4e-7 anywhere, the viscous term's), "mirror" 0.717.
 TEST(MaflSolver, SlipWallExtensionRemapsAUniformStreamWithoutWallFriction) {
-  EXPECT_NEAR(wall_row_speed_after_remaps("slip", 50), 1.0, 1e-6);
-  EXPECT_LT(wall_row_speed_after_remaps("mirror", 50), 0.9);  // measured 0.717
+  EXPECT_NEAR(wall_row_speed_after_remaps(WallExtension::slip, 50), 1.0, 1e-6);
+  EXPECT_LT(wall_row_speed_after_remaps(WallExtension::mirror, 50), 0.9);  // measured 0.717
 }
 
 // ALE motion: free-surface points stay Lagrangian (no shift), solids never move, and every point's
 // convection Courant number respects the limit.
 TEST(MaflSolver, AleKeepsFreeSurfaceLagrangianAndCapsTheShift) {
-  FluidConfig c = column("ale");
+  FluidConfig c = column(Motion::ale);
   FluidSolver s(c);
   std::size_t surface = 0, shifted = 0;
   for (int k = 0; k < 40; ++k) {
@@ -157,15 +157,13 @@ TEST(MaflSolver, AleKeepsFreeSurfaceLagrangianAndCapsTheShift) {
   EXPECT_GT(shifted, 0u);
 }
 
-// surface_shift (reconfiguration.cpp, near_surface): with "none" (the default) a fluid point
+// The ALE band under the free surface (reconfiguration.cpp, touches_free_surface): a fluid point
 // with a free-surface point within its number-density radius is not shifted, so the collapsing
-// column keeps a Lagrangian band two rows deep under its surface; with "tangential" such points
-// are shifted along the surface. Both ends of such a pair stay at r^L, so the pair distance after
-// the step is the one the re-configuration phase saw.
-TEST(MaflSolver, SurfaceShiftNoneHoldsTheBandUnderTheFreeSurface) {
-  for (const char* rule : {"none", "tangential"}) {
-    FluidConfig c = column("ale");
-    c.surface_shift = rule;
+// column keeps a Lagrangian band two rows deep under its surface. Both ends of such a pair stay
+// at r^L, so the pair distance after the step is the one the re-configuration phase saw.
+TEST(MaflSolver, AleHoldsTheBandUnderTheFreeSurfaceLagrangian) {
+  {
+    FluidConfig c = column(Motion::ale);
     c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;  // a child may land in the band
     FluidSolver s(c);
     std::size_t band = 0, band_shifted = 0;
@@ -185,36 +183,28 @@ TEST(MaflSolver, SurfaceShiftNoneHoldsTheBandUnderTheFreeSurface) {
         band_shifted += std::hypot(dx[i], dy[i]) > 0.0 ? 1 : 0;
       }
     }
-    std::printf("ALE column, surface_shift %s, 40 steps: %zu band point-steps, %zu of them shifted\n", rule, band,
-                band_shifted);
-    EXPECT_GT(band, 0u) << rule;
-    if (std::string(rule) == "none")
-      EXPECT_EQ(band_shifted, 0u);
-    else
-      EXPECT_GT(band_shifted, 0u);
+    std::printf("ALE column, 40 steps: %zu band point-steps, %zu of them shifted\n", band, band_shifted);
+    EXPECT_GT(band, 0u);
+    EXPECT_EQ(band_shifted, 0u);
   }
 }
 
 TEST(MaflSolver, RejectsBadMotionConfiguration) {
-  FluidConfig c = column("sideways");
-  EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c.motion = "ale";
+  FluidConfig c = column(Motion::ale);
   c.mafl_max_courant = 1.5;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c.mafl_max_courant = 0.5;
   c.max_shift_ratio = 0.6;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c.max_shift_ratio = 0.2;
-  c.wall_extension = "no_slip";
-  EXPECT_THROW(FluidSolver{c}, ConfigError);
+  EXPECT_NO_THROW(FluidSolver{c});
 }
 
-// The "ale" shift gradients on a close pair (FluidConfig::shift_gradient): in a closed, full box
-// at rest without gravity, one bulk point moved to 0.55 Δr from its right-hand neighbour; the
-// phase-R shift of one step (displacement_x_m) that opens the pair. The concentration gradient
-// pushes the two apart (its r_ij/r² w_ij is largest toward the close neighbour); the gradient of
-// the sampled n field hardly sees the pair (both ends have nearly the same high n). (The pressure
-// separates the pair in either case over later steps.)
+// The "ale" shift on a close pair: in a closed, full box at rest without gravity, one bulk point
+// moved to 0.55 Δr from its right-hand neighbour; the phase-R shift of one step
+// (displacement_x_m) must open the pair. The concentration gradient pushes the two apart (its
+// r_ij/r² w_ij is largest toward the close neighbour); the gradient of the sampled n field, the
+// former option, hardly saw the pair (both ends have nearly the same high n).
 namespace {
 struct PairShift {
   double opening;    // phase-R opening of the pair in one step, / Δr
@@ -222,8 +212,7 @@ struct PairShift {
 };
 // The set-up above; with velocity_x_m_s > 0 the box is periodic in x (free-slip bottom and top)
 // and the whole fluid moves at that speed.
-PairShift shift_of_the_pair(const std::string& shift_gradient, const std::string& shift_scaling,
-                            double shift_coefficient, double velocity_x_m_s) {
+PairShift shift_of_the_pair(ShiftScaling shift_scaling, double shift_coefficient, double velocity_x_m_s) {
   FluidConfig c;
   c.domain = {0.0, 0.0, 0.012, 0.012};
   c.bottom.present = c.top.present = true;
@@ -237,9 +226,8 @@ PairShift shift_of_the_pair(const std::string& shift_gradient, const std::string
   c.spacing_m = 1.0e-3;
   c.gravity_y_m_s2 = 0.0;
   c.free_surface_detection = false;
-  c.motion = "ale";
+  c.motion = Motion::ale;
   c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
-  c.shift_gradient = shift_gradient;
   c.shift_scaling = shift_scaling;
   c.shift_coefficient = shift_coefficient;
   c.threads = 1;
@@ -263,18 +251,12 @@ PairShift shift_of_the_pair(const std::string& shift_gradient, const std::string
   return {(s.displacement_x_m()[b] - s.displacement_x_m()[a]) / c.spacing_m,
           largest_fluid_speed(s.particles())};
 }
-double shift_opening_the_pair(const std::string& shift_gradient) {
-  return shift_of_the_pair(shift_gradient, "step", FluidConfig{}.shift_coefficient, 0.0).opening;
-}
 }  // namespace
 
-TEST(MaflSolver, ConcentrationShiftOpensAClosePairTheNumberDensityShiftHardly) {
-  const double conc = shift_opening_the_pair("concentration");
-  const double nd = shift_opening_the_pair("number_density");
-  std::printf("phase-R opening of a pair at 0.55 dr in one step: concentration %.4f dr, number density %.4f dr\n",
-              conc, nd);
+TEST(MaflSolver, ConcentrationShiftOpensAClosePair) {
+  const double conc = shift_of_the_pair(ShiftScaling::step, FluidConfig{}.shift_coefficient, 0.0).opening;
+  std::printf("phase-R opening of a pair at 0.55 dr in one step: %.4f dr\n", conc);
   EXPECT_GT(conc, 0.02);
-  EXPECT_GT(conc, 5.0 * std::abs(nd));
 }
 
 // shift_scaling "flow" (δr = −C (U Δt) Δr G, U the step's largest fluid speed): the same close
@@ -287,8 +269,8 @@ TEST(MaflSolver, ConcentrationShiftOpensAClosePairTheNumberDensityShiftHardly) {
 // GradedCloud.*WithFlowScaledShift.
 TEST(MaflSolver, FlowScaledShiftIsThePerStepShiftTimesTheFlowCourantNumber) {
   const double dt = 1.0e-4, dr = 1.0e-3, u = 0.5, c_step = FluidConfig{}.shift_coefficient, c_flow = 1.0;
-  const PairShift step = shift_of_the_pair("concentration", "step", c_step, u);
-  const PairShift flow = shift_of_the_pair("concentration", "flow", c_flow, u);
+  const PairShift step = shift_of_the_pair(ShiftScaling::step, c_step, u);
+  const PairShift flow = shift_of_the_pair(ShiftScaling::flow, c_flow, u);
   const double expected = flow.speed_m_s * dt / dr * c_flow / c_step;
   std::printf("pair opening, fluid at %.2f m/s: step %.5f dr, flow %.5f dr (ratio %.4f, expected %.4f from "
               "U = %.4f m/s)\n", u, step.opening, flow.opening, flow.opening / step.opening, expected,

@@ -63,7 +63,7 @@ std::unique_ptr<FluidSolver> straining_block(const Rect& domain) {
   c.spacing_m = kDr;
   c.gravity_y_m_s2 = 0.0;
   c.blocks.push_back({{0.03, 0.03, 0.05, 0.05}, 293.15, 0.0, 0.0});
-  c.motion = "ale";
+  c.motion = Motion::ale;
   c.threads = 1;
   auto s = std::make_unique<FluidSolver>(c);
   constexpr double a = 20.0, xc = 0.04, yc = 0.04;
@@ -81,7 +81,7 @@ FluidConfig config() {
   FluidConfig c;
   c.domain = {0.0, 0.0, 0.02, 0.02};
   c.spacing_m = kDr;
-  c.motion = "ale";
+  c.motion = Motion::ale;
   return c;
 }
 
@@ -281,13 +281,13 @@ TEST(PointPopulation, RestoreBeforeAPopulationChangeRepeatsTheStep) {
 TEST(PointPopulation, TargetSpacingFollowsTheSpacingField) {
   FluidConfig c = config();
   EXPECT_EQ(PointPopulation(c).target_spacing(0.013), kDr);
-  c.spacing_field.kind = "graded";
+  c.spacing_field.kind = SpacingLayout::graded;
   c.spacing_field.spacing_max_m = 4.0 * kDr;
   c.spacing_field.growth_ratio = 1.2;
   const PointPopulation bottom(c);
   EXPECT_EQ(bottom.target_spacing(0.2 * kDr), kDr);
   EXPECT_EQ(bottom.target_spacing(0.0199), 4.0 * kDr);
-  c.spacing_field.wall = "top";
+  c.spacing_field.wall = GradedFrom::top;
   EXPECT_EQ(PointPopulation(c).target_spacing(0.0199), kDr);
 }
 
@@ -308,16 +308,16 @@ TEST(PointPopulation, DamBreakInAleRunsThroughConservingMass) {
   // slip wall extension (measured: 1534 splits, 1369 merges, mass change 5.9e-15).
   struct Run {
     double insert_ratio;
-    const char* wall_extension;
+    WallExtension wall_extension;
   };
-  for (const Run run : {Run{1.9, "mirror"}, Run{1.5, "mirror"}, Run{1.5, "slip"}}) {
+  for (const Run run : {Run{1.9, WallExtension::mirror}, Run{1.5, WallExtension::mirror}, Run{1.5, WallExtension::slip}}) {
     const double insert_ratio = run.insert_ratio;
     FluidConfig c;
     c.domain = {0.0, 0.0, 4.0 * a, 4.0 * a};
     c.bottom.present = c.left.present = c.right.present = true;
     c.blocks.push_back({{0.0, 0.0, a, 2.0 * a}, 293.15, 0.0, 0.0});
     c.spacing_m = a / 20.0;
-    c.motion = "ale";
+    c.motion = Motion::ale;
     c.insert_spacing_ratio = insert_ratio;
     c.wall_extension = run.wall_extension;
     c.threads = 1;
@@ -331,7 +331,7 @@ TEST(PointPopulation, DamBreakInAleRunsThroughConservingMass) {
     }
     std::printf("ALE dam break to T = 3, insert_spacing_ratio %.1f, wall_extension %s: %zu inserted, %zu merged, "
                 "mass change %.2e\n",
-                insert_ratio, run.wall_extension, inserted, merged, std::abs(s.fluid_mass_kg_m() - mass0) / mass0);
+                insert_ratio, std::string(name_of(run.wall_extension)).c_str(), inserted, merged, std::abs(s.fluid_mass_kg_m() - mass0) / mass0);
     EXPECT_GT(inserted + merged, insert_ratio < 1.6 ? 100u : 0u);
     EXPECT_LT(std::abs(s.fluid_mass_kg_m() - mass0) / mass0, kConserved);
   }

@@ -25,7 +25,7 @@ using namespace boilcht::fluid;
 
 namespace {
 
-FluidConfig closed_box_bubble(const std::string& compatibility) {
+FluidConfig closed_box_bubble(Compatibility compatibility) {
   FluidConfig c = boilcht::fluid::testing::hysing_bubble(2, 40);
   c.pressure_compatibility = compatibility;
   return c;
@@ -46,7 +46,7 @@ struct LevelRun {
   double level0, level1, area_change, hydrostatic;
 };
 
-LevelRun run(const std::string& compatibility) {
+LevelRun run(Compatibility compatibility) {
   const FluidConfig c = closed_box_bubble(compatibility);
   FluidSolver s(c);
   const double area0 = boilcht::fluid::testing::vapour_voronoi_area(s.particles(), c.spacing_m);
@@ -57,7 +57,7 @@ LevelRun run(const std::string& compatibility) {
   r.level1 = level(s.particles());
   r.area_change = boilcht::fluid::testing::vapour_voronoi_area(s.particles(), c.spacing_m) / area0 - 1.0;
   std::printf("compatibility %s: level after step 1 %.6g Pa, at t = 0.5 %.6g Pa (change %.3g of rho_l g H); "
-              "vapour area change %+.4f\n", compatibility.c_str(), r.level0, r.level1,
+              "vapour area change %+.4f\n", std::string(name_of(compatibility)).c_str(), r.level0, r.level1,
               (r.level1 - r.level0) / r.hydrostatic, r.area_change);
   return r;
 }
@@ -65,8 +65,8 @@ LevelRun run(const std::string& compatibility) {
 }  // namespace
 
 TEST(PressureLevel, MeanFreeSourcesHoldTheLevelOfAClosedBox) {
-  const LevelRun free_level = run("none");
-  const LevelRun fixed = run("mean_free");
+  const LevelRun free_level = run(Compatibility::none);
+  const LevelRun fixed = run(Compatibility::mean_free);
   EXPECT_LT(std::abs(fixed.level1 - fixed.level0), 1e-6 * fixed.hydrostatic);
   EXPECT_LT(std::abs(fixed.area_change), 0.01);
   EXPECT_GT(std::abs(free_level.level1 - free_level.level0), std::abs(fixed.level1 - fixed.level0));
@@ -77,11 +77,11 @@ namespace {
 // Water-like liquid at rest in the same full, closed 1 × 2 box (no bubble), Δt = 4.2e-4 (the
 // Hysing case 2 set-up at 40 per unit would take 9.1e-4): (πcΔt/L)² = 0.109 < γ = 0.2, so the
 // box's acoustic modes are resolved. Largest speed after 120 steps (0.05 s).
-double speed_after_resolved_acoustics(const std::string& density_error) {
+double speed_after_resolved_acoustics(DensityError density_error) {
   FluidConfig c = boilcht::fluid::testing::hysing_bubble(2, 40);
   c.blocks.clear();
   c.blocks.push_back({{0.0, 0.0, 1.0, 2.0}, 293.15, 0.0, 0.0});
-  c.pressure_compatibility = "mean_free";
+  c.pressure_compatibility = Compatibility::mean_free;
   c.density_error = density_error;
   FluidSolver s(c);
   for (int k = 0; k < 120; ++k) s.step(4.2e-4);
@@ -96,8 +96,8 @@ double speed_after_resolved_acoustics(const std::string& density_error) {
 // the equation of state it stays at rest (measured: KE 2.5e-7 J/m). Tolerance: 1e-3 m/s, 0.4 % of
 // the case's rise velocity (0.25).
 TEST(PressureLevel, ClosedBoxStaysAtRestWhereDtResolvesItsAcoustics) {
-  const double eos = speed_after_resolved_acoustics("equation_of_state");
-  const double reference = speed_after_resolved_acoustics("reference");
+  const double eos = speed_after_resolved_acoustics(DensityError::equation_of_state);
+  const double reference = speed_after_resolved_acoustics(DensityError::reference);
   std::printf("closed box at rest, (pi c dt/L)^2 = 0.109, gamma = 0.2, 120 steps: |u|max %.2e m/s with "
               "density_error = \"equation_of_state\", %.2e m/s with \"reference\"\n", eos, reference);
   EXPECT_LT(eos, 1e-3);

@@ -43,7 +43,7 @@ using namespace boilcht::fluid;
 class StaticBubble : public ::testing::TestWithParam<double> {};
 
 TEST_P(StaticBubble, LaplaceJumpParasiticCurrentsAreaAndNoDrift) {
-  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(GetParam(), 10, "mean_free");
+  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(GetParam(), 10, Compatibility::mean_free);
   std::printf("rho_l/rho_v = %g: mean dp/(sigma/R) - 1 = %+.4f, Ca = %.3e, drift = %.4f dr, Voronoi area change %+.4f\n",
               GetParam(), r.mean_dp_rel, r.ca, r.drift_dr, r.voronoi_area_change);
   EXPECT_LT(std::abs(r.mean_dp_rel), 0.02);
@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(DensityRatio, StaticBubble, ::testing::Values(10.0, 100
 // Before the κ check a power iteration about the ratio-10 state at t = 0.01 s found a period-2
 // mode in the vapour, −1.319 per step (at t = 0.002 s: 1.0227, the γ mode of the lattice).
 TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
-  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(10.0, 10, "mean_free", 4000);
+  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(10.0, 10, Compatibility::mean_free, 4000);
   std::printf("rho_l/rho_v = 10, 4000 steps: mean dp/(sigma/R) - 1 = %+.4f, Ca = %.3e, drift = %.4f dr, Voronoi area "
               "change %+.4f\n", r.mean_dp_rel, r.ca, r.drift_dr, r.voronoi_area_change);
   EXPECT_LT(std::abs(r.mean_dp_rel), 0.02);

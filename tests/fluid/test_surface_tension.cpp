@@ -49,7 +49,7 @@ CircleResult circle(int r_over_dr, bool bubble, double ratio, const SurfaceTensi
   NeighbourList list;
   const std::vector<double> search(x.size(), ratio * dr);
   list.build(x, y, search, Periodicity{});
-  const Kernel kernel = make_kernel("seed");
+  const Kernel kernel = Kernel(KernelType::seed);
   const Cloud c{x, y, s, &list, Periodicity{}, kernel};
   InterfaceGeometry g;
   interface_geometry(c, ratio, phase, kind, opt, g);
@@ -137,7 +137,7 @@ TEST(SurfaceTension, WallAdhesionSetsTheFirstRowNormalsFromTheContactAngle) {
   NeighbourList list;
   const std::vector<double> search(x.size(), ratio * dr);
   list.build(x, y, search, Periodicity{});
-  const Cloud c{x, y, s, &list, Periodicity{}, make_kernel("seed")};
+  const Cloud c{x, y, s, &list, Periodicity{}, Kernel(KernelType::seed)};
   InterfaceGeometry plain;
   interface_geometry(c, ratio, phase, kind, SurfaceTensionOptions{}, plain);
   for (const double theta_deg : {45.0, 90.0, 120.0}) {
@@ -177,7 +177,7 @@ TEST(SurfaceTension, CurvatureIsUndefinedWhereTheBandDoesNotSpanThePlane) {
   }
   NeighbourList list;
   list.build(x, y, std::vector<double>(x.size(), 3.2), Periodicity{});
-  const Kernel kernel = make_kernel("seed");
+  const Kernel kernel = Kernel(KernelType::seed);
   const Cloud c{x, y, s, &list, Periodicity{}, kernel};
   auto largest = [&](double min_conditioning, int& band, int& defined) {
     SurfaceTensionOptions o;

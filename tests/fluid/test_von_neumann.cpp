@@ -32,8 +32,8 @@ struct Growth {
   double modulus = 0.0, kx = 0.0, ky = 0.0;  // k in units of π/Δr
 };
 
-Growth largest_growth(double gamma, double re_source, const char* source_kernel = "seed") {
-  const Kernel kernel = make_kernel("seed"), source = make_kernel(source_kernel);
+Growth largest_growth(double gamma, double re_source, KernelType source_kernel = KernelType::seed) {
+  const Kernel kernel = Kernel(KernelType::seed), source = Kernel(source_kernel);
   const FluidConfig defaults;
   const double re_nd = defaults.re_number_density, re_lap = defaults.re_laplacian;
   const LatticeValues nd = lattice_values(kernel, re_nd), lap = lattice_values(kernel, re_lap),
@@ -88,7 +88,7 @@ Growth largest_growth(double gamma, double re_source, const char* source_kernel 
           worst = {std::abs(eig.eigenvalues()(k)), kx / std::numbers::pi, ky / std::numbers::pi};
     }
   std::printf("von Neumann, gamma %.2f, source r_e %.2f (%s): largest |lambda| %.10f at k = (%.3f, %.3f) pi/dr\n",
-              gamma, re_source, source_kernel, worst.modulus, worst.kx, worst.ky);
+              gamma, re_source, std::string(name_of(source_kernel)).c_str(), worst.modulus, worst.kx, worst.ky);
   return worst;
 }
 
@@ -116,5 +116,5 @@ TEST(VonNeumann, DefaultSourceRadiusGrowsAGridScaleMode) {
 // overshoots on the 2.1 radius (period 2, 1.48 measured), so the test takes γ = 0.1–0.3.
 TEST(VonNeumann, WendlandSourceIsNeutralAtEveryRadius) {
   for (const double gamma : {0.1, 0.2, 0.3})
-    for (const double re : {2.1, 2.5, 3.1}) EXPECT_LT(largest_growth(gamma, re, "wendland").modulus, 1.0 + 1e-6);
+    for (const double re : {2.1, 2.5, 3.1}) EXPECT_LT(largest_growth(gamma, re, KernelType::wendland).modulus, 1.0 + 1e-6);
 }

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "boilcht/fluid/water_properties.hpp"
+
 namespace boilcht::fluid {
 
 // Role of a particle (interface.md: kind 0 fluid, 1 wall, 2 dummy).
@@ -30,6 +32,9 @@ struct ParticleSet {
   std::vector<double> pressure;              // Pa (gauge; 0 on the free surface)
   std::vector<double> temperature;           // K
   std::vector<double> density;               // kg/m^3
+  // kg/m (2-D, per metre of depth): ρ_i Δr_i² when set; split and merged exactly by the point
+  // population, so Σ m_i over the fluid is conserved to round-off.
+  std::vector<double> mass;
   std::vector<double> viscosity;             // dynamic, Pa s
   std::vector<double> conductivity;          // W/(m K)
   std::vector<double> specific_heat;         // J/(kg K)
@@ -39,7 +44,6 @@ struct ParticleSet {
   std::vector<double> spacing;               // Δr_i, m (area of the particle in 2-D = Δr_i²)
   std::vector<double> effective_radius;      // r_e,i = (largest kernel ratio) · Δr_i, m
   std::vector<double> number_density;        // n_i of eq. 7 (number-density kernel radius)
-  std::vector<double> reference_number_density;  // n⁰_i of the γ source (FluidConfig::source_reference)
   std::vector<std::uint8_t> free_surface;    // 1 where P = 0 is imposed
   std::vector<std::uint8_t> interface;       // 1 on a fluid particle with a neighbour of the other phase
   std::vector<double> curvature;             // κ of the liquid–vapour interface, 1/m (0 off its band)
@@ -52,13 +56,16 @@ struct ParticleSet {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
+  // Gives particle i the phase and the properties that go with it; its mass becomes ρ Δr_i²
+  // (the particle keeps its area). Phase change and set-up call it; nothing else writes phase.
+  void set_phase(std::size_t i, Phase phase, const PhaseProperties& properties);
   // f(array) for every per-particle array above (resize, re-indexing after point insertion and
   // merging, point_population.hpp): a field added to the set must be listed here.
   template <class F>
   void for_each_array(F&& f) {
-    f(x), f(y), f(u), f(v), f(pressure), f(temperature), f(density), f(viscosity), f(conductivity);
+    f(x), f(y), f(u), f(v), f(pressure), f(temperature), f(density), f(mass), f(viscosity), f(conductivity);
     f(specific_heat), f(sound_speed), f(phase), f(kind), f(spacing), f(effective_radius);
-    f(number_density), f(reference_number_density), f(free_surface), f(interface), f(curvature), f(side), f(wall_thermal);
+    f(number_density), f(free_surface), f(interface), f(curvature), f(side), f(wall_thermal);
     f(wall_normal_x), f(wall_normal_y), f(wall_depth), f(wall_u), f(wall_v);
   }
 };
