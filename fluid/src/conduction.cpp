@@ -9,13 +9,20 @@ namespace boilcht::fluid {
 // do not). The heat entering from each solid particle is the sum of the same pair terms.
 // A solid particle shows the fluid particle the mirrored temperature T_w − m (T_i − T_w) (the
 // same Morris mirror as the no-slip velocity), so the flux is that of a Dirichlet wall at the
-// wall surface; the heat is booked with exactly these pair terms.
+// wall surface; the heat is booked with exactly these pair terms. The mirror stands for the
+// fluid's own continuation, so a solid takes the fluid particle's conductivity (with the liquid's
+// at the walls, steady conduction across a vapour film read 1.257 / 1.114 / 1.054 times
+// k_v ΔT/H at 4 / 8 / 16 Δr: test_wall_conduction).
 double FluidSolver::Impl::pair_heat_rate(std::size_t i_fluid, std::size_t j, double w) const {
   const double ti = ps.temperature[i_fluid];
   double tj = ps.temperature[j];
-  if (ps.kind[j] != Kind::fluid) tj -= mirror_ratio(i_fluid, j) * (ti - tj);
-  return harmonic(ps.conductivity[i_fluid], ps.conductivity[j]) * 0.5 *
-         (heat_norm[i_fluid] + heat_norm[j]) * (tj - ti) * w;
+  const double ki = ps.conductivity[i_fluid];
+  double kj = ps.conductivity[j];
+  if (ps.kind[j] != Kind::fluid) {
+    tj -= mirror_ratio(i_fluid, j) * (ti - tj);
+    kj = ki;
+  }
+  return harmonic(ki, kj) * 0.5 * (heat_norm[i_fluid] + heat_norm[j]) * (tj - ti) * w;
 }
 
 bool FluidSolver::Impl::conducts(std::size_t j) const {

@@ -70,3 +70,6 @@ boilcht_fluid_test(test_ale_particle_quality verification)
 boilcht_fluid_test(test_water_properties unit)
 target_compile_definitions(test_water_properties PRIVATE
   BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference")
+
+# Solids take the fluid partner's conductivity and viscosity: steady conduction across a vapour film.
+boilcht_fluid_test(test_wall_conduction verification)

@@ -1,0 +1,71 @@
+// Solid (wall and dummy) particles take the fluid partner's conductivity and viscosity in each
+// pair ([phase-change] item 0): built with the liquid's properties, a wall next to vapour used to
+// conduct through the harmonic mean of k_v and k_l, about 2 k_v, and biased every film-boiling flux.
+// Verified on steady conduction across a film of saturated steam between two walls at prescribed
+// temperatures (periodic in x, no gravity): the flux must be k_v ΔT/H, H the distance between the
+// wall surfaces (the domain's height), at every film thickness in particles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "boilcht/fluid/fluid.hpp"
+#include "periodic_channel.hpp"
+
+using namespace boilcht::fluid;
+
+namespace {
+
+struct FilmFlux {
+  double bottom_W_m2, top_W_m2, exact_W_m2;
+};
+
+// A vapour film of `rows` particles between a bottom wall at T_sat + 10 K and a top wall at T_sat,
+// started from the linear profile and run for two diffusion times H²/α; the flux from each wall's
+// booked heat over the second of them.
+FilmFlux vapour_film_flux(int rows) {
+  const double dr = 1.0e-4, t_cold = water::kSaturation1atm.temperature_K, t_hot = t_cold + 10.0;
+  FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 8, rows);
+  c.blocks.front().phase = Phase::vapour;
+  c.blocks.front().temperature_K = 0.5 * (t_hot + t_cold);
+  c.free_surface_detection = false;
+  c.bottom.thermal = c.top.thermal = WallThermal::temperature;
+  c.bottom.temperature_K = t_hot;
+  c.top.temperature_K = t_cold;
+  c.threads = 1;
+  FluidSolver s(c);
+  const double h = c.domain.y_max - c.domain.y_min;
+  FluidCheckpoint cp = s.checkpoint();
+  for (std::size_t i = 0; i < cp.particles.size(); ++i)
+    if (cp.particles.kind[i] == Kind::fluid) cp.particles.temperature[i] = t_hot - (t_hot - t_cold) * cp.particles.y[i] / h;
+  s.restore(cp);
+  const PhaseProperties& v = c.vapour;
+  const double tau = h * h * v.density_kg_m3 * v.specific_heat_J_kgK / v.conductivity_W_mK;
+  while (s.time_s() < tau) s.step(std::min(s.max_dt(), tau - s.time_s() + 1e-15));
+  s.reset_wall_heat();
+  const double t1 = s.time_s();
+  while (s.time_s() < 2.0 * tau) s.step(std::min(s.max_dt(), 2.0 * tau - s.time_s() + 1e-15));
+  double bottom = 0.0, top = 0.0;
+  const ParticleSet& p = s.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.side[i] == Side::bottom) bottom += s.wall_heat_J_m()[i];
+    if (p.side[i] == Side::top) top += s.wall_heat_J_m()[i];
+  }
+  const double area_time = (c.domain.x_max - c.domain.x_min) * (s.time_s() - t1);
+  return {bottom / area_time, -top / area_time, v.conductivity_W_mK * (t_hot - t_cold) / h};
+}
+
+}  // namespace
+
+// Measured before the fix: q/(k_v ΔT/H) = 1.2570 / 1.1140 / 1.0539 at 4 / 8 / 16 Δr (the walls'
+// liquid conductivity entering the harmonic mean); after it 0.9999 / 1.0000 / 1.0000. The lattice
+// Laplacian with the Morris mirror is exact for a linear profile, so the tolerance is 1e-3.
+TEST(WallConduction, SteadyFluxAcrossAVapourFilmIsTheVapoursConduction) {
+  for (const int rows : {4, 8, 16}) {
+    const FilmFlux f = vapour_film_flux(rows);
+    std::printf("vapour film of %2d rows: q_bottom / (k_v dT/H) = %.5f, q_top / (k_v dT/H) = %.5f\n", rows,
+                f.bottom_W_m2 / f.exact_W_m2, f.top_W_m2 / f.exact_W_m2);
+    EXPECT_NEAR(f.bottom_W_m2 / f.exact_W_m2, 1.0, 1e-3) << rows;
+    EXPECT_NEAR(f.top_W_m2 / f.exact_W_m2, 1.0, 1e-3) << rows;
+  }
+}
