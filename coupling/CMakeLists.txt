@@ -6,7 +6,9 @@ add_library(boilcht_coupling
   src/serial_explicit.cpp
   src/serial_implicit.cpp
   src/coupling_scheme.cpp
-  src/boiling_onset.cpp)
+  src/boiling_onset.cpp
+  src/water_properties.cpp
+  src/boiling_curve.cpp)
 add_library(boilcht::coupling ALIAS boilcht_coupling)
 target_include_directories(boilcht_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,9 +3,12 @@ add_library(boilcht_app STATIC
   scene_reader.cpp
   scene.cpp
   scene_fluid.cpp
+  scene_boiling_curve.cpp
   power_table_csv.cpp
   cost_estimate.cpp
   simulation.cpp
+  boiling_curve_run.cpp
+  first_crossing_time.cpp
   run_log.cpp
   progress.cpp
   output/atomic_file.cpp

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "errors.hpp"
 #include "scene_reader.hpp"
@@ -120,7 +121,7 @@ heater::HeaterConfig read_heater(const SceneTable& t, const RunConfig& run, bool
   const SceneTable top = t.table("top");
   h.top = read_face(top, true, fluid_present ? "coupled" : "adiabatic");
   if (h.top.bc == FaceBc::coupled && !fluid_present) {
-    top.fail("bc", "\"coupled\" needs a fluid (physics.fluid = \"mps\"); without one use adiabatic, "
+    top.fail("bc", "\"coupled\" needs a fluid (physics.fluid = \"mps\" or \"boiling_curve\"); without one use adiabatic, "
                    "temperature, convection or heat_flux");
   }
   h.bottom = read_face(t.table("bottom"), false, "adiabatic");
@@ -175,14 +176,35 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
 
   const SceneTable physics = root.table("physics");
   scene.physics.heater = physics.boolean("heater", true);
-  scene.physics.fluid = physics.text("fluid", "none", {"none", "mps"});
-  if (!scene.physics.heater && scene.physics.fluid == "none") {
+  scene.physics.fluid = physics.text("fluid", "none", {"none", "mps", "boiling_curve"});
+  scene.physics.model = scene.physics.fluid == "mps"             ? FluidModel::mps
+                        : scene.physics.fluid == "boiling_curve" ? FluidModel::boiling_curve
+                                                                 : FluidModel::none;
+  if (!scene.physics.heater && scene.physics.model == FluidModel::none) {
     physics.fail("heater", "with heater = false and fluid = \"none\" there is nothing to simulate");
   }
-  if (scene.physics.heater) {
-    scene.heater = read_heater(root.table("heater"), scene.run, scene.physics.fluid != "none");
+  if (!scene.physics.heater && scene.physics.model == FluidModel::boiling_curve) {
+    physics.fail("heater", "the boiling curve is a law at the heater's wetted face: it needs heater = true");
   }
-  if (scene.physics.fluid == "mps") {
+  if (scene.physics.heater) {
+    const SceneTable heater = root.table("heater");
+    scene.heater = read_heater(heater, scene.run, scene.physics.model != FluidModel::none);
+    scene.heater_melting_K = heater.real("melting_temperature_K", std::numeric_limits<double>::infinity(),
+                                         Range{scene.heater->initial_temperature_K, std::nullopt, true, false});
+  }
+  if (scene.physics.model == FluidModel::boiling_curve) {
+    if (scene.heater->solver.linear_solver == LinearSolver::spgmr) {
+      root.table("heater").table("solver").fail(
+          "linear_solver", "\"spgmr\" cannot carry the boiling curve on the wetted face (its preconditioner is "
+                           "factored once): use \"klu\", \"band\" or \"dense\"");
+    }
+    if (scene.heater->top.bc != FaceBc::coupled) {
+      root.table("heater").table("top").fail("bc", "with physics.fluid = \"boiling_curve\" the wetted face must be \"coupled\"");
+    }
+    scene.heater->top.bc = FaceBc::law;  // coupled to the wall model: a face law q(T_w, t)
+    scene.boiling_curve = read_boiling_curve(root.table("boiling_curve"), *scene.heater);
+  }
+  if (scene.physics.model == FluidModel::mps) {
     bool bottom_coupled = false;
     const SceneTable fluid = root.table("fluid");
     scene.fluid = read_fluid(fluid, scene.physics.heater, bottom_coupled);

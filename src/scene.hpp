@@ -1,11 +1,13 @@
 // A scene file turned into typed, validated configurations for each module (interface.md).
 #pragma once
 
+#include <boilcht/coupling/boiling_curve.hpp>
 #include <boilcht/coupling/coupling_scheme.hpp>
 #include <boilcht/fluid/fluid.hpp>
 #include <boilcht/heater/heater.hpp>
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,9 +21,14 @@ struct RunConfig {
   double output_interval_s = 0.0;
 };
 
+// What stands on the heater's wetted face: nothing (its own face conditions), the MPS-MAFL
+// particle fluid, or the boiling-curve wall model.
+enum class FluidModel { none, mps, boiling_curve };
+
 struct PhysicsConfig {
   bool heater = true;
-  std::string fluid = "none";
+  std::string fluid = "none";     // as written (run.log)
+  FluidModel model = FluidModel::none;
 };
 
 using coupling::CouplingConfig;
@@ -33,6 +40,9 @@ struct Scene {
   std::optional<heater::HeaterConfig> heater;
   std::optional<fluid::FluidConfig> fluid;
   CouplingConfig coupling;          // used when both a heater and a fluid are present
+  std::optional<coupling::BoilingCurveConfig> boiling_curve;  // physics.fluid = "boiling_curve"
+  // heater.melting_temperature_K: the run stops (exit 3) when any heater cell reaches it.
+  double heater_melting_K = std::numeric_limits<double>::infinity();
   toml::table resolved;   // every key as run, defaults included
 };
 
@@ -44,6 +54,8 @@ class SceneTable;
 // heater's wetted face.
 fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bottom_coupled);
 CouplingConfig read_coupling(const SceneTable& t);
+// [boiling_curve] (scene_boiling_curve.cpp), for the heater it stands on.
+coupling::BoilingCurveConfig read_boiling_curve(const SceneTable& t, const heater::HeaterConfig& heater);
 
 // Reads a power table CSV (columns time_s,power_density_W_m3). Throws InputError.
 void read_power_table(const std::filesystem::path& file, std::vector<double>& time_s,

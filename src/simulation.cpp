@@ -18,7 +18,9 @@
 #include <optional>
 #include <sstream>
 
+#include "boiling_curve_run.hpp"
 #include "errors.hpp"
+#include "first_crossing_time.hpp"
 #include "output/atomic_file.hpp"
 #include "output/fluid_frame.hpp"
 #include "output/heater_frame.hpp"
@@ -91,6 +93,7 @@ class Run {
       : scene_(scene), options_(options), log_(options.out_dir / "run.log") {
     try {
       if (scene.heater) heater_.emplace(*scene.heater);
+      if (scene.boiling_curve) wall_model_.emplace(*scene.boiling_curve, *heater_, scene.heater_melting_K);
       if (scene.fluid) {
         fluid::FluidConfig config = *scene.fluid;
         config.threads = options.threads;
@@ -113,6 +116,8 @@ class Run {
       throw InputError(fmt::format("{}: {}", scene.file.string(), e.what()));
     } catch (const coupling::MappingError& e) {
       throw InputError(fmt::format("{}: coupling: {}", scene.file.string(), e.what()));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("{}: boiling_curve: {}", scene.file.string(), e.what()));
     }
   }
 
@@ -134,7 +139,13 @@ class Run {
     if (fluid_) log_.line(fmt::format("fluid particles: {} (all kinds), {} fluid", fluid_->particles().size(),
                                       fluid_->fluid_particle_count()));
 
-    output::Timeseries series(options_.out_dir / "timeseries.csv", columns(heater_.has_value(), fluid_.has_value(), has_vapour_));
+    std::vector<std::string> names = columns(heater_.has_value(), fluid_.has_value(), has_vapour_);
+    if (wall_model_) {
+      const std::vector<std::string> more = BoilingCurveRun::columns();
+      names.insert(names.end(), more.begin(), more.end());
+    }
+    output::Timeseries series(options_.out_dir / "timeseries.csv", names,
+                              wall_model_ ? BoilingCurveRun::text_columns() : std::vector<std::string>{});
     output::PvdCollection heater_pvd(options_.out_dir / "heater.pvd");
     output::PvdCollection fluid_pvd(options_.out_dir / "fluid.pvd");
     Progress progress(scene_.run.end_time_s, options_.quiet);
@@ -165,7 +176,14 @@ class Run {
   // One window ending at min(t + max dt, t_out); returns the new time (exactly t_out at the end).
   double advance_window(double t, double t_out) {
     if (!fluid_) {
-      heater_->advance_to(t_out);
+      if (wall_model_) {
+        wall_model_->advance_to(t_out);
+        track_wall_model_onset(t_out);
+      } else {
+        const heater::HeaterCheckpoint start = heater_->checkpoint();
+        heater_->advance_to(t_out);
+        check_melting(start, t_out);
+      }
       last_dt_ = t_out - t;
       ++windows_;
       return t_out;
@@ -198,7 +216,33 @@ class Run {
     fluid_cost_.add(fluid_->last_step(), fluid_->particles().size());
     ++windows_;
     if (scheme_) track_onset(t_end);
+    if (heater_ && heater_->max_temperature() >= scene_.heater_melting_K) {
+      throw RunFailure(fmt::format("the heater reached its melting temperature {} K (heater.melting_temperature_K) "
+                                   "in the coupling window ending at t = {:.9g} s",
+                                   scene_.heater_melting_K, t_end));
+    }
     return t_end;
+  }
+
+  // A heater alone: the melting time found inside the advance that passed it.
+  void check_melting(const heater::HeaterCheckpoint& start, double t_end) {
+    const double melting = scene_.heater_melting_K;
+    if (heater_->max_temperature() < melting) return;
+    const double t = first_crossing_time(*heater_, start, t_end, [&] { return heater_->max_temperature() >= melting; });
+    throw RunFailure(fmt::format("the heater reached its melting temperature {} K (heater.melting_temperature_K) "
+                                 "at t = {:.9g} s",
+                                 melting, t));
+  }
+
+  // The boiling curve's wall: the summary's onset indicators (verification.md §6) as for the fluid.
+  void track_wall_model_onset(double t) {
+    const double wall_T = area_mean(heater_->top_face_temperature(), heater_->mesh().x_faces_m);
+    const double liquid = wall_model_->liquid_temperature_K();
+    const coupling::OnsetIndicators o =
+        coupling::boiling_onset(wall_T, liquid, heater_->wall_heat_flux_W_m2(),
+                                coupling::liquid_water_1atm(liquid).conductivity_W_mK, saturation_);
+    summary_.note_wall(t, wall_T, heater_->max_temperature(), saturation_.saturation_temperature_K, o.hsu_met,
+                       o.davis_anderson_met);
   }
 
   coupling::OnsetIndicators onset() const {
@@ -274,7 +318,11 @@ class Run {
                              o.thermal_layer_m,
                              o.hsu_superheat_K, o.davis_anderson_superheat_K});
     }
-    series.append(row);
+    if (wall_model_) {
+      const std::vector<double> more = wall_model_->row();
+      row.insert(row.end(), more.begin(), more.end());
+    }
+    series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
     if (heater_) {
       const std::string name = fmt::format("heater/heater_{:06d}.vtr", frame);
       output::write_heater_frame(options_.out_dir / name, *heater_);
@@ -296,6 +344,8 @@ class Run {
       what = fmt::format("fluid: {}", f->what());
     } else if (const auto* c = dynamic_cast<const coupling::CouplingFailure*>(&e)) {
       what = fmt::format("coupling: {}", c->what());
+    } else if (const auto* r = dynamic_cast<const RunFailure*>(&e)) {
+      what = r->what();
     } else {
       throw;
     }
@@ -341,18 +391,27 @@ class Run {
   }
 
   void write_summary() {
-    if (!scheme_) return;
+    if (!scheme_ && !wall_model_) return;
     const heater::EnergyLedger e = heater_->energy();
     summary_.set("energy_generated_J_m", e.generated_J_m);
     summary_.set("energy_stored_J_m", e.stored_J_m);
     summary_.set("energy_out_J_m", e.out_J_m());
     summary_.set("energy_balance_rel", e.balance_rel());
+    summary_.set("end_time_s", heater_->time());
+    if (wall_model_) {
+      wall_model_->summarise(summary_);
+      const heater::SolverStatistics st = heater_->statistics();
+      summary_.set("heater_cvode_steps", static_cast<double>(st.steps));
+      summary_.set("heater_cvode_error_test_failures", static_cast<double>(st.error_test_failures));
+      summary_.set("heater_cvode_convergence_failures", static_cast<double>(st.nonlinear_convergence_failures));
+      output::write_file_atomically(options_.out_dir / "summary.json", summary_.json());
+      return;
+    }
     summary_.set("system_energy_balance_rel", system_balance());
     summary_.set("interface_heat_J_m", fluid_wall_heat_J_m_);
     summary_.set("interface_energy_mismatch_J_m", heater_wall_heat_J_m_ - fluid_wall_heat_J_m_);
     summary_.set("coupling_windows", static_cast<double>(windows_));
     summary_.set("coupling_iterations_max", static_cast<double>(max_iterations_));
-    summary_.set("end_time_s", heater_->time());
     output::write_file_atomically(options_.out_dir / "summary.json", summary_.json());
   }
 
@@ -360,6 +419,7 @@ class Run {
   const RunOptions& options_;
   RunLog log_;
   std::optional<heater::HeaterSolver> heater_;
+  std::optional<BoilingCurveRun> wall_model_;   // physics.fluid = "boiling_curve" (refers to heater_)
   std::optional<fluid::FluidSolver> fluid_;
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;

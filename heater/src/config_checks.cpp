@@ -37,6 +37,9 @@ void check_face(const FaceConfig& f, const std::string& key, bool coupled_allowe
     case FaceBc::coupled:
       require(coupled_allowed, key + ".bc = \"coupled\" is only allowed on the top (wetted) face");
       break;
+    case FaceBc::law:
+      require(coupled_allowed, key + ": a face law is only allowed on the top (wetted) face");
+      break;
   }
 }
 
@@ -72,6 +75,9 @@ void check_heater_config(const HeaterConfig& c) {
   require(c.solver.rtol < 1.0,
           "heater.solver.rtol must be < 1 (got " + format_number(c.solver.rtol) + ")");
   positive(c.solver.atol_K, "heater.solver.atol_K");
+  // SPGMR's line preconditioner is factored from the constant Jacobian; a face law changes it.
+  require(c.top.bc != FaceBc::law || c.solver.linear_solver != LinearSolver::spgmr,
+          "heater.solver.linear_solver = \"spgmr\" cannot carry a face law on the wetted face: use klu, band or dense");
   require(std::isfinite(c.solver.max_step_s) && c.solver.max_step_s >= 0.0,
           "heater.solver.max_step_s must be finite and >= 0 (got " +
               format_number(c.solver.max_step_s) + ")");

@@ -70,7 +70,7 @@ T* CvodeIntegrator::check_ptr(T* p, const char* call) const {
   return p;
 }
 
-CvodeIntegrator::CvodeIntegrator(const ConductionOperator& op, const PowerRamp& ramp,
+CvodeIntegrator::CvodeIntegrator(ConductionOperator& op, const PowerRamp& ramp,
                                  const SolverConfig& solver, double t_min, double t_max,
                                  const std::vector<double>& theta0)
     : op_(&op), ramp_(&ramp), kind_(solver.linear_solver), t_min_(t_min), t_max_(t_max) {
@@ -145,7 +145,10 @@ CvodeIntegrator::CvodeIntegrator(const ConductionOperator& op, const PowerRamp& 
     check(CVodeSetJacFn(mem, &CvodeIntegrator::jacobian), "CVodeSetJacFn");
     // J is constant: recomputing it on a schedule is pointless (CVLS still does on a
     // convergence failure); the iteration matrix I - gamma J is refactored when gamma moves.
-    check(CVodeSetJacEvalFrequency(mem, std::numeric_limits<long>::max() / 4),
+    // A face law makes it state-dependent: then it is re-evaluated at every matrix setup
+    // (its few entries are cheap; a stale dq/dT across a boiling regime costs Newton failures).
+    const bool law = op.face_law_top();
+    check(CVodeSetJacEvalFrequency(mem, law ? 1 : std::numeric_limits<long>::max() / 4),
           "CVodeSetJacEvalFrequency");
   }
 }
@@ -241,7 +244,9 @@ int CvodeIntegrator::rhs(double t, N_Vector y, N_Vector ydot, void* self) {
     // Round-off at a table's ends must not turn into an out-of-range error: advance_to has
     // already checked the requested interval lies inside the table.
     const double tc = t < s->t_min_ ? s->t_min_ : (t > s->t_max_ ? s->t_max_ : t);
-    s->op_->rates(s->ramp_->power_density(tc), N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    // A face law that cannot be evaluated at this trial state: recoverable, CVODE cuts the step.
+    if (!s->op_->rates(t, s->ramp_->power_density(tc), N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)))
+      return 1;
     // A NaN/inf anywhere (overflowing power or temperatures) makes the sum non-finite. CVODE
     // does not reliably stop on non-finite values (NaN step sizes can loop), so stop it here.
     const double* f = N_VGetArrayPointer(ydot);
@@ -286,9 +291,11 @@ void CvodeIntegrator::fill_matrix(SUNMatrix M) const {
   }
 }
 
-int CvodeIntegrator::jacobian(double, N_Vector, N_Vector, SUNMatrix J, void* self, N_Vector,
+int CvodeIntegrator::jacobian(double t, N_Vector y, N_Vector, SUNMatrix J, void* self, N_Vector,
                               N_Vector, N_Vector) {
-  me(self)->fill_matrix(J);
+  CvodeIntegrator* s = me(self);
+  if (!s->op_->refresh_face_law_jacobian(t, N_VGetArrayPointer(y))) return 1;  // recoverable
+  s->fill_matrix(J);
   return 0;
 }
 

@@ -22,7 +22,7 @@ class CvodeIntegrator {
  public:
   // t_min/t_max: the times at which the power may be evaluated (table range; +-inf otherwise).
   // theta0: initial temperature rise per cell (energy integrals start at zero).
-  CvodeIntegrator(const ConductionOperator& op, const PowerRamp& ramp, const SolverConfig& solver,
+  CvodeIntegrator(ConductionOperator& op, const PowerRamp& ramp, const SolverConfig& solver,
                   double t_min, double t_max, const std::vector<double>& theta0);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
@@ -72,7 +72,7 @@ class CvodeIntegrator {
   void fill_matrix(SUNMatrix J) const;
   void accumulate_statistics(SolverStatistics& s) const;
 
-  const ConductionOperator* op_;
+  ConductionOperator* op_;  // non-const: a face law rewrites its Jacobian entries
   const PowerRamp* ramp_;
   LinearSolver kind_;
   double t_min_, t_max_;

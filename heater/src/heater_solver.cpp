@@ -91,6 +91,8 @@ void HeaterSolver::advance_to(double t_end_s) {
     std::fill(m.top_energy_last.begin(), m.top_energy_last.end(), 0.0);
     return;
   }
+  if (m.config.top.bc == FaceBc::law && !m.op.has_face_law())
+    throw ConfigError("heater.top.bc = law: set_top_face_law must be called before advance_to");
   if (m.top_flux_changed && m.integrator.has_history()) m.integrator.reinit();
   m.top_flux_changed = false;
 
@@ -135,18 +137,15 @@ void HeaterSolver::set_top_heat_flux(const std::vector<double>& flux_W_m2) {
   m.top_flux_changed = true;
 }
 
+void HeaterSolver::set_top_face_law(const FaceLaw& law) {
+  Impl& m = *impl_;
+  if (m.config.top.bc != FaceBc::law) throw ConfigError("set_top_face_law needs heater.top.bc = law");
+  m.op.set_top_face_law(law);
+}
+
 std::vector<double> HeaterSolver::top_face_temperature() const {
   const Impl& m = *impl_;
-  const StateLayout& L = m.op.layout();
-  const double* y = m.integrator.state();
-  std::vector<double> out(static_cast<std::size_t>(L.nx));
-  for (int i = 0; i < L.nx; ++i) {
-    const BoundaryFace& f = m.op.top_faces()[i];
-    // T_face = T_c - q'' d/2k: the half-cell conduction resistance below the face.
-    const double q = m.op.top_heat_out(i, y) / f.length_m;
-    out[i] = m.config.initial_temperature_K + y[L.theta(f.cell)] - q * f.half_resistance;
-  }
-  return out;
+  return m.op.top_face_temperature(m.integrator.time(), m.integrator.state());
 }
 
 HeaterCheckpoint HeaterSolver::checkpoint() const {
@@ -235,9 +234,9 @@ EnergyLedger HeaterSolver::energy() const {
 
 double HeaterSolver::wall_heat_flux_W_m2() const {
   const Impl& m = *impl_;
-  const double* y = m.integrator.state();
+  const std::vector<double>& flux = m.op.top_flux_out(m.integrator.time(), m.integrator.state());
   double q = 0.0;
-  for (int i = 0; i < m.mesh.nx; ++i) q += m.op.top_heat_out(i, y);
+  for (int i = 0; i < m.mesh.nx; ++i) q += flux[i] * m.op.top_faces()[i].length_m;
   return q / m.config.width_m;
 }
 

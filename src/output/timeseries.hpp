@@ -1,6 +1,6 @@
 // timeseries.csv: one header row of quantity_unit names and one row per output time.
 // The whole file is rewritten atomically at each row (it is small), so a failed run keeps
-// every complete row before the failure.
+// every complete row before the failure. Text columns (a regime's name) follow the numbers.
 #pragma once
 
 #include <filesystem>
@@ -11,12 +11,15 @@ namespace boilcht::output {
 
 class Timeseries {
  public:
-  Timeseries(std::filesystem::path file, std::vector<std::string> columns);
-  void append(const std::vector<double>& row);   // throws std::logic_error on a width mismatch
+  Timeseries(std::filesystem::path file, std::vector<std::string> columns,
+             std::vector<std::string> text_columns = {});
+  // throws std::logic_error on a width mismatch
+  void append(const std::vector<double>& row, const std::vector<std::string>& text = {});
 
  private:
   std::filesystem::path file_;
   std::vector<std::string> columns_;
+  std::size_t text_columns_ = 0;
   std::string text_;
 };
 

@@ -68,8 +68,8 @@ TEST(ConductionOperator, JacobianMatchesTheRatesAndConservesEnergy) {
     // The RHS is affine in y: f(y + v) - f(y) = J v exactly (up to round-off).
     std::vector<double> yv(n);
     for (int k = 0; k < n; ++k) yv[k] = y[k] + v[k];
-    op.rates(3e9, y.data(), f0.data());
-    op.rates(3e9, yv.data(), f1.data());
+    op.rates(0.0, 3e9, y.data(), f0.data());
+    op.rates(0.0, 3e9, yv.data(), f1.data());
     op.jacobian().multiply(v.data(), jv.data());
     for (int k = 0; k < n; ++k) EXPECT_NEAR(f1[k] - f0[k], jv[k], 1e-8 * (1.0 + std::abs(jv[k]))) << k;
     // w^T f = 0: generated = stored + out holds for the rates themselves.

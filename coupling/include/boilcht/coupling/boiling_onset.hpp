@@ -9,16 +9,9 @@
 // These are lower bounds on the incipient superheat (they assume every cavity size is there).
 #pragma once
 
-namespace boilcht::coupling {
+#include <boilcht/coupling/water_properties.hpp>
 
-// Saturated water at 101325 Pa, IAPWS-95 row of shared/reference/sat_water_1atm.csv.
-struct SaturationProperties {
-  double pressure_Pa = 101325.0;
-  double saturation_temperature_K = 373.12429603877786;
-  double surface_tension_N_m = 0.05891682234780747;
-  double vapour_density_kg_m3 = 0.5976567734628981;
-  double latent_heat_J_kg = 2256471.591902442;
-};
+namespace boilcht::coupling {
 
 struct OnsetIndicators {
   double wall_superheat_K = 0.0;           // T_w − T_sat

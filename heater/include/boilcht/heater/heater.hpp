@@ -1,7 +1,8 @@
 // boilcht heater: 2-D transient conduction in a layered solid, integrated with SUNDIALS CVODE.
 // The public surface of the heater library: its configuration (already validated by the scene
 // loader, re-checked here) and HeaterSolver, which advances the temperature field in time.
-// Knows nothing of fluids: a coupling layer drives it through set_top_heat_flux / advance_to.
+// Knows nothing of fluids: a coupling layer drives it through set_top_heat_flux / advance_to, or
+// hands it a face law q(T_face, t) (set_top_face_law) that the integrator treats implicitly.
 #pragma once
 
 #include <cstdint>
@@ -57,7 +58,19 @@ struct PowerConfig {
   std::vector<double> table_power_density_W_m3;
 };
 
-enum class FaceBc { adiabatic, temperature, convection, heat_flux, coupled };
+// law: the top face's flux is a function of its own temperature and time (set_top_face_law).
+enum class FaceBc { adiabatic, temperature, convection, heat_flux, coupled, law };
+
+// A heat-transfer law at the wetted face (top.bc = law), supplied by the owner of the fluid
+// model: the flux out of the heater q(T_face, t) and its derivative dq/dT_face, for every top
+// cell at once (one call per right-hand-side or Jacobian evaluation, not one per cell). Returns
+// false where it cannot give a value (CVODE then retries the step with a smaller one).
+class FaceLaw {
+ public:
+  virtual ~FaceLaw() = default;
+  virtual bool evaluate(double t_s, const double* face_temperature_K, int faces, double* flux_W_m2,
+                        double* dflux_dT_W_m2K) const = 0;
+};
 
 struct FaceConfig {
   FaceBc bc = FaceBc::adiabatic;
@@ -158,6 +171,9 @@ class HeaterSolver {
   // Coupling hooks (top.bc == coupled): heat flux per top-face cell (W/m^2, positive out of the
   // heater), held constant over the next advance_to.
   void set_top_heat_flux(const std::vector<double>& flux_W_m2);
+  // top.bc == law: the law of the wetted face (not owned; it must outlive the solver). Needed
+  // before the first advance_to; the flux then follows the face temperature within every step.
+  void set_top_face_law(const FaceLaw& law);
   // Top-face temperature per top cell (K), extrapolated from the cell centres with the face flux.
   std::vector<double> top_face_temperature() const;
   // Energy that crossed the top face during the last advance_to, per top cell, J/m.
