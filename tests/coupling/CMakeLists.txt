@@ -1,4 +1,4 @@
-add_executable(test_coupling_unit test_interface_mapping.cpp test_boiling_onset.cpp)
+add_executable(test_coupling_unit test_interface_mapping.cpp test_boiling_onset.cpp test_boiling_curve.cpp)
 target_link_libraries(test_coupling_unit PRIVATE boilcht::coupling GTest::gtest_main)
 boilcht_warnings(test_coupling_unit)
 gtest_discover_tests(test_coupling_unit TEST_PREFIX "coupling." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)
@@ -10,5 +10,5 @@ target_compile_definitions(test_coupling_verification PRIVATE CASES_DIR="${PROJE
 boilcht_warnings(test_coupling_verification)
 gtest_discover_tests(test_coupling_verification TEST_PREFIX "coupling." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS verification)
 target_sources(test_coupling_verification PRIVATE test_subcooled_ramp.cpp test_coupling_stability.cpp
-               test_partitioned_monolithic.cpp)
+               test_partitioned_monolithic.cpp test_boiling_curve_heater.cpp)
 add_subdirectory(bench)
