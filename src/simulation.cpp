@@ -351,6 +351,7 @@ class Run {
     }
     what += fmt::format("; between output frames {} and {}", frame - 1, frame);
     log_.line("FAILED: " + what);
+    if (heater_) summary_.note_heater(heater_->max_temperature());  // the state where it stopped
     if (heater_) log_.statistics(heater_->statistics());
     log_.flush();
     write_summary();

@@ -109,6 +109,12 @@ LiquidProperties liquid_water_1atm(double T_K, LiquidProperties* slope_per_K) {
 SteamProperties steam_1atm(double T_K, SteamProperties* slope_per_K) {
   std::array<double, 5> v{}, s{};
   interpolate<5>(kSteam, T_K, true, v, s);
+  const auto& last = kSteam.back();
+  if (T_K > last[0]) {
+    // Beyond the table steam at 1 atm is an ideal gas (ρ_ideal/ρ_table = 0.9993 at 800 K): ρ ∝ 1/T, not linear.
+    v[1] = last[1] * last[0] / T_K;
+    s[1] = -v[1] / T_K;
+  }
   if (slope_per_K) *slope_per_K = {s[1], s[2], s[3], s[4]};
   return {v[1], v[2], v[3], v[4]};
 }

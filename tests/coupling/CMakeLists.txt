@@ -10,5 +10,5 @@ target_compile_definitions(test_coupling_verification PRIVATE CASES_DIR="${PROJE
 boilcht_warnings(test_coupling_verification)
 gtest_discover_tests(test_coupling_verification TEST_PREFIX "coupling." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS verification)
 target_sources(test_coupling_verification PRIVATE test_subcooled_ramp.cpp test_coupling_stability.cpp
-               test_partitioned_monolithic.cpp test_boiling_curve_heater.cpp)
+               test_partitioned_monolithic.cpp test_boiling_curve_heater.cpp test_power_excursion.cpp)
 add_subdirectory(bench)

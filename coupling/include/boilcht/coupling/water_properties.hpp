@@ -51,7 +51,8 @@ struct SteamProperties {
 LiquidProperties liquid_water_1atm(double T_K, LiquidProperties* slope_per_K = nullptr);
 
 // Steam at 1 atm, linear between rows; below 373.15 K held at the first row, above 800 K
-// extrapolated along the last interval (a wall far above 1200 K has film temperatures there).
+// extrapolated along the last interval, the density as an ideal gas (ρ T constant): a wall far
+// above 1200 K has film temperatures there.
 SteamProperties steam_1atm(double T_K, SteamProperties* slope_per_K = nullptr);
 
 }  // namespace boilcht::coupling
