@@ -7,6 +7,15 @@ boilcht_warnings(test_cli_input)
 add_dependencies(test_cli_input boilcht)
 gtest_discover_tests(test_cli_input TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
 
+add_executable(test_cli_boiling_curve test_boiling_curve_cli.cpp)
+target_link_libraries(test_cli_boiling_curve PRIVATE GTest::gtest_main fmt::fmt)
+target_include_directories(test_cli_boiling_curve PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(test_cli_boiling_curve PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
+                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(test_cli_boiling_curve)
+add_dependencies(test_cli_boiling_curve boilcht)
+gtest_discover_tests(test_cli_boiling_curve TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+
 add_executable(test_cli_outputs test_outputs.cpp)
 target_link_libraries(test_cli_outputs PRIVATE boilcht_app GTest::gtest_main fmt::fmt
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -20,7 +29,7 @@ gtest_discover_tests(test_cli_outputs TEST_PREFIX "cli." PROPERTIES ENVIRONMENT 
 # Every scene in cases/ runs as shipped (here cut short): architecture.md, example 11.
 foreach(_scene heater_exponential_ramp heater_step_power heater_pulse_table conjugate_contact subcooled_ramp dam_break
                dam_break_ale
-               hydrostatic cavity_re100 static_bubble sessile_bubble)
+               hydrostatic cavity_re100 static_bubble sessile_bubble power_excursion_boiling_curve)
   add_test(NAME cli.scene_smoke.${_scene}
            COMMAND boilcht run ${PROJECT_SOURCE_DIR}/cases/${_scene}.toml --quiet
                    --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${_scene}
