@@ -69,6 +69,8 @@ std::string cost_estimate(const Scene& scene) {
       out += fmt::format("#   coupling windows: about {:.0f}; heater CVODE steps about {:.0f}{}\n", steps,
                          9.0 * steps * passes, implicit ? " (at ~2.5 coupling iterations per window)" : "");
     }
+  } else if (scene.boiling_curve) {
+    out += "#   fluid particles: 0 (physics.fluid = \"boiling_curve\": a wall law on the heater's face)\n";
   } else {
     out += "#   fluid particles: 0 (physics.fluid = \"none\")\n";
   }

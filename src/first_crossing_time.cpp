@@ -9,15 +9,22 @@ constexpr double kCrossingTolerance = 1e-5;
 
 double first_crossing_time(heater::HeaterSolver& heater, const heater::HeaterCheckpoint& start, double t_end,
                            const std::function<bool()>& reached) {
-  double lo = start.time_s, hi = t_end;
+  // Each re-run starts from the latest time known not to have reached it: about twice the
+  // advance's work in all, however many halvings.
+  heater::HeaterCheckpoint below = start;
+  double hi = t_end;
   const double tolerance = kCrossingTolerance * (t_end - start.time_s);
-  while (hi - lo > tolerance) {
-    const double mid = 0.5 * (lo + hi);
-    heater.restore(start);
+  while (hi - below.time_s > tolerance) {
+    const double mid = 0.5 * (below.time_s + hi);
+    heater.restore(below);
     heater.advance_to(mid);
-    (reached() ? hi : lo) = mid;
+    if (reached()) {
+      hi = mid;
+    } else {
+      below = heater.checkpoint();
+    }
   }
-  heater.restore(start);
+  heater.restore(below);
   heater.advance_to(hi);
   return hi;
 }

@@ -63,7 +63,7 @@ TEST(BoilingCurveRun, BurnoutExitsThreeNamingTheTimeAndKeepsTheOutputsValid) {
   EXPECT_NE(r.output.find("melting temperature 2041.3 K"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("at t = 0.0327"), std::string::npos) << r.output;
   const auto ts = boilcht::testing::read_timeseries(out / "timeseries.csv");
-  ASSERT_GE(ts.rows.size(), 100u);
+  ASSERT_GE(ts.rows.size(), 60u);  // every 0.5 ms up to the burnout at 32.7 ms
   for (const auto& row : ts.cells) EXPECT_EQ(row.size(), ts.names.size());
   EXPECT_EQ(ts.text_column("boiling_mode").back(), "film");
   std::ifstream in(out / "summary.json");

@@ -118,7 +118,7 @@ TEST(PowerExcursion, PassesOnsetCriticalHeatFluxAndFilmBoilingInOrder) {
   EXPECT_LT(onset, chf);
   EXPECT_LT(chf, film_t);
   EXPECT_LE(summary_value(o.summary, "energy_balance_rel"), 1e-9);
-  // The onset lies where the rows change regime (rows every 0.25 ms).
+  // The onset lies where the rows change regime (rows every 0.5 ms).
   const auto time = o.series.column("time_s");
   for (std::size_t k = 1; k < time.size(); ++k) {
     if (mode[k] == "nucleate" && mode[k - 1] == "conduction") {

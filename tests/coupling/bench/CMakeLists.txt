@@ -5,3 +5,10 @@ target_compile_definitions(bench_coupling PRIVATE CASES_DIR="${PROJECT_SOURCE_DI
 boilcht_warnings(bench_coupling)
 add_test(NAME coupling.bench COMMAND bench_coupling --benchmark_counters_tabular=true)
 set_tests_properties(coupling.bench PROPERTIES LABELS bench)
+
+add_executable(bench_boiling_curve bench_boiling_curve.cpp)
+target_link_libraries(bench_boiling_curve PRIVATE boilcht_app benchmark::benchmark fmt::fmt)
+target_compile_definitions(bench_boiling_curve PRIVATE CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(bench_boiling_curve)
+add_test(NAME coupling.bench_boiling_curve COMMAND bench_boiling_curve --benchmark_counters_tabular=true)
+set_tests_properties(coupling.bench_boiling_curve PROPERTIES LABELS bench)
