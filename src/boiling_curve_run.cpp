@@ -7,21 +7,12 @@
 #include <limits>
 
 #include "errors.hpp"
+#include "face_average.hpp"
 #include "first_crossing_time.hpp"
 
 namespace boilcht {
 
-namespace {
-
 using coupling::BoilingMode;
-
-double area_mean(const std::vector<double>& values, const std::vector<double>& faces) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < values.size(); ++i) s += values[i] * (faces[i + 1] - faces[i]);
-  return s / (faces.back() - faces.front());
-}
-
-}  // namespace
 
 BoilingCurveRun::BoilingCurveRun(const coupling::BoilingCurveConfig& config, heater::HeaterSolver& heater,
                                  double melting_K)

@@ -20,6 +20,7 @@
 
 #include "boiling_curve_run.hpp"
 #include "errors.hpp"
+#include "face_average.hpp"
 #include "first_crossing_time.hpp"
 #include "output/atomic_file.hpp"
 #include "output/fluid_frame.hpp"
@@ -73,11 +74,6 @@ std::vector<std::string> columns(bool heater, bool fluid, bool vapour) {
   return c;
 }
 
-double area_mean(const std::vector<double>& values, const std::vector<double>& faces) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < values.size(); ++i) s += values[i] * (faces[i + 1] - faces[i]);
-  return s / (faces.back() - faces.front());
-}
 
 std::string resolved_text(const Scene& scene) {
   std::ostringstream out;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,6 +48,27 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 inline void write_text(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
+}
+
+// One bad `--set` on a shipped scene: `check` and `run` must both exit 2 with every expected
+// fragment in the message, and the run must not even create its output folder.
+struct BadSet {
+  std::string name;
+  std::string set;
+  std::vector<std::string> expected;   // fragments the message must contain
+};
+
+inline void expect_rejected(const std::string& scene_file, const BadSet& c) {
+  const auto out = scratch_dir("badset_" + c.name) / "out";
+  for (const std::string verb : {"check", "run"}) {
+    const auto r = run_boilcht(fmt::format("{} '{}' --set '{}'{}", verb, scene_file, c.set,
+                                           verb == std::string("run") ? " --out '" + out.string() + "'" : ""));
+    EXPECT_EQ(r.status, 2) << verb << ": " << r.output;
+    for (const auto& fragment : c.expected) {
+      EXPECT_NE(r.output.find(fragment), std::string::npos) << verb << ": lacks '" << fragment << "':\n" << r.output;
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(out)) << "the run started";
 }
 
 }  // namespace boilcht::testing

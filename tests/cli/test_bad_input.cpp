@@ -163,26 +163,12 @@ TEST(CommandLine, CheckPrintsResolvedSceneAndCost) {
 
 namespace {
 
-struct BadSet {
-  std::string name;
-  std::string set;
-  std::vector<std::string> expected;
-};
+using boilcht::testing::BadSet;
 
 class BadFluidOrCoupling : public ::testing::TestWithParam<BadSet> {};
 
 TEST_P(BadFluidOrCoupling, ExitsTwoNamingTheKey) {
-  const BadSet& c = GetParam();
-  const auto out = scratch_dir("badset_" + c.name) / "out";
-  for (const std::string verb : {"check", "run"}) {
-    const auto r = run_boilcht(fmt::format("{} '{}/conjugate_contact.toml' --set '{}'{}", verb, CASES_DIR, c.set,
-                                           verb == std::string("run") ? " --out '" + out.string() + "'" : ""));
-    EXPECT_EQ(r.status, 2) << verb << ": " << r.output;
-    for (const auto& fragment : c.expected) {
-      EXPECT_NE(r.output.find(fragment), std::string::npos) << verb << ": lacks '" << fragment << "':\n" << r.output;
-    }
-  }
-  EXPECT_FALSE(std::filesystem::exists(out)) << "the run started";
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/conjugate_contact.toml", GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(

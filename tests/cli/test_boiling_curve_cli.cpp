@@ -16,26 +16,11 @@ using boilcht::testing::scratch_dir;
 
 const std::string scene = std::string(CASES_DIR) + "/power_excursion_boiling_curve.toml";
 
-struct BadSet {
-  std::string name;
-  std::string set;
-  std::vector<std::string> expected;
-};
+using boilcht::testing::BadSet;
 
 class BadBoilingCurve : public ::testing::TestWithParam<BadSet> {};
 
-TEST_P(BadBoilingCurve, ExitsTwoNamingTheKey) {
-  const BadSet& c = GetParam();
-  const auto out = scratch_dir("badcurve_" + c.name) / "out";
-  for (const std::string verb : {"check", "run"}) {
-    const auto r = run_boilcht(fmt::format("{} '{}' --set '{}'{}", verb, scene, c.set,
-                                           verb == std::string("run") ? " --out '" + out.string() + "'" : ""));
-    EXPECT_EQ(r.status, 2) << verb << ": " << r.output;
-    for (const auto& fragment : c.expected)
-      EXPECT_NE(r.output.find(fragment), std::string::npos) << verb << ": lacks '" << fragment << "':\n" << r.output;
-  }
-  EXPECT_FALSE(std::filesystem::exists(out)) << "the run started";
-}
+TEST_P(BadBoilingCurve, ExitsTwoNamingTheKey) { boilcht::testing::expect_rejected(scene, GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, BadBoilingCurve,
