@@ -189,8 +189,13 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   if (scene.physics.heater) {
     const SceneTable heater = root.table("heater");
     scene.heater = read_heater(heater, scene.run, scene.physics.model != FluidModel::none);
-    scene.heater_melting_K = heater.real("melting_temperature_K", std::numeric_limits<double>::infinity(),
-                                         Range{scene.heater->initial_temperature_K, std::nullopt, true, false});
+    // 0: no melting point (as max_step_s = 0 is no limit); a resolved scene must load again.
+    const double melting = heater.real("melting_temperature_K", 0.0, Range::non_negative());
+    if (melting > 0.0 && melting <= scene.heater->initial_temperature_K) {
+      heater.fail("melting_temperature_K", fmt::format("must exceed initial_temperature_K = {} K (or be 0: none)",
+                                                       scene.heater->initial_temperature_K));
+    }
+    if (melting > 0.0) scene.heater_melting_K = melting;
   }
   if (scene.physics.model == FluidModel::boiling_curve) {
     if (scene.heater->solver.linear_solver == LinearSolver::spgmr) {
