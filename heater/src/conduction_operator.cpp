@@ -74,7 +74,7 @@ ConductionOperator::ConductionOperator(const HeaterConfig& config, const HeaterM
   add_boundary(top_, config.top, ny - 1, config, mesh);
   add_boundary(bottom_, config.bottom, 0, config, mesh);
   law_face_ = config.top.bc == FaceBc::law;
-  for (auto* v : {&law_face_T_, &law_q_, &law_dq_dT_, &law_dq_dTc_, &law_residual_, &face_out_})
+  for (auto* v : {&law_face_T_, &law_q_, &law_dq_dT_, &law_dq_dTc_, &face_temperature_, &face_out_})
     v->assign(static_cast<std::size_t>(nx), 0.0);
   for (int i = 0; i < nx; ++i) law_face_T_[i] = t0_;
   assemble_jacobian();
@@ -171,8 +171,8 @@ const std::vector<double>& ConductionOperator::top_face_temperature(double t, co
   if (law_face_) return law_face_T_;
   // T_face = T_c - q'' d/2k: the half-cell conduction resistance below the face.
   for (std::size_t i = 0; i < top_.size(); ++i)
-    law_residual_[i] = t0_ + y[layout_.theta(top_[i].cell)] - q[i] * top_[i].half_resistance;
-  return law_residual_;
+    face_temperature_[i] = t0_ + y[layout_.theta(top_[i].cell)] - q[i] * top_[i].half_resistance;
+  return face_temperature_;
 }
 
 bool ConductionOperator::rates(double t, double q_W_m3, const double* y, double* ydot) const {

@@ -118,7 +118,7 @@ class ConductionOperator {
   std::vector<std::int64_t> law_energy_entry_;  // position of (E_top,i, theta_c)
   std::vector<double> law_cell_base_;           // (theta_c, theta_c) without the face
   // Scratch of the face solve (one value per top face), reused so no call allocates.
-  mutable std::vector<double> law_face_T_, law_q_, law_dq_dT_, law_dq_dTc_, law_residual_;
+  mutable std::vector<double> law_face_T_, law_q_, law_dq_dT_, law_dq_dTc_, face_temperature_;
   mutable std::vector<double> face_out_;
 };
 

@@ -13,7 +13,8 @@ boilcht_heater_test(test_heater_unit unit
   test_heater_mesh.cpp
   test_power_ramp.cpp
   test_conduction_operator.cpp
-  test_heater_solver.cpp)
+  test_heater_solver.cpp
+  test_face_law.cpp)
 
 boilcht_heater_test(test_heater_verification verification
   test_lumped_adiabatic.cpp
