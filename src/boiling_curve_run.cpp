@@ -80,6 +80,12 @@ void BoilingCurveRun::advance_to(double t_end) {
   note_wall_peak();
 }
 
+coupling::OnsetIndicators BoilingCurveRun::onset_indicators() const {
+  const double wall = area_mean(heater_.top_face_temperature(), heater_.mesh().x_faces_m);
+  return coupling::boiling_onset(wall, curve_.config().liquid_temperature_K, heater_.wall_heat_flux_W_m2(),
+                                 curve_.bulk_liquid_conductivity_W_mK(), curve_.saturation());
+}
+
 std::vector<std::string> BoilingCurveRun::columns() {
   return {"wall_superheat_K", "wall_htc_W_m2K", "onset_superheat_K"};
 }
@@ -87,7 +93,7 @@ std::vector<std::string> BoilingCurveRun::columns() {
 std::vector<std::string> BoilingCurveRun::text_columns() { return {"boiling_mode"}; }
 
 std::vector<double> BoilingCurveRun::row() const {
-  const double t_sat = curve_.saturation().saturation_temperature_K;
+  const double t_sat = curve_.saturation().temperature_K;
   const double wall = area_mean(heater_.top_face_temperature(), heater_.mesh().x_faces_m);
   const double dT = wall - curve_.config().liquid_temperature_K;
   // The heat-transfer coefficient against the bulk liquid: defined in every regime (nan at ΔT = 0).

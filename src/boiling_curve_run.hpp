@@ -5,6 +5,7 @@
 #pragma once
 
 #include <boilcht/coupling/boiling_curve.hpp>
+#include <boilcht/coupling/boiling_onset.hpp>
 #include <boilcht/heater/heater.hpp>
 
 #include <optional>
@@ -31,7 +32,8 @@ class BoilingCurveRun {
   std::vector<double> row() const;                  // at the heater's time
   std::vector<std::string> text_row() const;
   void summarise(output::Summary& summary) const;
-  double liquid_temperature_K() const { return curve_.config().liquid_temperature_K; }
+  // The coupled scenes' onset indicators (verification.md §6) for this wall, at the heater's time.
+  coupling::OnsetIndicators onset_indicators() const;
 
  private:
   coupling::BoilingMode mode_now() const;  // the most advanced regime over the wetted face

@@ -12,7 +12,7 @@ namespace boilcht {
 
 coupling::BoilingCurveConfig read_boiling_curve(const SceneTable& t, const heater::HeaterConfig& heater) {
   coupling::BoilingCurveConfig c;
-  const double t_sat = coupling::SaturationProperties{}.saturation_temperature_K;
+  const double t_sat = fluid::water::kSaturation1atm.temperature_K;
   c.liquid_temperature_K = t.real("liquid_temperature_K", Range{273.15, t_sat, true, false});
   c.heater_width_m = heater.width_m;
   c.heating_period_s = heater.power.shape == heater::PowerShape::exponential

@@ -232,13 +232,9 @@ class Run {
 
   // The boiling curve's wall: the summary's onset indicators (verification.md §6) as for the fluid.
   void track_wall_model_onset(double t) {
-    const double wall_T = area_mean(heater_->top_face_temperature(), heater_->mesh().x_faces_m);
-    const double liquid = wall_model_->liquid_temperature_K();
-    const coupling::OnsetIndicators o =
-        coupling::boiling_onset(wall_T, liquid, heater_->wall_heat_flux_W_m2(),
-                                coupling::liquid_water_1atm(liquid).conductivity_W_mK, saturation_);
-    summary_.note_wall(t, wall_T, heater_->max_temperature(), saturation_.saturation_temperature_K, o.hsu_met,
-                       o.davis_anderson_met);
+    const coupling::OnsetIndicators o = wall_model_->onset_indicators();
+    summary_.note_wall(t, o.wall_superheat_K + saturation_.temperature_K, heater_->max_temperature(),
+                       saturation_.temperature_K, o.hsu_met, o.davis_anderson_met);
   }
 
   coupling::OnsetIndicators onset() const {
@@ -266,8 +262,8 @@ class Run {
 
   void track_onset(double t) {
     const coupling::OnsetIndicators o = onset();
-    summary_.note_wall(t, o.wall_superheat_K + saturation_.saturation_temperature_K, heater_->max_temperature(),
-                       saturation_.saturation_temperature_K, o.hsu_met, o.davis_anderson_met);
+    summary_.note_wall(t, o.wall_superheat_K + saturation_.temperature_K, heater_->max_temperature(),
+                       saturation_.temperature_K, o.hsu_met, o.davis_anderson_met);
   }
 
   void write_frame(std::size_t frame, double t, output::Timeseries& series, output::PvdCollection& heater_pvd,
@@ -420,7 +416,7 @@ class Run {
   std::optional<fluid::FluidSolver> fluid_;
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;
-  coupling::SaturationProperties saturation_;
+  const fluid::water::Saturation& saturation_ = fluid::water::kSaturation1atm;
   coupling::WindowReport last_window_;
   output::Summary summary_;
   double fluid_energy0_ = 0.0;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dual_number.hpp"
+#include "wall_water_properties.hpp"
 
 namespace boilcht::coupling {
 namespace {
@@ -23,6 +24,8 @@ constexpr double kCornerTolerance_K = 1e-9;
 // where the wall is still at the liquid's temperature and carries no flux).
 constexpr double kEarliestConduction_s = 1e-9;
 constexpr double kPascalPerBar = 1e5;
+// The g of the reference correlation values (shared/reference/boiling_constants_water_1atm.csv).
+constexpr double kGravity_m_s2 = 9.81;
 
 // A property and its slope d/dT as the scalar type: a Dual carries the slope times dT/dT_w.
 inline double with_slope(double value, double, double) { return value; }
@@ -61,7 +64,7 @@ const char* boiling_mode_name(BoilingMode mode) {
 }
 
 BoilingCurve::BoilingCurve(const BoilingCurveConfig& config, int faces) : config_(config) {
-  const double t_sat = sat_.saturation_temperature_K;
+  const double t_sat = sat_.temperature_K;
   if (!(config.liquid_temperature_K > 273.15 && config.liquid_temperature_K <= t_sat))
     throw std::invalid_argument("liquid_temperature_K must lie in (273.15, T_sat = " + std::to_string(t_sat) + "] K");
   if (!(config.heater_width_m > 0.0)) throw std::invalid_argument("the heater width must be > 0");
@@ -71,14 +74,14 @@ BoilingCurve::BoilingCurve(const BoilingCurveConfig& config, int faces) : config
   if (faces < 1) throw std::invalid_argument("a boiling curve needs at least one face");
   in_film_.assign(static_cast<std::size_t>(faces), 0);
 
-  const double rho_l = sat_.liquid_density_kg_m3, rho_v = sat_.vapour_density_kg_m3;
+  const double rho_l = sat_.liquid.density_kg_m3, rho_v = sat_.vapour.density_kg_m3;
   const double h_fg = sat_.latent_heat_J_kg, sigma = sat_.surface_tension_N_m, g = kGravity_m_s2;
   // Zuber (1959) / Lienhard & Dhir (1973) hydrodynamic CHF of a large horizontal plate.
   const double c_chf = config.critical_heat_flux == CriticalHeatFluxModel::zuber_1959 ? std::numbers::pi / 24.0 : 0.149;
   critical_heat_flux_ = c_chf * rho_v * h_fg * pow(sigma * g * (rho_l - rho_v) / (rho_v * rho_v), 0.25);
   // Ivey & Morris (1962) subcooling factor.
   if (config.subcooling == SubcoolingFactor::ivey_morris_1962)
-    critical_heat_flux_ *= 1.0 + 0.1 * pow(rho_l / rho_v, 0.75) * sat_.liquid_specific_heat_J_kgK *
+    critical_heat_flux_ *= 1.0 + 0.1 * pow(rho_l / rho_v, 0.75) * sat_.liquid.specific_heat_J_kgK *
                                      (t_sat - config.liquid_temperature_K) / h_fg;
   // Zuber (1959) as constant-fitted by Berenson (1961): the minimum film-boiling flux.
   minimum_flux_ = 0.09 * rho_v * h_fg * pow(sigma * g * (rho_l - rho_v) / ((rho_l + rho_v) * (rho_l + rho_v)), 0.25);
@@ -86,8 +89,12 @@ BoilingCurve::BoilingCurve(const BoilingCurveConfig& config, int faces) : config
       t_sat + first_crossing([&](double dT) { return film_boiling(t_sat + dT) - minimum_flux_; }, 0.0);
 }
 
+double BoilingCurve::bulk_liquid_conductivity_W_mK() const {
+  return liquid_water(config_.liquid_temperature_K, nullptr).conductivity_W_mK;
+}
+
 double BoilingCurve::conduction_htc(double t_s) const {
-  const LiquidProperties p = liquid_water_1atm(config_.liquid_temperature_K);
+  const WaterState p = liquid_water(config_.liquid_temperature_K, nullptr);
   const double alpha = p.conductivity_W_mK / (p.density_kg_m3 * p.specific_heat_J_kgK);
   const double t = std::max(t_s, kEarliestConduction_s);
   const double tau = config_.heating_period_s;
@@ -101,9 +108,9 @@ S BoilingCurve::single_phase(const S& T_w, double conduction_htc, bool& conducti
   const S q_conduction = conduction_htc * dT;
   conduction = true;
   if (value_of(dT) <= 0.0) return q_conduction;
-  LiquidProperties slope;
+  WaterState slope;
   const S T_film = 0.5 * (T_w + config_.liquid_temperature_K);
-  const LiquidProperties p = liquid_water_1atm(value_of(T_film), &slope);
+  const WaterState p = liquid_water(value_of(T_film), &slope);
   const S k = with_slope(p.conductivity_W_mK, slope.conductivity_W_mK, T_film);
   const S rho = with_slope(p.density_kg_m3, slope.density_kg_m3, T_film);
   const S cp = with_slope(p.specific_heat_J_kgK, slope.specific_heat_J_kgK, T_film);
@@ -121,31 +128,32 @@ S BoilingCurve::single_phase(const S& T_w, double conduction_htc, bool& conducti
 
 template <class S>
 S BoilingCurve::nucleate_boiling(const S& T_w) const {
-  const S dT = T_w - sat_.saturation_temperature_K;
+  const S dT = T_w - sat_.temperature_K;
   if (value_of(dT) <= 0.0) return dT * 0.0;
-  const double rho_l = sat_.liquid_density_kg_m3, rho_v = sat_.vapour_density_kg_m3;
+  const double rho_l = sat_.liquid.density_kg_m3, rho_v = sat_.vapour.density_kg_m3;
   const double h_fg = sat_.latent_heat_J_kg;
-  const double scale = sat_.liquid_viscosity_Pa_s * h_fg *
+  const double scale = sat_.liquid.viscosity_Pa_s * h_fg *
                        std::sqrt(kGravity_m_s2 * (rho_l - rho_v) / sat_.surface_tension_N_m);
-  const double per_K = sat_.liquid_specific_heat_J_kgK /
-                       (config_.rohsenow_surface_constant * h_fg * std::pow(sat_.liquid_prandtl, config_.rohsenow_prandtl_exponent));
+  const double prandtl = sat_.liquid.viscosity_Pa_s * sat_.liquid.specific_heat_J_kgK / sat_.liquid.conductivity_W_mK;
+  const double per_K = sat_.liquid.specific_heat_J_kgK /
+                       (config_.rohsenow_surface_constant * h_fg * std::pow(prandtl, config_.rohsenow_prandtl_exponent));
   const S x = per_K * dT;
   return scale * x * x * x;
 }
 
 template <class S>
 S BoilingCurve::film_boiling(const S& T_w) const {
-  const double t_sat = sat_.saturation_temperature_K;
+  const double t_sat = sat_.temperature_K;
   const S dT = T_w - t_sat;
-  SteamProperties slope;
+  WaterState slope;
   const S T_film = 0.5 * (T_w + t_sat);
-  const SteamProperties v = steam_1atm(value_of(T_film), &slope);
+  const WaterState v = steam(value_of(T_film), &slope);
   const S k_v = with_slope(v.conductivity_W_mK, slope.conductivity_W_mK, T_film);
   const S rho_v = with_slope(v.density_kg_m3, slope.density_kg_m3, T_film);
   const S cp_v = with_slope(v.specific_heat_J_kgK, slope.specific_heat_J_kgK, T_film);
   const S mu_v = with_slope(v.viscosity_Pa_s, slope.viscosity_Pa_s, T_film);
-  const double rho_l = sat_.liquid_density_kg_m3;
-  const double l0 = std::sqrt(sat_.surface_tension_N_m / (kGravity_m_s2 * (rho_l - sat_.vapour_density_kg_m3)));
+  const double rho_l = sat_.liquid.density_kg_m3;
+  const double l0 = std::sqrt(sat_.surface_tension_N_m / (kGravity_m_s2 * (rho_l - sat_.vapour.density_kg_m3)));
   const S h_fg_modified = sat_.latent_heat_J_kg + 0.5 * cp_v * dT;
   const S h = 0.425 * pow(k_v * k_v * k_v * rho_v * (rho_l - rho_v) * kGravity_m_s2 * h_fg_modified / (mu_v * dT * l0), 0.25);
   return h * dT;
@@ -153,8 +161,8 @@ S BoilingCurve::film_boiling(const S& T_w) const {
 
 double BoilingCurve::onset_flux(double dT) const {
   if (config_.onset == OnsetCriterion::davis_anderson_1966) {
-    return sat_.liquid_conductivity_W_mK * sat_.vapour_density_kg_m3 * sat_.latent_heat_J_kg * dT * dT /
-           (8.0 * sat_.surface_tension_N_m * sat_.saturation_temperature_K);
+    return sat_.liquid.conductivity_W_mK * sat_.vapour.density_kg_m3 * sat_.latent_heat_J_kg * dT * dT /
+           (8.0 * sat_.surface_tension_N_m * sat_.temperature_K);
   }
   const double p_bar = sat_.pressure_Pa / kPascalPerBar;
   return 1082.0 * std::pow(p_bar, 1.156) * std::pow(1.8 * dT, 2.16 / std::pow(p_bar, 0.0234));
@@ -162,7 +170,7 @@ double BoilingCurve::onset_flux(double dT) const {
 
 CurveAnchors BoilingCurve::anchors(double t_s) const {
   if (t_s == cached_t_) return cached_;
-  const double t_sat = sat_.saturation_temperature_K;
+  const double t_sat = sat_.temperature_K;
   CurveAnchors a;
   a.conduction_htc_W_m2K = conduction_htc(t_s);
   a.critical_heat_flux_W_m2 = critical_heat_flux_;
@@ -205,7 +213,7 @@ S BoilingCurve::flux(const S& T_w, const CurveAnchors& a, bool film_memory, Boil
   if (T >= a.peak_K) {
     // log q linear in log ΔT between (ΔT_peak, q_peak) and (ΔT_MFB, q_min).
     mode = BoilingMode::transition;
-    const double t_sat = sat_.saturation_temperature_K;
+    const double t_sat = sat_.temperature_K;
     const double m = std::log(a.minimum_flux_W_m2 / a.peak_flux_W_m2) /
                      std::log((a.minimum_film_K - t_sat) / (a.peak_K - t_sat));
     return a.peak_flux_W_m2 * pow((T_w - t_sat) / (a.peak_K - t_sat), m);

@@ -96,10 +96,11 @@ TEST(BoilingCurve, TransientConductionCarriesTheExponentialFluxOfTheSemiInfinite
 // Saturated liquid under exponential heating, t >> τ: single-phase flux h ΔT with h = k/√(α τ).
 // Choosing τ so that h = q_ONB(ΔT)/ΔT puts the onset at ΔT exactly.
 double period_for_onset(double dT, double q_onb) {
-  const LiquidProperties p = liquid_water_1atm(t_sat);
+  // The bulk liquid at T_sat reads the liquid table's last row (370 K).
+  const Row& p = row_370;
   const double h = q_onb / dT;
-  const double alpha = p.conductivity_W_mK / (p.density_kg_m3 * p.specific_heat_J_kgK);
-  return std::pow(p.conductivity_W_mK / h, 2.0) / alpha;
+  const double alpha = p.k / (p.rho * p.cp);
+  return std::pow(p.k / h, 2.0) / alpha;
 }
 
 TEST(BoilingCurve, OnsetFollowsBerglesRohsenowAndDavisAndersonAtTheTabulatedPoints) {

@@ -2,6 +2,7 @@
 // the cheap fidelity rung of a power-excursion study (issue [wall-model]). The heater integrates
 // it implicitly (heater::FaceLaw: q and dq/dT_w in its Jacobian); it knows nothing of regimes.
 //
+// Water's properties: boilcht::fluid::water (saturation: IAPWS-95 row; liquid and steam tables).
 // Regimes, in order of wall temperature (ΔT = T_w − T_sat, ΔT_l = T_w − T_liquid):
 //  single phase   q_sp = max(natural convection, transient conduction)
 //    natural convection, Lloyd & Moran (1974), heated plate facing up (Incropera eqs. 9.30–9.31):
@@ -30,13 +31,18 @@
 // point (remember()).
 #pragma once
 
-#include <boilcht/coupling/water_properties.hpp>
+#include <boilcht/fluid/water_properties.hpp>
 #include <boilcht/heater/heater.hpp>
 
 #include <limits>
 #include <vector>
 
 namespace boilcht::coupling {
+
+// Limit of superheat (homogeneous nucleation) at 1 atm, Lienhard (1976):
+// (T_sl − T_sat)/T_c = 0.905 − T_sat/T_c + 0.095 (T_sat/T_c)^8, ΔT = 213.249 K
+// (shared/reference/onb_exponential_heating_water_1atm.csv).
+inline constexpr double kLimitOfSuperheat1atm_K = 373.12429603877786 + 213.249;
 
 enum class OnsetCriterion { bergles_rohsenow_1964, davis_anderson_1966 };
 enum class CriticalHeatFluxModel { zuber_1959, lienhard_dhir_1973 };
@@ -96,7 +102,8 @@ class BoilingCurve final : public heater::FaceLaw {
   bool in_film_memory(int face) const { return in_film_[static_cast<std::size_t>(face)] != 0; }
 
   const BoilingCurveConfig& config() const { return config_; }
-  const SaturationProperties& saturation() const { return sat_; }
+  const fluid::water::Saturation& saturation() const { return sat_; }
+  double bulk_liquid_conductivity_W_mK() const;  // at liquid_temperature_K (table held at 370 K)
 
  private:
   template <class S>
@@ -111,7 +118,7 @@ class BoilingCurve final : public heater::FaceLaw {
   double conduction_htc(double t_s) const;
 
   BoilingCurveConfig config_;
-  SaturationProperties sat_;
+  const fluid::water::Saturation& sat_ = fluid::water::kSaturation1atm;
   double critical_heat_flux_ = 0.0;
   double minimum_flux_ = 0.0;
   double minimum_film_K_ = 0.0;

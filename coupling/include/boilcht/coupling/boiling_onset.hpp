@@ -9,7 +9,7 @@
 // These are lower bounds on the incipient superheat (they assume every cavity size is there).
 #pragma once
 
-#include <boilcht/coupling/water_properties.hpp>
+#include "boilcht/fluid/water_properties.hpp"
 
 namespace boilcht::coupling {
 
@@ -23,6 +23,6 @@ struct OnsetIndicators {
 };
 
 OnsetIndicators boiling_onset(double wall_temperature_K, double bulk_temperature_K, double heat_flux_W_m2,
-                              double liquid_conductivity_W_mK, const SaturationProperties& sat);
+                              double liquid_conductivity_W_mK, const fluid::water::Saturation& sat);
 
 }  // namespace boilcht::coupling
