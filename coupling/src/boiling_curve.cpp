@@ -94,7 +94,7 @@ double BoilingCurve::bulk_liquid_conductivity_W_mK() const {
 }
 
 double BoilingCurve::conduction_htc(double t_s) const {
-  const WaterState p = liquid_water(config_.liquid_temperature_K, nullptr);
+  const fluid::PhaseProperties p = liquid_water(config_.liquid_temperature_K, nullptr);
   const double alpha = p.conductivity_W_mK / (p.density_kg_m3 * p.specific_heat_J_kgK);
   const double t = std::max(t_s, kEarliestConduction_s);
   const double tau = config_.heating_period_s;
@@ -108,14 +108,16 @@ S BoilingCurve::single_phase(const S& T_w, double conduction_htc, bool& conducti
   const S q_conduction = conduction_htc * dT;
   conduction = true;
   if (value_of(dT) <= 0.0) return q_conduction;
-  WaterState slope;
+  fluid::PhaseProperties slope;
+  double beta_slope = 0.0;
   const S T_film = 0.5 * (T_w + config_.liquid_temperature_K);
-  const WaterState p = liquid_water(value_of(T_film), &slope);
+  const fluid::PhaseProperties p = liquid_water(value_of(T_film), &slope);
+  const double beta_value = liquid_expansion_1_K(value_of(T_film), &beta_slope);
   const S k = with_slope(p.conductivity_W_mK, slope.conductivity_W_mK, T_film);
   const S rho = with_slope(p.density_kg_m3, slope.density_kg_m3, T_film);
   const S cp = with_slope(p.specific_heat_J_kgK, slope.specific_heat_J_kgK, T_film);
   const S mu = with_slope(p.viscosity_Pa_s, slope.viscosity_Pa_s, T_film);
-  const S beta = with_slope(p.expansion_1_K, slope.expansion_1_K, T_film);
+  const S beta = with_slope(beta_value, beta_slope, T_film);
   const double L = 0.5 * config_.heater_width_m;
   // Ra / ΔT = g β L³ / (ν α) = g β L³ ρ² c_p / (μ k); q = Nu k ΔT / L.
   const S ra_per_K = kGravity_m_s2 * beta * (L * L * L) * rho * rho * cp / (mu * k);
@@ -145,9 +147,9 @@ template <class S>
 S BoilingCurve::film_boiling(const S& T_w) const {
   const double t_sat = sat_.temperature_K;
   const S dT = T_w - t_sat;
-  WaterState slope;
+  fluid::PhaseProperties slope;
   const S T_film = 0.5 * (T_w + t_sat);
-  const WaterState v = steam(value_of(T_film), &slope);
+  const fluid::PhaseProperties v = steam(value_of(T_film), &slope);
   const S k_v = with_slope(v.conductivity_W_mK, slope.conductivity_W_mK, T_film);
   const S rho_v = with_slope(v.density_kg_m3, slope.density_kg_m3, T_film);
   const S cp_v = with_slope(v.specific_heat_J_kgK, slope.specific_heat_J_kgK, T_film);

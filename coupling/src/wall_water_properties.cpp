@@ -1,13 +1,13 @@
 #include "wall_water_properties.hpp"
 
-#include <boilcht/fluid/water_properties.hpp>
-
 #include <algorithm>
 #include <array>
 #include <utility>
 
 namespace boilcht::coupling {
 namespace {
+
+using fluid::PhaseProperties;
 
 // liquid_water_1atm.csv: T_K, beta (1/K).
 constexpr std::array<std::pair<double, double>, 12> kExpansion = {{
@@ -29,55 +29,56 @@ constexpr std::array<std::pair<double, double>, 12> kExpansion = {{
 // interval (the average of the two at a row).
 constexpr double kSlopeStep_K = 1e-4;
 
-WaterState from(const fluid::PhaseProperties& p) {
-  return {p.density_kg_m3, p.specific_heat_J_kgK, p.conductivity_W_mK, p.viscosity_Pa_s, 0.0};
+PhaseProperties difference(const PhaseProperties& a, const PhaseProperties& b, double dT) {
+  return {(b.density_kg_m3 - a.density_kg_m3) / dT, (b.viscosity_Pa_s - a.viscosity_Pa_s) / dT,
+          (b.conductivity_W_mK - a.conductivity_W_mK) / dT, (b.specific_heat_J_kgK - a.specific_heat_J_kgK) / dT,
+          (b.sound_speed_m_s - a.sound_speed_m_s) / dT};
 }
 
-WaterState difference(const WaterState& a, const WaterState& b, double dT) {
-  return {(b.density_kg_m3 - a.density_kg_m3) / dT, (b.specific_heat_J_kgK - a.specific_heat_J_kgK) / dT,
-          (b.conductivity_W_mK - a.conductivity_W_mK) / dT, (b.viscosity_Pa_s - a.viscosity_Pa_s) / dT,
-          (b.expansion_1_K - a.expansion_1_K) / dT};
+double held_liquid_T(double T) {
+  const fluid::water::TableRange r = fluid::water::liquid_table_range();
+  return std::clamp(T, r.min_K, r.max_K);
 }
 
 double expansion(double T) {
-  const auto above = std::upper_bound(kExpansion.begin(), kExpansion.end(), T,
+  const double Tc = held_liquid_T(T);
+  const auto above = std::upper_bound(kExpansion.begin(), kExpansion.end(), Tc,
                                       [](double t, const auto& r) { return t < r.first; });
-  if (above == kExpansion.begin()) return kExpansion.front().second;
   if (above == kExpansion.end()) return kExpansion.back().second;
   const auto& [t0, b0] = *(above - 1);
   const auto& [t1, b1] = *above;
-  return b0 + (T - t0) / (t1 - t0) * (b1 - b0);
+  return b0 + (Tc - t0) / (t1 - t0) * (b1 - b0);
 }
 
-WaterState liquid_held(double T) {
-  const fluid::water::TableRange r = fluid::water::liquid_table_range();
-  const double Tc = std::clamp(T, r.min_K, r.max_K);
-  WaterState s = from(fluid::water::liquid_at(Tc));
-  s.expansion_1_K = expansion(Tc);
-  return s;
-}
+PhaseProperties liquid_held(double T) { return fluid::water::liquid_at(held_liquid_T(T)); }
 
-WaterState steam_extended(double T) {
+PhaseProperties steam_extended(double T) {
   const fluid::water::TableRange r = fluid::water::steam_table_range();
-  if (T <= r.max_K) return from(fluid::water::steam_at(std::max(T, r.min_K)));
+  if (T <= r.max_K) return fluid::water::steam_at(std::max(T, r.min_K));
   const double step = 10.0;  // the table's last interval
-  const WaterState a = from(fluid::water::steam_at(r.max_K - step));
-  const WaterState b = from(fluid::water::steam_at(r.max_K));
-  const WaterState slope = difference(a, b, step);
+  const PhaseProperties b = fluid::water::steam_at(r.max_K);
+  const PhaseProperties slope = difference(fluid::water::steam_at(r.max_K - step), b, step);
   const double x = T - r.max_K;
-  return {b.density_kg_m3 * r.max_K / T, b.specific_heat_J_kgK + slope.specific_heat_J_kgK * x,
-          b.conductivity_W_mK + slope.conductivity_W_mK * x, b.viscosity_Pa_s + slope.viscosity_Pa_s * x, 0.0};
+  return {b.density_kg_m3 * r.max_K / T, b.viscosity_Pa_s + slope.viscosity_Pa_s * x,
+          b.conductivity_W_mK + slope.conductivity_W_mK * x, b.specific_heat_J_kgK + slope.specific_heat_J_kgK * x,
+          b.sound_speed_m_s};
 }
 
 template <class F>
-WaterState with_slope(F f, double T, WaterState* slope) {
+PhaseProperties with_slope(F f, double T, PhaseProperties* slope) {
   if (slope) *slope = difference(f(T - kSlopeStep_K), f(T + kSlopeStep_K), 2.0 * kSlopeStep_K);
   return f(T);
 }
 
 }  // namespace
 
-WaterState liquid_water(double T_K, WaterState* slope_per_K) { return with_slope(liquid_held, T_K, slope_per_K); }
-WaterState steam(double T_K, WaterState* slope_per_K) { return with_slope(steam_extended, T_K, slope_per_K); }
+PhaseProperties liquid_water(double T_K, PhaseProperties* slope_per_K) { return with_slope(liquid_held, T_K, slope_per_K); }
+
+double liquid_expansion_1_K(double T_K, double* slope_per_K) {
+  if (slope_per_K) *slope_per_K = (expansion(T_K + kSlopeStep_K) - expansion(T_K - kSlopeStep_K)) / (2.0 * kSlopeStep_K);
+  return expansion(T_K);
+}
+
+PhaseProperties steam(double T_K, PhaseProperties* slope_per_K) { return with_slope(steam_extended, T_K, slope_per_K); }
 
 }  // namespace boilcht::coupling

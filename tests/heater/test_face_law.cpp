@@ -45,6 +45,14 @@ struct Refusing final : FaceLaw {
   bool evaluate(double, const double*, int, double*, double*) const override { return false; }
 };
 
+HeaterConfig film_on_substrate(FaceConfig top);
+
+HeaterConfig film_with_law() {
+  FaceConfig law;
+  law.bc = FaceBc::law;
+  return film_on_substrate(law);
+}
+
 HeaterConfig film_on_substrate(FaceConfig top) {
   HeaterConfig c;
   c.width_m = 1e-3;
@@ -58,11 +66,17 @@ HeaterConfig film_on_substrate(FaceConfig top) {
   return c;
 }
 
+// The operator of film_with_law(), with `law` on its top face.
+struct LawOperator {
+  explicit LawOperator(const FaceLaw& law) { op.set_top_face_law(law); }
+  HeaterConfig config = film_with_law();
+  HeaterMesh mesh = build_heater_mesh(config);
+  ConductionOperator op{config, mesh};
+};
+
 TEST(FaceLaw, ALinearLawIsTheConvectionCondition) {
   HeaterSolver convective(film_on_substrate(testing::face_convection(2e4, 300.0)));
-  FaceConfig law;
-  law.bc = FaceBc::law;
-  HeaterSolver with_law(film_on_substrate(law));
+  HeaterSolver with_law(film_with_law());
   const Linear linear(2e4, 300.0);
   with_law.set_top_face_law(linear);
   for (double t : {1e-3, 1e-2, 5e-2}) {
@@ -77,13 +91,9 @@ TEST(FaceLaw, ALinearLawIsTheConvectionCondition) {
 }
 
 TEST(FaceLaw, JacobianIsTheDerivativeOfTheRatesAndEnergyIsConserved) {
-  FaceConfig law;
-  law.bc = FaceBc::law;
-  const HeaterConfig c = film_on_substrate(law);
-  const HeaterMesh m = build_heater_mesh(c);
-  ConductionOperator op(c, m);
   const Radiation radiation;
-  op.set_top_face_law(radiation);
+  LawOperator law(radiation);
+  ConductionOperator& op = law.op;
   const StateLayout& L = op.layout();
   const int n = L.size();
   std::mt19937 rng(3);
@@ -111,15 +121,11 @@ TEST(FaceLaw, JacobianIsTheDerivativeOfTheRatesAndEnergyIsConserved) {
 }
 
 TEST(FaceLaw, AnUnusableLawIsARecoverableFailureAndAMissingOneIsRefused) {
-  FaceConfig law;
-  law.bc = FaceBc::law;
-  const HeaterConfig c = film_on_substrate(law);
-  const HeaterMesh m = build_heater_mesh(c);
-  ConductionOperator op(c, m);
   const Refusing refusing;
-  op.set_top_face_law(refusing);
-  std::vector<double> y(static_cast<std::size_t>(op.layout().size()), 0.0), f(y.size());
-  EXPECT_FALSE(op.rates(0.0, 0.0, y.data(), f.data()));
+  LawOperator law(refusing);
+  const HeaterConfig& c = law.config;
+  std::vector<double> y(static_cast<std::size_t>(law.op.layout().size()), 0.0), f(y.size());
+  EXPECT_FALSE(law.op.rates(0.0, 0.0, y.data(), f.data()));
   HeaterSolver unset(c);
   EXPECT_THROW(unset.advance_to(1e-3), ConfigError);
   HeaterSolver failing(c);
