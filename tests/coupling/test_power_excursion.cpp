@@ -3,6 +3,7 @@
 //  - before boiling the wall follows the lumped film on two semi-infinite media (liquid and
 //    substrate, lumped_film.hpp; verification.md §5.2), as the resolved fluid's wall does;
 //  - the run passes onset, CHF and film boiling in that order, with its timeseries and summary;
+//  - the onset and CHF times converge at second order as the heater's grid is refined;
 //  - extremes: τ = 0.1 ms to 50 s, each to burnout (the platinum's melting point stops the run,
 //    exit 3, naming the time), without a CVODE failure and with the energy ledger at round-off;
 //  - a wall that reaches the limit of superheat before onset stops the run, naming the time.
@@ -126,6 +127,28 @@ TEST(PowerExcursion, PassesOnsetCriticalHeatFluxAndFilmBoilingInOrder) {
       EXPECT_LE(onset, time[k]);
     }
   }
+}
+
+TEST(PowerExcursion, OnsetAndCriticalHeatFluxTimesConvergeAtSecondOrderInTheHeaterGrid) {
+  // Cells through film and substrate ×1, ×2, ×4 (the substrate's grading kept per unit length).
+  std::vector<double> onset, chf;
+  for (int f : {1, 2, 4}) {
+    const Outcome o = run({fmt::format("heater.layers[0].cells={}", 4 * f), fmt::format("heater.layers[1].cells={}", 50 * f),
+                           fmt::format("heater.layers[1].grading_ratio={}", std::pow(1.12, 1.0 / f)),
+                           "run.end_time_s=0.025"},
+                          fmt::format("excursion_grid{}", f));
+    ASSERT_TRUE(o.failure.empty()) << o.failure;
+    onset.push_back(summary_value(o.summary, "onset_time_s"));
+    chf.push_back(summary_value(o.summary, "critical_heat_flux_time_s"));
+  }
+  const double onset_order = std::log2((onset[1] - onset[0]) / (onset[2] - onset[1]));
+  const double chf_order = std::log2((chf[1] - chf[0]) / (chf[2] - chf[1]));
+  std::printf("[power excursion] onset %.9f / %.9f / %.9f s (order %.2f), CHF %.9f / %.9f / %.9f s (order %.2f)\n",
+              onset[0], onset[1], onset[2], onset_order, chf[0], chf[1], chf[2], chf_order);
+  EXPECT_GT(onset_order, 1.7);
+  EXPECT_GT(chf_order, 1.7);
+  // The default grid's onset time is within 1e-4 of the converged one.
+  EXPECT_LT(std::abs(onset[0] - onset[2]) / onset[2], 1e-4);
 }
 
 TEST(PowerExcursion, PeriodsFromATenthOfAMillisecondToFiftySecondsRunToBurnout) {
