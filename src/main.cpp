@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   try {
     const Scene scene = load_scene(scene_file, overrides);
     if (check->parsed()) {
+      check_modules(scene);
       std::cout << "# boilcht " << BOILCHT_VERSION << ": " << scene_file << " resolved\n"
                 << scene.resolved << "\n\n"
                 << cost_estimate(scene);

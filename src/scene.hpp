@@ -43,6 +43,9 @@ struct Scene {
   std::optional<coupling::BoilingCurveConfig> boiling_curve;  // physics.fluid = "boiling_curve"
   // heater.melting_temperature_K: the run stops (exit 3) when any heater cell reaches it.
   double heater_melting_K = std::numeric_limits<double>::infinity();
+  // fluid.time_step.min_ratio: the run stops (exit 3) when the fluid's stable step falls below
+  // this fraction of its first step (a collapsing step would otherwise never reach the end).
+  double fluid_dt_floor_ratio = 1e-6;
   toml::table resolved;   // every key as run, defaults included
 };
 

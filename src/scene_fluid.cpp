@@ -3,6 +3,7 @@
 // shared/reference/liquid_water_1atm.csv).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -103,6 +104,18 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
     if (std::abs(cells - std::round(cells)) > 1e-9 * cells) {
       t.fail("periodic_x", fmt::format("the domain width must be a whole number of spacing_m (it is {:.6g})", cells));
     }
+    // The solver's own bound (fluid/src/setup.cpp): a particle must not see its periodic image
+    // twice, so the width holds two kernel radii and half a spacing (uniform layout; a graded
+    // one is checked on its coarsest row when `check` builds the solver).
+    const double radius_ratio = std::max(f.re_laplacian, f.re_number_density);
+    const double needed = (2.0 * radius_ratio + 0.5) * f.spacing_m;
+    const double width = f.domain.x_max - f.domain.x_min;
+    if (f.spacing_field.kind == fluid::SpacingLayout::uniform && std::round(cells) * f.spacing_m < needed) {
+      t.fail("spacing_m", fmt::format("with periodic_x = true the domain width {:.6g} m must be at least two kernel "
+                                      "radii and half a spacing, (2 x {} + 0.5) x spacing_m = {:.6g} m: use "
+                                      "spacing_m <= {:.6g} m or a wider domain",
+                                      width, radius_ratio, needed, width / (2.0 * radius_ratio + 0.5)));
+    }
   }
   bottom_coupled =
       read_side(t.table("bottom"), f.bottom, heater_present ? "coupled" : "adiabatic", heater_present, walls);
@@ -135,10 +148,16 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
         b.fail("centre_y_m", "the circle's centre must lie inside [fluid.domain]");
     } else {
       block.region = read_rect(b);
-      if (block.region.x_min < d.x_min || block.region.x_max > d.x_max || block.region.y_min < d.y_min ||
-          block.region.y_max > d.y_max) {
-        b.fail("x_min_m", "the block must lie inside [fluid.domain]");
-      }
+      // Blame the edge that leaves the domain, with both numbers.
+      const fluid::Rect& r = block.region;
+      const auto outside = [&](const char* key, double v, double edge, const char* side) {
+        b.fail(key, fmt::format("the block must lie inside [fluid.domain]: {} = {} m is {} the domain's {} m", key, v,
+                                side, edge));
+      };
+      if (r.x_min < d.x_min) outside("x_min_m", r.x_min, d.x_min, "left of");
+      if (r.x_max > d.x_max) outside("x_max_m", r.x_max, d.x_max, "right of");
+      if (r.y_min < d.y_min) outside("y_min_m", r.y_min, d.y_min, "below");
+      if (r.y_max > d.y_max) outside("y_max_m", r.y_max, d.y_max, "above");
     }
     block.temperature_K = b.real("temperature_K", fluid::FluidBlock{}.temperature_K,
                                  Range::positive());
@@ -148,12 +167,19 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   }
 
   f.liquid = read_phase(t.table("liquid"), defaults.liquid);
-  // Second phase: saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv).
-  f.vapour = read_phase(t.table("vapour"), defaults.vapour);
-  f.surface_tension_N_m = t.real("surface_tension_N_m", defaults.surface_tension_N_m, Range::non_negative());
-  // Absent: no wall-adhesion condition (0 in the resolved scene). Given: θ through the liquid,
-  // strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).
-  f.contact_angle_deg = t.real("contact_angle_deg", defaults.contact_angle_deg, Range{0.0, 180.0, true, true});
+  // The second phase's keys act only where a block of vapour exists (the solver's two-phase
+  // switch); in a single-phase scene they are unused, hence rejected.
+  const bool two_phase =
+      std::any_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.phase == fluid::Phase::vapour; });
+  if (two_phase) {
+    // Saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv).
+    f.vapour = read_phase(t.table("vapour"), defaults.vapour);
+    f.surface_tension_N_m = t.real("surface_tension_N_m", defaults.surface_tension_N_m, Range::non_negative());
+    // Absent: no wall-adhesion condition (and absent from the resolved scene). Given: θ through
+    // the liquid, strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).
+    f.contact_angle_deg = t.optional_real("contact_angle_deg", Range{0.0, 180.0, true, true})
+                              .value_or(defaults.contact_angle_deg);
+  }
   f.viscous_stress = t.choice("viscous_stress", defaults.viscous_stress);
 
   const SceneTable pressure = t.table("pressure");

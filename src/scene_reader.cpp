@@ -197,8 +197,9 @@ void SceneReader::reject_unknown_keys() const {
 
 // ---------------------------------------------------------------------------------------------
 
-SceneTable::SceneTable(SceneReader& reader, const toml::table* table, std::string path, toml::table* resolved)
-    : reader_(&reader), table_(table), path_(std::move(path)), resolved_(resolved) {}
+SceneTable::SceneTable(SceneReader& reader, const toml::table* table, std::string path, toml::table* resolved,
+                       const toml::table* parent)
+    : reader_(&reader), table_(table), path_(std::move(path)), resolved_(resolved), parent_(parent) {}
 
 std::string SceneTable::key_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
@@ -252,6 +253,17 @@ void SceneTable::fail_missing(const std::string& key) const {
       }
     }
   }
+  // The whole table is absent: most often its name is misspelt ([fluid.domian]).
+  if (!table_ && parent_) {
+    const std::string name = leaf_of(path_);
+    for (const auto& [k, v] : *parent_) {
+      const std::string candidate(k.str());
+      if (v.is_table() && candidate != name && edit_distance(candidate, name) <= std::max<std::size_t>(2, name.size() / 4)) {
+        const std::string at = parent_of(path_).empty() ? candidate : parent_of(path_) + "." + candidate;
+        reader_->fail(at, &v, fmt::format("unknown table; did you mean [{}]?", path_));
+      }
+    }
+  }
   reader_->fail(key_path(key), nullptr, "required key is missing");
 }
 
@@ -266,6 +278,14 @@ double SceneTable::real(const std::string& key, Range range) const {
 double SceneTable::real(const std::string& key, double fallback, Range range) const {
   const toml::node* n = node(key);
   const double v = n ? checked_real(key, *n, range) : fallback;
+  resolved_->insert_or_assign(key, v);
+  return v;
+}
+
+std::optional<double> SceneTable::optional_real(const std::string& key, Range range) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  const double v = checked_real(key, *n, range);
   resolved_->insert_or_assign(key, v);
   return v;
 }
@@ -344,7 +364,7 @@ SceneTable SceneTable::table(const std::string& key) const {
   if (n && !n->is_table()) reader_->fail(key_path(key), n, "must be a table");
   toml::table* child_resolved = resolved_->get(key) ? resolved_->get(key)->as_table()
                                                     : resolved_->insert(key, toml::table{}).first->second.as_table();
-  return SceneTable(*reader_, n ? n->as_table() : nullptr, key_path(key), child_resolved);
+  return SceneTable(*reader_, n ? n->as_table() : nullptr, key_path(key), child_resolved, table_);
 }
 
 std::vector<SceneTable> SceneTable::array_of_tables(const std::string& key) const {

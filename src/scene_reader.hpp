@@ -55,10 +55,14 @@ class SceneReader {
 // A view of one table of the scene, at a dotted path, e.g. "heater.power".
 class SceneTable {
  public:
-  SceneTable(SceneReader& reader, const toml::table* table, std::string path, toml::table* resolved);
+  SceneTable(SceneReader& reader, const toml::table* table, std::string path, toml::table* resolved,
+             const toml::table* parent = nullptr);
 
   double real(const std::string& key, Range range) const;                        // required
   double real(const std::string& key, double fallback, Range range) const;      // optional
+  // Optional with no default value: absent stays absent in the resolved scene too, so that the
+  // resolved scene loads again (a default outside the key's range cannot be written back).
+  std::optional<double> optional_real(const std::string& key, Range range) const;
   long integer(const std::string& key, Range range) const;
   long integer(const std::string& key, long fallback, Range range) const;
   bool boolean(const std::string& key, bool fallback) const;
@@ -93,6 +97,7 @@ class SceneTable {
   const toml::table* table_;
   std::string path_;
   toml::table* resolved_;
+  const toml::table* parent_;  // the table holding this one (for a misspelt table's name)
 };
 
 // Levenshtein distance, for "did you mean" suggestions.

@@ -190,6 +190,8 @@ class Run {
     // makes the pressure scale as 1/Δt², so each short step kicked the column (hydrostatic scene:
     // KE 0.034 J/m at 1.3 s, against 2e-4 J/m at constant Δt).
     const double dt_max = fluid_->max_dt();
+    if (first_dt_ == 0.0) first_dt_ = dt_max;
+    if (dt_max < scene_.fluid_dt_floor_ratio * first_dt_) throw collapsed_step(t, dt_max);
     const double remaining = t_out - t;
     const double windows = std::ceil(remaining / dt_max * (1.0 - 1e-12));
     const double t_end = windows <= 1.0 ? t_out : t + remaining / windows;
@@ -218,6 +220,26 @@ class Run {
                                    scene_.heater_melting_K, t_end));
     }
     return t_end;
+  }
+
+  // The fluid's stable step fell below the floor: name the fastest particle, whose CFL limit is
+  // what shrinks (the capillary, gravity and diffusion limits do not change during a run).
+  RunFailure collapsed_step(double t, double dt_max) const {
+    const fluid::ParticleSet& p = fluid_->particles();
+    std::size_t fastest = 0;
+    double umax = -1.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != fluid::Kind::fluid) continue;
+      const double u = std::hypot(p.u[i], p.v[i]);
+      if (u > umax) umax = u, fastest = i;
+    }
+    return RunFailure(fmt::format(
+        "fluid: the time step collapsed to {:.3e} s at t = {:.9g} s, below fluid.time_step.min_ratio = {:g} of the "
+        "first step {:.3e} s; the fastest fluid particle ({}, {}, at x = {:.6g} m, y = {:.6g} m) moves at {:.3e} m/s, "
+        "a CFL limit courant x spacing / |u| = {:.3e} s",
+        dt_max, t, scene_.fluid_dt_floor_ratio, first_dt_, fastest,
+        p.phase[fastest] == fluid::Phase::vapour ? "vapour" : "liquid", p.x[fastest], p.y[fastest], umax,
+        scene_.fluid->courant * p.spacing[fastest] / std::max(umax, 1e-300)));
   }
 
   // A heater alone: the melting time found inside the advance that passed it.
@@ -425,6 +447,7 @@ class Run {
   double fluid_wall_heat_J_m_ = 0.0;  // coupled wall, fluid side, cumulative
   double heater_wall_heat_J_m_ = 0.0; // coupled wall, heater side, cumulative
   double last_dt_ = 0.0;
+  double first_dt_ = 0.0;  // the fluid's first stable step (the floor's reference)
   std::size_t inserted_ = 0, merged_ = 0;  // fluid points split / merged since the last row
   long windows_ = 0;
   long total_iterations_ = 0;
@@ -458,6 +481,11 @@ class Run {
 void run_simulation(const Scene& scene, const RunOptions& options) {
   Run run(scene, options);
   run.execute();
+}
+
+void check_modules(const Scene& scene) {
+  const RunOptions options;  // nothing is written: the run log is only kept in memory until execute()
+  const Run run(scene, options);
 }
 
 }  // namespace boilcht

@@ -19,4 +19,8 @@ struct RunOptions {
 // Throws InputError (before any computation) or RunFailure (exit 3; outputs so far stay valid).
 void run_simulation(const Scene& scene, const RunOptions& options);
 
+// Builds every module the scene switches on, as `run` does before it computes, and nothing else:
+// `check` refuses what `run` would. Throws InputError.
+void check_modules(const Scene& scene);
+
 }  // namespace boilcht
