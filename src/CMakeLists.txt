@@ -9,6 +9,7 @@ add_library(boilcht_app STATIC
   simulation.cpp
   boiling_curve_run.cpp
   first_crossing_time.cpp
+  laplace_jump.cpp
   run_log.cpp
   progress.cpp
   output/atomic_file.cpp
@@ -17,7 +18,8 @@ add_library(boilcht_app STATIC
   output/vtk_xml_file.cpp
   output/heater_frame.cpp
   output/fluid_frame.cpp
-  output/summary.cpp)
+  output/summary.cpp
+  output/output_folder.cpp)
 target_include_directories(boilcht_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(boilcht_app PUBLIC BOILCHT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(boilcht_app PUBLIC boilcht::heater boilcht::fluid boilcht::coupling tomlplusplus::tomlplusplus fmt::fmt

@@ -43,13 +43,15 @@ int main(int argc, char** argv) {
   std::string out_dir;
   int threads = 1;
   bool quiet = false;
+  bool overwrite = false;
 
   CLI::App* run = app.add_subcommand("run", "simulate a scene and write its outputs");
   run->add_option("scene", scene_file, "scene file (TOML)")->required();
   run->add_option("--out", out_dir, "output folder (default: out/<scene file stem>)");
   run->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
   run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
-  run->add_flag("--quiet", quiet, "no progress on the terminal");
+  run->add_flag("--quiet", quiet, "no progress on the terminal and no summary line");
+  run->add_flag("--overwrite", overwrite, "clear an earlier run in the output folder first");
 
   CLI::App* check = app.add_subcommand("check", "validate a scene, print it resolved and its cost; run nothing");
   check->add_option("scene", scene_file, "scene file (TOML)")->required();
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
                                       : std::filesystem::path(out_dir);
     options.threads = threads;
     options.quiet = quiet;
+    options.overwrite = overwrite;
     options.command_line = joined_command_line(argc, argv);
     omp_set_num_threads(threads);
     run_simulation(scene, options);

@@ -22,9 +22,11 @@
 #include "errors.hpp"
 #include "face_average.hpp"
 #include "first_crossing_time.hpp"
+#include "laplace_jump.hpp"
 #include "output/atomic_file.hpp"
 #include "output/fluid_frame.hpp"
 #include "output/heater_frame.hpp"
+#include "output/output_folder.hpp"
 #include "output/pvd_collection.hpp"
 #include "output/summary.hpp"
 #include "output/timeseries.hpp"
@@ -95,6 +97,7 @@ class Run {
         config.threads = options.threads;
         fluid_.emplace(config);
         fluid_energy0_ = fluid_->thermal_energy_J_m();
+        if (!heater_) laplace_jump_ = LaplaceJump::for_scene(config, scene.run.end_time_s);
         // Bulk liquid: the first liquid block (a bubble is listed before its pool).
         bulk_temperature_K_ = config.blocks.front().temperature_K;
         for (auto b = config.blocks.rbegin(); b != config.blocks.rend(); ++b) {
@@ -119,6 +122,7 @@ class Run {
 
   void execute() {
     const auto wall_start = std::chrono::steady_clock::now();
+    output::prepare_output_folder(options_.out_dir, options_.overwrite);
     for (const auto& dir : {options_.out_dir, options_.out_dir / "heater", options_.out_dir / "fluid"}) {
       if ((dir.filename() == "heater" && !heater_) || (dir.filename() == "fluid" && !fluid_)) continue;
       std::error_code ec;
@@ -152,7 +156,7 @@ class Run {
       try {
         while (t < times[frame]) {
           t = advance_window(t, times[frame]);
-          progress.update(t, windows_, last_dt_);
+          progress.update(t, windows_, last_dt_, [this] { return physics_now(); });
         }
       } catch (const std::exception& e) {
         progress.finish();
@@ -162,10 +166,11 @@ class Run {
       write_frame(frame, times[frame], series, heater_pvd, fluid_pvd);
       output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
     }
-    progress.finish();
+    progress.finish(t, windows_, last_dt_, [this] { return physics_now(); });
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     finish_log(wall_s, times.size());
     write_summary();
+    if (!options_.quiet) print_summary_line(wall_s, times.size());
   }
 
  private:
@@ -212,6 +217,7 @@ class Run {
     inserted_ += fluid_->last_step().particles_inserted;
     merged_ += fluid_->last_step().particles_merged;
     fluid_cost_.add(fluid_->last_step(), fluid_->particles().size());
+    if (laplace_jump_) laplace_jump_->note(t_end, fluid_->particles());
     ++windows_;
     if (scheme_) track_onset(t_end);
     if (heater_ && heater_->max_temperature() >= scene_.heater_melting_K) {
@@ -222,17 +228,48 @@ class Run {
     return t_end;
   }
 
-  // The fluid's stable step fell below the floor: name the fastest particle, whose CFL limit is
-  // what shrinks (the capillary, gravity and diffusion limits do not change during a run).
-  RunFailure collapsed_step(double t, double dt_max) const {
+  // What the scene is about, for the progress line: the wall in a coupled scene, the heater's
+  // peak and flux without a fluid, the largest speed in a fluid alone.
+  std::string physics_now() const {
+    if (scheme_) return fmt::format("wall superheat {:.3g} K  q_wall {:.3e} W/m2", onset().wall_superheat_K, window_flux());
+    if (heater_)
+      return fmt::format("heater T max {:.1f} K  q_wall {:.3e} W/m2", heater_->max_temperature(),
+                         heater_->wall_heat_flux_W_m2());
+    return fmt::format("|u| max {:.3e} m/s", fastest_particle().second);
+  }
+
+  // The fluid particle moving fastest, and its speed.
+  std::pair<std::size_t, double> fastest_particle() const {
     const fluid::ParticleSet& p = fluid_->particles();
     std::size_t fastest = 0;
-    double umax = -1.0;
+    double umax = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] != fluid::Kind::fluid) continue;
       const double u = std::hypot(p.u[i], p.v[i]);
       if (u > umax) umax = u, fastest = i;
     }
+    return {fastest, umax};
+  }
+
+  // One line on stderr when the run is done (also off a terminal; not with --quiet).
+  void print_summary_line(double wall_s, std::size_t frames) const {
+    std::string files = "timeseries.csv";
+    if (heater_) files += ", heater.pvd";
+    if (fluid_) files += ", fluid.pvd";
+    if (scheme_ || wall_model_ || laplace_jump_) files += ", summary.json";
+    std::string results = summary_.headline();
+    if (!heater_) results = fmt::format("fluid particles {}, |u| max {:.3e} m/s", fluid_->fluid_particle_count(),
+                                        fastest_particle().second);
+    if (laplace_jump_) results += ", " + summary_.values_text();
+    fmt::print(stderr, "boilcht: done: {:.3g} s simulated in {:.1f} s wall time, {} steps, {} frames; outputs in {} ({}); {}\n",
+               scene_.run.end_time_s, wall_s, windows_, frames, options_.out_dir.string(), files, results);
+  }
+
+  // The fluid's stable step fell below the floor: name the fastest particle, whose CFL limit is
+  // what shrinks (the capillary, gravity and diffusion limits do not change during a run).
+  RunFailure collapsed_step(double t, double dt_max) const {
+    const fluid::ParticleSet& p = fluid_->particles();
+    const auto [fastest, umax] = fastest_particle();
     return RunFailure(fmt::format(
         "fluid: the time step collapsed to {:.3e} s at t = {:.9g} s, below fluid.time_step.min_ratio = {:g} of the "
         "first step {:.3e} s; the fastest fluid particle ({}, {}, at x = {:.6g} m, y = {:.6g} m) moves at {:.3e} m/s, "
@@ -406,6 +443,11 @@ class Run {
   }
 
   void write_summary() {
+    if (laplace_jump_) {
+      laplace_jump_->summarise(summary_);
+      output::write_file_atomically(options_.out_dir / "summary.json", summary_.json_fluid());
+      return;
+    }
     if (!scheme_ && !wall_model_) return;
     const heater::EnergyLedger e = heater_->energy();
     summary_.set("energy_generated_J_m", e.generated_J_m);
@@ -436,6 +478,7 @@ class Run {
   std::optional<heater::HeaterSolver> heater_;
   std::optional<BoilingCurveRun> wall_model_;   // physics.fluid = "boiling_curve" (refers to heater_)
   std::optional<fluid::FluidSolver> fluid_;
+  std::optional<LaplaceJump> laplace_jump_;     // a resting vapour disc: its jump against σ/R
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;
   const fluid::water::Saturation& saturation_ = fluid::water::kSaturation1atm;

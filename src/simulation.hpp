@@ -13,6 +13,7 @@ struct RunOptions {
   std::filesystem::path out_dir;
   int threads = 1;
   bool quiet = false;
+  bool overwrite = false;   // --overwrite: clear an earlier run in out_dir first
   std::string command_line;
 };
 

@@ -35,4 +35,29 @@ std::string Summary::json() const {
   return s;
 }
 
+std::string Summary::json_fluid() const {
+  std::string s = "{";
+  for (const auto& [k, v] : values_) s += fmt::format("{}\n  \"{}\": {}", s.size() > 1 ? "," : "", k, number(v));
+  s += "\n}\n";
+  return s;
+}
+
+std::string Summary::values_text() const {
+  std::string s;
+  for (const auto& [k, v] : values_) s += fmt::format("{}{} {:.6g}", s.empty() ? "" : ", ", k, v);
+  return s;
+}
+
+std::string Summary::headline() const {
+  std::string s = fmt::format("heater_T_max_K {:.6g}", heater_T_max_K_);
+  if (wall_T_max_K_ > 0.0) s += fmt::format(", wall_T_mean_max_K {:.6g}", wall_T_max_K_);
+  const auto time = [&](const char* name, const std::optional<double>& t) {
+    if (t) s += fmt::format(", {} {:.6g}", name, *t);
+  };
+  time("wall_saturation_time_s", saturation_time_s_);
+  time("onset_hsu_time_s", hsu_time_s_);
+  time("onset_davis_anderson_time_s", davis_anderson_time_s_);
+  return s;
+}
+
 }  // namespace boilcht::output

@@ -17,6 +17,12 @@ class Summary {
                  bool davis_anderson_met);
   void set(const std::string& key, double value) { values_[key] = value; }
   std::string json() const;
+  // A fluid without a heater: only the values set (no heater or wall entries).
+  std::string json_fluid() const;
+  // The values set, "key value, key value".
+  std::string values_text() const;
+  // The headline results for the end-of-run line: peak temperatures and the times reached.
+  std::string headline() const;
 
  private:
   std::map<std::string, double> values_;

@@ -1,5 +1,6 @@
 # Command-line behaviour: bad input exits 2 naming the key; outputs read back as documented.
-add_executable(test_cli_input test_bad_input.cpp test_boiling_curve_cli.cpp)
+add_executable(test_cli_input test_bad_input.cpp test_boiling_curve_cli.cpp test_resolved_scene.cpp
+               test_collapsing_step.cpp)
 target_link_libraries(test_cli_input PRIVATE GTest::gtest_main fmt::fmt)
 target_include_directories(test_cli_input PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_cli_input PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
@@ -23,7 +24,7 @@ foreach(_scene heater_exponential_ramp heater_step_power heater_pulse_table conj
                dam_break_ale
                hydrostatic cavity_re100 static_bubble sessile_bubble power_excursion_boiling_curve)
   add_test(NAME cli.scene_smoke.${_scene}
-           COMMAND boilcht run ${PROJECT_SOURCE_DIR}/cases/${_scene}.toml --quiet
+           COMMAND boilcht run ${PROJECT_SOURCE_DIR}/cases/${_scene}.toml --quiet --overwrite
                    --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${_scene}
                    --set run.end_time_s=2e-3 --set run.output_interval_s=1e-3)
   set_tests_properties(cli.scene_smoke.${_scene} PROPERTIES LABELS cli ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT})

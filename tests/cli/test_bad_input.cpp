@@ -2,7 +2,10 @@
 // folder is not even created.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "cli_harness.hpp"
 
@@ -219,7 +222,6 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSet{"unknown_scheme", "coupling.scheme=\"implicit\"",
                              {"coupling.scheme", "did you mean \"serial-implicit\""}},
                       BadSet{"implicit_key_with_explicit", "coupling.tolerance_K=1e-3", {"coupling.tolerance_K", "not used"}},
-                      BadSet{"block_outside_domain", "fluid.blocks[0].y_max_m=1.0", {"fluid.blocks[0]", "inside"}},
                       BadSet{"unknown_pressure_solver", "fluid.pressure.solver=\"amg\"", {"fluid.pressure.solver"}},
                       BadSet{"amg_setup_interval_zero", "fluid.pressure.amg_setup_interval=0",
                              {"fluid.pressure.amg_setup_interval"}},
@@ -252,17 +254,68 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSet{"unknown_phase", "fluid.blocks[0].phase=\"steam\"", {"fluid.blocks[0].phase", "vapour"}},
                       BadSet{"circle_without_radius", "fluid.blocks[0].shape=\"circle\"",
                              {"fluid.blocks[0]", "centre_x_m"}},
-                      BadSet{"negative_surface_tension", "fluid.surface_tension_N_m=-0.01",
-                             {"fluid.surface_tension_N_m"}},
-                      BadSet{"zero_vapour_density", "fluid.vapour.density_kg_m3=0", {"fluid.vapour.density_kg_m3"}},
+                      // A single-phase scene uses no second-phase key: each is refused as unused.
+                      BadSet{"surface_tension_without_vapour", "fluid.surface_tension_N_m=0.05",
+                             {"fluid.surface_tension_N_m", "not used"}},
+                      BadSet{"vapour_table_without_vapour", "fluid.vapour.density_kg_m3=0.6", {"fluid.vapour", "not used"}},
+                      BadSet{"contact_angle_without_vapour", "fluid.contact_angle_deg=45",
+                             {"fluid.contact_angle_deg", "not used"}},
+                      // What the solver would refuse, refused by check too, with key and numbers.
+                      BadSet{"periodic_domain_too_narrow", "fluid.spacing_m=1e-5",
+                             {"fluid.spacing_m", "periodic_x", "5e-05 m", "6.7e-05 m", "7.46269e-06"}},
+                      BadSet{"block_right_of_domain", "fluid.blocks[0].x_max_m=6e-5",
+                             {"fluid.blocks[0].x_max_m", "6e-05 m is right of the domain's 5e-05 m"}},
+                      BadSet{"block_below_domain", "fluid.blocks[0].y_min_m=-1e-5",
+                             {"fluid.blocks[0].y_min_m", "-1e-05 m is below the domain's 0 m"}},
+                      BadSet{"floor_ratio_zero", "fluid.time_step.min_ratio=0", {"fluid.time_step.min_ratio", "> 0"}},
+                      BadSet{"floor_ratio_one", "fluid.time_step.min_ratio=1", {"fluid.time_step.min_ratio", "< 1"}},
                       BadSet{"circle_centre_outside",
                              "fluid.blocks[0].shape=\"circle\"' --set 'fluid.blocks[0].centre_x_m=2e-5' --set "
                              "'fluid.blocks[0].centre_y_m=-1e-4' --set 'fluid.blocks[0].radius_m=2e-5",
                              {"fluid.blocks[0].centre_y_m", "centre must lie inside"}},
+                      BadSet{"block_outside_domain", "fluid.blocks[0].y_max_m=1.0", {"fluid.blocks[0].y_max_m", "above"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
+// The second phase's keys, on a scene that has a vapour block.
+class BadTwoPhase : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadTwoPhase, ExitsTwoNamingTheKey) {
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/static_bubble.toml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadTwoPhase,
+    ::testing::Values(BadSet{"negative_surface_tension", "fluid.surface_tension_N_m=-0.01",
+                             {"fluid.surface_tension_N_m", ">= 0"}},
+                      BadSet{"zero_vapour_density", "fluid.vapour.density_kg_m3=0", {"fluid.vapour.density_kg_m3"}},
                       BadSet{"zero_contact_angle", "fluid.contact_angle_deg=0", {"fluid.contact_angle_deg", "> 0"}},
                       BadSet{"straight_contact_angle", "fluid.contact_angle_deg=180", {"fluid.contact_angle_deg", "< 180"}},
                       BadSet{"contact_angle_text", "fluid.contact_angle_deg=\"wet\"",
                              {"fluid.contact_angle_deg", "must be a number"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
+// A misspelt table is reported on its own line with the name it was meant to have (not as a
+// missing key of the table it should have been).
+TEST(BadInputFile, MisspeltTableIsNamedWithASuggestion) {
+  const auto dir = scratch_dir("misspelt_table");
+  std::ifstream in(std::string(CASES_DIR) + "/conjugate_contact.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  const auto at = scene.find("[fluid.domain]");
+  ASSERT_NE(at, std::string::npos);
+  const long line = std::count(scene.begin(), scene.begin() + static_cast<long>(at), '\n') + 1;
+  scene.replace(at, 14, "[fluid.domian]");
+  write_text(dir / "scene.toml", scene);
+  for (const std::string verb : {"check", "run"}) {
+    const auto r = run_boilcht(fmt::format("{} '{}'{}", verb, (dir / "scene.toml").string(),
+                                           verb == "run" ? " --out '" + (dir / "out").string() + "'" : ""));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(fmt::format("scene.toml:{}: fluid.domian: unknown table; did you mean [fluid.domain]?", line)),
+              std::string::npos)
+        << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
 
 }  // namespace
