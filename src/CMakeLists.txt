@@ -1,4 +1,9 @@
 # The boilcht executable: command line, scene loading, the run driver and output.
+# `boilcht plot` carries its matplotlib script inside the binary.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_timeseries.py BOILCHT_PLOT_SCRIPT)
+configure_file(plot/plot_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot/plot_timeseries.py)
+
 add_library(boilcht_app STATIC
   scene_reader.cpp
   scene.cpp
@@ -19,7 +24,9 @@ add_library(boilcht_app STATIC
   output/heater_frame.cpp
   output/fluid_frame.cpp
   output/summary.cpp
-  output/output_folder.cpp)
+  output/output_folder.cpp
+  plot/plot_run.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp)
 target_include_directories(boilcht_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(boilcht_app PUBLIC BOILCHT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(boilcht_app PUBLIC boilcht::heater boilcht::fluid boilcht::coupling tomlplusplus::tomlplusplus fmt::fmt

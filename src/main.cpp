@@ -1,4 +1,4 @@
-// boilcht command line (interface.md): run | check | --version; exit 0/1/2/3.
+// boilcht command line (interface.md): run | check | plot | --version; exit 0/1/2/3.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -10,6 +10,7 @@
 
 #include "cost_estimate.hpp"
 #include "errors.hpp"
+#include "plot/plot_run.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 
@@ -57,6 +58,10 @@ int main(int argc, char** argv) {
   check->add_option("scene", scene_file, "scene file (TOML)")->required();
   check->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
 
+  std::string plot_dir;
+  CLI::App* plot = app.add_subcommand("plot", "PNG plots of a run's time series into OUT_DIR/plots/ (matplotlib)");
+  plot->add_option("out_dir", plot_dir, "output folder of a run")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -67,6 +72,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (plot->parsed()) return plot_run(plot_dir);
     const Scene scene = load_scene(scene_file, overrides);
     if (check->parsed()) {
       check_modules(scene);

@@ -3,12 +3,14 @@
 #include <boilcht/fluid/particles.hpp>
 
 #include <vtkCellArray.h>
+#include <vtkFieldData.h>
 #include <vtkDoubleArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include "vtk_xml_file.hpp"
@@ -29,6 +31,18 @@ void add_array(vtkPolyData* poly, const char* name, const Values& values) {
   poly->GetPointData()->AddArray(a);
 }
 
+static_assert(static_cast<int>(fluid::Kind::fluid) == 0 && static_cast<int>(fluid::Kind::wall) == 1 &&
+                  static_cast<int>(fluid::Kind::dummy) == 2 && static_cast<int>(fluid::Phase::liquid) == 0 &&
+                  static_cast<int>(fluid::Phase::vapour) == 1,
+              "the legends below name the codes of boilcht/fluid/particles.hpp");
+
+void add_legend(vtkPolyData* poly, const char* name, std::initializer_list<const char*> entries) {
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  for (const char* e : entries) a->InsertNextValue(e);
+  poly->GetFieldData()->AddArray(a);
+}
+
 }  // namespace
 
 void write_fluid_frame(const std::filesystem::path& file, const fluid::ParticleSet& p,
@@ -37,6 +51,9 @@ void write_fluid_frame(const std::filesystem::path& file, const fluid::ParticleS
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
+  // Only fluid particles get a vertex cell: every cell-based view (Surface, Points) then shows the
+  // fluid alone, and the wall and dummy layers below y = 0 do not paint over the heater. They stay
+  // points of the data set (interface.md: every particle is a point), kind 1 and 2.
   vtkNew<vtkCellArray> vertices;
   vertices->AllocateExact(n, n);
   vtkNew<vtkDoubleArray> velocity, displacement, courant;
@@ -52,7 +69,7 @@ void write_fluid_frame(const std::filesystem::path& file, const fluid::ParticleS
   for (vtkIdType k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
     points->SetPoint(k, p.x[i], p.y[i], 0.0);
-    vertices->InsertNextCell(1, &k);
+    if (p.kind[i] == fluid::Kind::fluid) vertices->InsertNextCell(1, &k);
     velocity->SetTuple3(k, p.u[i], p.v[i], 0.0);
     displacement->SetTuple3(k, value(motion.displacement_x_m, i), value(motion.displacement_y_m, i), 0.0);
     courant->SetValue(k, value(motion.courant, i));
@@ -73,6 +90,9 @@ void write_fluid_frame(const std::filesystem::path& file, const fluid::ParticleS
   add_array<vtkDoubleArray>(poly, "curvature_1_m", p.curvature);
   poly->GetPointData()->AddArray(displacement);
   poly->GetPointData()->AddArray(courant);
+  // What the integer codes mean, in the file itself (field data).
+  add_legend(poly, "kind_values", {"0 fluid", "1 wall", "2 dummy"});
+  add_legend(poly, "phase_values", {"0 liquid", "1 vapour"});
 
   vtkNew<vtkXMLPolyDataWriter> writer;
   write_vtk_xml(*writer, poly, file);

@@ -4,7 +4,10 @@
 
 #include <boilcht/heater/heater.hpp>
 
+#include <vtkCell.h>
 #include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkStringArray.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkRectilinearGrid.h>
@@ -19,6 +22,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include "cli_harness.hpp"
 #include "timeseries_reader.hpp"
@@ -148,6 +152,23 @@ TEST(Outputs, CoupledSceneWritesFluidFramesAndSummary) {
     ASSERT_EQ(xyz[1], p.y[static_cast<std::size_t>(k)]);
     ASSERT_EQ(xyz[2], 0.0);
     ASSERT_EQ(poly->GetPointData()->GetArray("kind")->GetTuple1(k), static_cast<double>(p.kind[static_cast<std::size_t>(k)]));
+  }
+  // Only the fluid particles are vertex cells (a viewer's default view shows the fluid alone, not
+  // the wall and dummy layers in y < 0 over the heater), and the codes are named in field data.
+  long fluid_count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) fluid_count += p.kind[i] == boilcht::fluid::Kind::fluid;
+  ASSERT_EQ(poly->GetNumberOfVerts(), fluid_count);
+  for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c) {
+    vtkCell* cell = poly->GetCell(c);
+    ASSERT_EQ(cell->GetNumberOfPoints(), 1);
+    ASSERT_EQ(p.kind[static_cast<std::size_t>(cell->GetPointId(0))], boilcht::fluid::Kind::fluid);
+  }
+  for (const auto& [name, first, last] : {std::tuple{"kind_values", "0 fluid", "2 dummy"},
+                                          std::tuple{"phase_values", "0 liquid", "1 vapour"}}) {
+    auto* legend = vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray(name));
+    ASSERT_NE(legend, nullptr) << name;
+    EXPECT_EQ(legend->GetValue(0), first);
+    EXPECT_EQ(legend->GetValue(legend->GetNumberOfValues() - 1), last);
   }
   EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
 }

@@ -1,0 +1,97 @@
+// What a run tells its user: one summary line at the end (also off a terminal, not with
+// --quiet), a progress line on a terminal that ends at 100 % and shows the scene's physics, and
+// a refusal to write into an earlier run's folder unless --overwrite, which clears it first.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "cli_harness.hpp"
+#include "timeseries_reader.hpp"
+
+namespace {
+
+using boilcht::testing::run_boilcht;
+using boilcht::testing::scratch_dir;
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(RunMessages, SummaryLineOffATerminal) {
+  const auto out = scratch_dir("summary_line") / "out";
+  const auto r = run_boilcht(fmt::format("run '{}/heater_exponential_ramp.toml' --out '{}'", CASES_DIR, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  // One line, naming the wall time, steps, frames (41 rows: 0 to 20 ms every 0.5 ms), the folder
+  // and the headline result.
+  const std::regex line("boilcht: done: 0.02 s simulated in [0-9.]+ s wall time, [0-9]+ steps, 41 frames; outputs in "
+                        "[^ ]+ \\(timeseries.csv, heater.pvd\\); heater_T_max_K [0-9.]+\n");
+  EXPECT_TRUE(std::regex_match(r.output, line)) << r.output;
+  EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+  const auto csv = boilcht::testing::read_timeseries(out / "timeseries.csv");
+  EXPECT_EQ(csv.rows.size(), 41u);
+}
+
+// The progress line, read through a pseudo-terminal (script(1)).
+TEST(RunMessages, ProgressLineEndsAtOneHundredPercentWithThePhysics) {
+  const auto out = scratch_dir("progress") / "out";
+  const auto log = out.parent_path() / "terminal.txt";
+  const std::string command = fmt::format("'{}' run '{}/conjugate_contact.toml' --out '{}' --set run.end_time_s=2e-3",
+                                          BOILCHT_EXE, CASES_DIR, out.string());
+  const std::string wrapped = fmt::format("script -qec \"{}\" /dev/null > '{}' 2>&1 < /dev/null", command, log.string());
+  ASSERT_EQ(std::system(wrapped.c_str()), 0) << read_text(log);
+  const std::string text = read_text(log);
+  // The last rewrite of the line (a terminal also turns each newline into "\r\n").
+  const auto last = text.rfind("\r  t = ");
+  ASSERT_NE(last, std::string::npos) << text;
+  const std::string final_line = text.substr(last + 1, text.find('\n', last) - last - 1);
+  EXPECT_NE(final_line.find("(100.0%)"), std::string::npos) << final_line;
+  EXPECT_NE(final_line.find("wall superheat"), std::string::npos) << final_line;
+  EXPECT_NE(final_line.find("q_wall"), std::string::npos) << final_line;
+  EXPECT_NE(text.find("boilcht: done:"), std::string::npos) << text;
+}
+
+TEST(RunMessages, QuietRunPrintsNothing) {
+  const auto out = scratch_dir("quiet") / "out";
+  const auto r = run_boilcht(fmt::format("run '{}/heater_step_power.toml' --quiet --out '{}'", CASES_DIR, out.string()));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_TRUE(r.output.empty()) << r.output;
+}
+
+TEST(OutputFolder, EarlierRunIsRefusedWithoutOverwrite) {
+  const auto out = scratch_dir("earlier_run") / "out";
+  const std::string scene = fmt::format("'{}/heater_exponential_ramp.toml'", CASES_DIR);
+  ASSERT_EQ(run_boilcht(fmt::format("run {} --quiet --out '{}'", scene, out.string())).status, 0);
+  const std::string before = read_text(out / "timeseries.csv");
+  const auto again = run_boilcht(fmt::format("run {} --quiet --out '{}' --set run.end_time_s=5e-3", scene, out.string()));
+  EXPECT_EQ(again.status, 2) << again.output;
+  for (const char* fragment : {"holds an earlier run", "--overwrite", "timeseries.csv"})
+    EXPECT_NE(again.output.find(fragment), std::string::npos) << fragment << ": " << again.output;
+  EXPECT_EQ(read_text(out / "timeseries.csv"), before) << "the refused run touched the outputs";
+}
+
+// --overwrite clears the earlier outputs: a shorter run leaves only its own frames, every one
+// listed in the .pvd (before, 41 .vtr files stayed on disk with 11 listed).
+TEST(OutputFolder, OverwriteLeavesOnlyTheNewFrames) {
+  const auto out = scratch_dir("overwrite") / "out";
+  const std::string scene = fmt::format("'{}/heater_exponential_ramp.toml'", CASES_DIR);
+  ASSERT_EQ(run_boilcht(fmt::format("run {} --quiet --out '{}'", scene, out.string())).status, 0);
+  boilcht::testing::write_text(out / "notes.txt", "the user's own file");
+  const auto r = run_boilcht(fmt::format("run {} --quiet --overwrite --out '{}' --set run.end_time_s=5e-3", scene,
+                                         out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  long frames = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out / "heater")) frames += entry.path().extension() == ".vtr";
+  EXPECT_EQ(frames, 11);
+  const std::string pvd = read_text(out / "heater.pvd");
+  long listed = 0;
+  for (auto at = pvd.find("<DataSet"); at != std::string::npos; at = pvd.find("<DataSet", at + 1)) ++listed;
+  EXPECT_EQ(listed, 11);
+  EXPECT_EQ(read_text(out / "notes.txt"), "the user's own file");
+}
+
+}  // namespace
