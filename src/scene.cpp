@@ -212,7 +212,8 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   if (scene.physics.model == FluidModel::mps) {
     bool bottom_coupled = false;
     const SceneTable fluid = root.table("fluid");
-    scene.fluid = read_fluid(fluid, scene.physics.heater, bottom_coupled);
+    scene.fluid = read_fluid(fluid, scene.heater ? std::optional<double>(scene.heater->width_m) : std::nullopt,
+                             bottom_coupled);
     scene.fluid_dt_floor_ratio =
         fluid.table("time_step").real("min_ratio", scene.fluid_dt_floor_ratio, Range{0.0, 1.0, true, true});
     if (scene.heater) {

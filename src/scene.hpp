@@ -53,9 +53,9 @@ struct Scene {
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
 
 class SceneTable;
-// [fluid] and [coupling] (scene_fluid.cpp). bottom_coupled: the fluid's bottom wall is the
-// heater's wetted face.
-fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bottom_coupled);
+// [fluid] and [coupling] (scene_fluid.cpp). heater_width_m: the heater's, when there is one (the
+// coupled fluid's default width). bottom_coupled: the fluid's bottom wall is the heater's wetted face.
+fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_width_m, bool& bottom_coupled);
 CouplingConfig read_coupling(const SceneTable& t);
 // [boiling_curve] (scene_boiling_curve.cpp), for the heater it stands on.
 coupling::BoilingCurveConfig read_boiling_curve(const SceneTable& t, const heater::HeaterConfig& heater);

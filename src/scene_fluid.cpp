@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <numbers>
 
 #include "errors.hpp"
@@ -15,12 +17,17 @@ namespace boilcht {
 
 namespace {
 
-fluid::Rect read_rect(const SceneTable& t) {
+// A rectangle; an edge left out takes its value in `fallback` (NaN there: the edge is required).
+// A block without edges is the whole domain; a coupled domain without x edges spans the heater.
+fluid::Rect read_rect(const SceneTable& t, const fluid::Rect& fallback) {
+  const auto edge = [&](const char* key, double v) {
+    return std::isnan(v) ? t.real(key, Range{}) : t.real(key, v, Range{});
+  };
   fluid::Rect r;
-  r.x_min = t.real("x_min_m", Range{});
-  r.x_max = t.real("x_max_m", Range{});
-  r.y_min = t.real("y_min_m", Range{});
-  r.y_max = t.real("y_max_m", Range{});
+  r.x_min = edge("x_min_m", fallback.x_min);
+  r.x_max = edge("x_max_m", fallback.x_max);
+  r.y_min = edge("y_min_m", fallback.y_min);
+  r.y_max = edge("y_max_m", fallback.y_max);
   if (!(r.x_max > r.x_min)) t.fail("x_max_m", fmt::format("must exceed x_min_m = {}", r.x_min));
   if (!(r.y_max > r.y_min)) t.fail("y_max_m", fmt::format("must exceed y_min_m = {}", r.y_min));
   return r;
@@ -67,7 +74,8 @@ bool read_side(const SceneTable& t, fluid::WallSide& side, const std::string& fa
 
 }  // namespace
 
-fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bottom_coupled) {
+fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_width_m, bool& bottom_coupled) {
+  const bool heater_present = heater_width_m.has_value();
   fluid::FluidConfig f;
   const fluid::FluidConfig defaults;
   f.spacing_m = t.real("spacing_m", Range::positive());
@@ -98,7 +106,11 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.gravity_y_m_s2 = t.real("gravity_y_m_s2", defaults.gravity_y_m_s2, Range{});
 
   const SceneTable domain = t.table("domain");
-  f.domain = read_rect(domain);
+  // Coupled: the fluid spans the heater's wetted face, x from 0 to heater.width_m, unless the
+  // scene says otherwise (and then it must agree: check_heater_meets_fluid). Its heights are the
+  // scene's own.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  f.domain = read_rect(domain, heater_width_m ? fluid::Rect{0.0, 0.0, *heater_width_m, nan} : fluid::Rect{nan, nan, nan, nan});
   if (f.periodic_x) {
     const double cells = (f.domain.x_max - f.domain.x_min) / f.spacing_m;
     if (std::abs(cells - std::round(cells)) > 1e-9 * cells) {
@@ -147,7 +159,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       if (block.centre_y_m < d.y_min || block.centre_y_m > d.y_max)
         b.fail("centre_y_m", "the circle's centre must lie inside [fluid.domain]");
     } else {
-      block.region = read_rect(b);
+      block.region = read_rect(b, d);  // an edge left out is the domain's
       // Blame the edge that leaves the domain, with both numbers.
       const fluid::Rect& r = block.region;
       const auto outside = [&](const char* key, double v, double edge, const char* side) {

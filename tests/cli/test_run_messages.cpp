@@ -95,3 +95,23 @@ TEST(OutputFolder, OverwriteLeavesOnlyTheNewFrames) {
 }
 
 }  // namespace
+
+namespace {
+
+// Coarsening a coupled scene is one change on the heater: the fluid's width follows it. (Before,
+// `--set fluid.spacing_m=1e-5` passed check and failed in run; it needed three keys changed.)
+TEST(DerivedKeys, CoarsenedCoupledSceneChecksAndRuns) {
+  const auto out = boilcht::testing::scratch_dir("coarsened") / "out";
+  const std::string sets = "--set heater.width_m=1e-4 --set heater.cells_x=20 --set fluid.spacing_m=1e-5";
+  const auto c = boilcht::testing::run_boilcht(fmt::format("check '{}/conjugate_contact.toml' {}", CASES_DIR, sets));
+  ASSERT_EQ(c.status, 0) << c.output;
+  const auto r = boilcht::testing::run_boilcht(fmt::format(
+      "run '{}/conjugate_contact.toml' {} --quiet --out '{}' --set run.end_time_s=1e-4 --set run.output_interval_s=1e-4",
+      CASES_DIR, sets, out.string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  const auto csv = boilcht::testing::read_timeseries(out / "timeseries.csv");
+  // 10 x 40 particles of 10 um in a 100 um x 400 um column.
+  EXPECT_EQ(csv.column("fluid_particles").back(), 400.0);
+}
+
+}  // namespace

@@ -238,3 +238,37 @@ TEST(SceneMapping, HeaterKeysReachHeaterConfig) {
 }
 
 }  // namespace
+
+namespace {
+
+// Keys that must agree are derived: a coupled fluid spans the heater's wetted face unless the
+// scene sets its x edges, and a rectangular block without edges is the whole domain, so
+// coarsening a coupled scene is one --set on the heater (conjugate_contact.toml sets neither).
+TEST(SceneMapping, CoupledFluidWidthFollowsTheHeater) {
+  const boilcht::Scene s = boilcht::load_scene(std::string(CASES_DIR) + "/conjugate_contact.toml",
+                                               {"heater.width_m=1e-4", "heater.cells_x=20", "fluid.spacing_m=1e-5"});
+  ASSERT_TRUE(s.fluid.has_value());
+  const boilcht::fluid::Rect& d = s.fluid->domain;
+  EXPECT_EQ(d.x_min, 0.0);
+  EXPECT_EQ(d.x_max, 1e-4);
+  EXPECT_EQ(d.y_min, 0.0);
+  EXPECT_EQ(d.y_max, 4e-4);
+  const boilcht::fluid::Rect& b = s.fluid->blocks.at(0).region;
+  EXPECT_EQ(b.x_min, d.x_min);
+  EXPECT_EQ(b.x_max, d.x_max);
+  EXPECT_EQ(b.y_min, d.y_min);
+  EXPECT_EQ(b.y_max, d.y_max);
+  // The resolved scene writes the derived values out.
+  EXPECT_EQ(s.resolved["fluid"]["domain"]["x_max_m"].value<double>(), 1e-4);
+  EXPECT_EQ(s.resolved["fluid"]["blocks"][0]["x_max_m"].value<double>(), 1e-4);
+}
+
+// A block's edge that is given still wins over the domain's.
+TEST(SceneMapping, BlockEdgeGivenOverridesTheDomain) {
+  const boilcht::Scene s =
+      boilcht::load_scene(std::string(CASES_DIR) + "/conjugate_contact.toml", {"fluid.blocks[0].y_max_m=2e-4"});
+  EXPECT_EQ(s.fluid->blocks.at(0).region.y_max, 2e-4);
+  EXPECT_EQ(s.fluid->blocks.at(0).region.x_max, 5e-5);
+}
+
+}  // namespace
