@@ -4,9 +4,10 @@
 #include <string>
 
 #include "scene.hpp"
+#include "simulation.hpp"
 
 namespace boilcht {
 
-std::string cost_estimate(const Scene& scene);
+std::string cost_estimate(const Scene& scene, const ModuleFacts& facts);
 
 }  // namespace boilcht

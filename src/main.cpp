@@ -75,10 +75,10 @@ int main(int argc, char** argv) {
     if (plot->parsed()) return plot_run(plot_dir);
     const Scene scene = load_scene(scene_file, overrides);
     if (check->parsed()) {
-      check_modules(scene);
+      const ModuleFacts facts = check_modules(scene);
       std::cout << "# boilcht " << BOILCHT_VERSION << ": " << scene_file << " resolved\n"
                 << scene.resolved << "\n\n"
-                << cost_estimate(scene);
+                << cost_estimate(scene, facts);
       return exit_ok;
     }
     RunOptions options;

@@ -120,6 +120,16 @@ class Run {
     }
   }
 
+  ModuleFacts facts() const {
+    ModuleFacts f;
+    if (fluid_) {
+      f.fluid_particles = fluid_->fluid_particle_count();
+      f.all_particles = fluid_->particles().size();
+      f.fluid_first_dt_s = fluid_->max_dt();
+    }
+    return f;
+  }
+
   void execute() {
     const auto wall_start = std::chrono::steady_clock::now();
     output::prepare_output_folder(options_.out_dir, options_.overwrite);
@@ -526,9 +536,10 @@ void run_simulation(const Scene& scene, const RunOptions& options) {
   run.execute();
 }
 
-void check_modules(const Scene& scene) {
+ModuleFacts check_modules(const Scene& scene) {
   const RunOptions options;  // nothing is written: the run log is only kept in memory until execute()
   const Run run(scene, options);
+  return run.facts();
 }
 
 }  // namespace boilcht

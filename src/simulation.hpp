@@ -20,8 +20,15 @@ struct RunOptions {
 // Throws InputError (before any computation) or RunFailure (exit 3; outputs so far stay valid).
 void run_simulation(const Scene& scene, const RunOptions& options);
 
+// What the built modules know before the first step (for `check`'s cost estimate).
+struct ModuleFacts {
+  std::size_t fluid_particles = 0;  // kind fluid
+  std::size_t all_particles = 0;    // with the wall and dummy layers
+  double fluid_first_dt_s = 0.0;    // the fluid's stable step at t = 0 (every limit but the flow's CFL)
+};
+
 // Builds every module the scene switches on, as `run` does before it computes, and nothing else:
 // `check` refuses what `run` would. Throws InputError.
-void check_modules(const Scene& scene);
+ModuleFacts check_modules(const Scene& scene);
 
 }  // namespace boilcht
