@@ -79,7 +79,7 @@ def main(run_dir):
 
     if has(data, "heater_T_max_K"):
         fig, left = plt.subplots(figsize=(7, 4.5))
-        left.plot(t, data["power_density_W_m3"], color="tab:red")
+        left.plot(t, data["power_density_W_m3"], color="tab:red", linestyle="--", label=label("power_density_W_m3"))
         left.set_xlabel(label("time_s"))
         left.set_ylabel(label("power_density_W_m3"), color="tab:red")
         right = left.twinx()

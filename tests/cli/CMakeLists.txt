@@ -1,11 +1,12 @@
 # Command-line behaviour: bad input exits 2 naming the key; outputs read back as documented.
 add_executable(test_cli_input test_bad_input.cpp test_boiling_curve_cli.cpp test_resolved_scene.cpp
                test_collapsing_step.cpp test_plot.cpp test_run_messages.cpp
-               test_laplace_jump_summary.cpp test_cost_estimate.cpp)
+               test_laplace_jump_summary.cpp test_cost_estimate.cpp test_readme.cpp)
 target_link_libraries(test_cli_input PRIVATE GTest::gtest_main fmt::fmt)
 target_include_directories(test_cli_input PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_cli_input PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
-                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases" CLI_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases" CLI_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                           README_PATH="${PROJECT_SOURCE_DIR}/README.md")
 boilcht_warnings(test_cli_input)
 add_dependencies(test_cli_input boilcht)
 gtest_discover_tests(test_cli_input TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
