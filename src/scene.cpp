@@ -104,14 +104,20 @@ heater::PowerConfig read_power(const SceneTable& t, const RunConfig& run) {
   return p;
 }
 
-heater::HeaterConfig read_heater(const SceneTable& t, const RunConfig& run, bool fluid_present) {
+heater::HeaterConfig read_heater(const SceneTable& t, const RunConfig& run, bool fluid_present,
+                                 std::vector<double>& layer_melting_K) {
   heater::HeaterConfig h;
   h.width_m = t.real("width_m", Range::positive());
   h.cells_x = static_cast<int>(t.integer("cells_x", 1, Range::between(1, 100000)));
   h.initial_temperature_K = t.real("initial_temperature_K", 300.0, Range::positive());
   const auto layers = t.array_of_tables("layers");
   if (layers.empty()) t.fail("layers", "at least one [[heater.layers]] is required");
-  for (std::size_t i = 0; i < layers.size(); ++i) h.layers.push_back(read_layer(layers[i], i, h.initial_temperature_K));
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    h.layers.push_back(read_layer(layers[i], i, h.initial_temperature_K));
+    layer_melting_K.push_back(layers[i]
+                                  .optional_real("melting_temperature_K", Range::positive())
+                                  .value_or(std::numeric_limits<double>::quiet_NaN()));
+  }
   h.power = read_power(t.table("power"), run);
   const bool any_heated = std::any_of(h.layers.begin(), h.layers.end(), [](const auto& l) { return l.heated; });
   const bool any_power = h.power.shape != PowerShape::constant || h.power.power_density_W_m3 > 0.0;
@@ -188,7 +194,7 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   }
   if (scene.physics.heater) {
     const SceneTable heater = root.table("heater");
-    scene.heater = read_heater(heater, scene.run, scene.physics.model != FluidModel::none);
+    scene.heater = read_heater(heater, scene.run, scene.physics.model != FluidModel::none, scene.layer_melting_K);
     // 0: no melting point (as max_step_s = 0 is no limit); a resolved scene must load again.
     const double melting = heater.real("melting_temperature_K", 0.0, Range::non_negative());
     if (melting > 0.0 && melting <= scene.heater->initial_temperature_K) {

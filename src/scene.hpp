@@ -43,6 +43,9 @@ struct Scene {
   std::optional<coupling::BoilingCurveConfig> boiling_curve;  // physics.fluid = "boiling_curve"
   // heater.melting_temperature_K: the run stops (exit 3) when any heater cell reaches it.
   double heater_melting_K = std::numeric_limits<double>::infinity();
+  // [[heater.layers]] melting_temperature_K, per layer (NaN: not given): a warning, not a stop,
+  // when the layer passes it (heater.melting_temperature_K stops the run).
+  std::vector<double> layer_melting_K;
   // fluid.time_step.min_ratio: the run stops (exit 3) when the fluid's stable step falls below
   // this fraction of its first step (a collapsing step would otherwise never reach the end).
   double fluid_dt_floor_ratio = 1e-6;

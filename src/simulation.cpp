@@ -32,6 +32,7 @@
 #include "output/timeseries.hpp"
 #include "progress.hpp"
 #include "run_log.hpp"
+#include "sanity_warnings.hpp"
 
 namespace boilcht {
 
@@ -271,8 +272,11 @@ class Run {
     if (!heater_) results = fmt::format("fluid particles {}, |u| max {:.3e} m/s", fluid_->fluid_particle_count(),
                                         fastest_particle().second);
     if (laplace_jump_) results += ", " + summary_.values_text();
-    fmt::print(stderr, "boilcht: done: {:.3g} s simulated in {:.1f} s wall time, {} steps, {} frames; outputs in {} ({}); {}\n",
-               scene_.run.end_time_s, wall_s, windows_, frames, options_.out_dir.string(), files, results);
+    // Steps: the fluid's (coupling windows with a heater), or CVODE's for a heater without one.
+    const std::string steps = fluid_ ? fmt::format("{} steps", windows_)
+                                     : fmt::format("{} CVODE steps", heater_->statistics().steps);
+    fmt::print(stderr, "boilcht: done: {:.3g} s simulated in {:.1f} s wall time, {}, {} frames; outputs in {} ({}); {}\n",
+               scene_.run.end_time_s, wall_s, steps, frames, options_.out_dir.string(), files, results);
   }
 
   // The fluid's stable step fell below the floor: name the fastest particle, whose CFL limit is
@@ -384,6 +388,8 @@ class Run {
       row.insert(row.end(), more.begin(), more.end());
     }
     series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
+    warn(heater_ ? sanity_.heater(t, *heater_) : std::vector<std::string>{});
+    warn(fluid_ ? sanity_.fluid(t, fluid_->particles()) : std::vector<std::string>{});
     if (heater_) {
       const std::string name = fmt::format("heater/heater_{:06d}.vtr", frame);
       output::write_heater_frame(options_.out_dir / name, *heater_);
@@ -394,6 +400,14 @@ class Run {
       output::write_fluid_frame(options_.out_dir / name, fluid_->particles(),
                                 {fluid_->displacement_x_m(), fluid_->displacement_y_m(), fluid_->courant()});
       fluid_pvd.add_frame(t, name);
+    }
+  }
+
+  // A sanity warning goes to stderr (also with --quiet: it is not progress) and to run.log.
+  void warn(const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings) {
+      fmt::print(stderr, "boilcht: warning: {}\n", w);
+      log_.line("WARNING: " + w);
     }
   }
 
@@ -488,6 +502,7 @@ class Run {
   std::optional<heater::HeaterSolver> heater_;
   std::optional<BoilingCurveRun> wall_model_;   // physics.fluid = "boiling_curve" (refers to heater_)
   std::optional<fluid::FluidSolver> fluid_;
+  SanityWarnings sanity_{scene_.layer_melting_K};
   std::optional<LaplaceJump> laplace_jump_;     // a resting vapour disc: its jump against σ/R
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;

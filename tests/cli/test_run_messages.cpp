@@ -28,7 +28,7 @@ TEST(RunMessages, SummaryLineOffATerminal) {
   ASSERT_EQ(r.status, 0) << r.output;
   // One line, naming the wall time, steps, frames (41 rows: 0 to 20 ms every 0.5 ms), the folder
   // and the headline result.
-  const std::regex line("boilcht: done: 0.02 s simulated in [0-9.]+ s wall time, [0-9]+ steps, 41 frames; outputs in "
+  const std::regex line("boilcht: done: 0.02 s simulated in [0-9.]+ s wall time, [0-9]+ CVODE steps, 41 frames; outputs in "
                         "[^ ]+ \\(timeseries.csv, heater.pvd\\); heater_T_max_K [0-9.]+\n");
   EXPECT_TRUE(std::regex_match(r.output, line)) << r.output;
   EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
@@ -60,6 +60,42 @@ TEST(RunMessages, QuietRunPrintsNothing) {
   const auto r = run_boilcht(fmt::format("run '{}/heater_step_power.toml' --quiet --out '{}'", CASES_DIR, out.string()));
   EXPECT_EQ(r.status, 0);
   EXPECT_TRUE(r.output.empty()) << r.output;
+}
+
+// Sanity warnings (not errors): the run goes on to exit 0, and says so on stderr and in run.log.
+// The default scene's film peaks at 443.7 K; a melting point of 400 K given on its layer is
+// passed at 18.5 ms (the first frame above it).
+TEST(SanityWarnings, LayerAboveItsMeltingTemperature) {
+  const auto out = scratch_dir("melting_warning") / "out";
+  const auto r = run_boilcht(fmt::format("run '{}/heater_exponential_ramp.toml' --quiet --out '{}' "
+                                         "--set 'heater.layers[0].melting_temperature_K=400'",
+                                         CASES_DIR, out.string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::string expected = "heater.layers[0] (\"platinum_film\") is at 406.135 K at t = 0.0185 s, above its "
+                               "melting_temperature_K = 400 K";
+  EXPECT_NE(r.output.find("boilcht: warning: " + expected), std::string::npos) << r.output;
+  EXPECT_NE(read_text(out / "run.log").find("WARNING: " + expected), std::string::npos);
+}
+
+// The shipped default gives platinum's melting point (2041.4 K) and is never near it.
+TEST(SanityWarnings, ShippedDefaultSceneIsQuiet) {
+  const auto out = scratch_dir("quiet_default") / "out";
+  const auto r = run_boilcht(fmt::format("run '{}/heater_exponential_ramp.toml' --out '{}'", CASES_DIR, out.string()));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output.find("boilcht: warning"), std::string::npos) << r.output;
+  EXPECT_NE(read_text(out / "scene.resolved.toml").find("melting_temperature_K = 2041.4"), std::string::npos);
+}
+
+// Steel at 400 K meets water at 300 K: within 1 ms the liquid next to the wall passes
+// saturation (373.124 K), the end of the liquid water table.
+TEST(SanityWarnings, LiquidLeavesItsPropertyTable) {
+  const auto out = scratch_dir("liquid_warning") / "out";
+  const auto r = run_boilcht(fmt::format("run '{}/conjugate_contact.toml' --quiet --out '{}' --set run.end_time_s=1e-3",
+                                         CASES_DIR, out.string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("boilcht: warning: liquid particles span 300–"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("outside the liquid water table (280 K to saturation, 373.124 K"), std::string::npos)
+      << r.output;
 }
 
 TEST(OutputFolder, EarlierRunIsRefusedWithoutOverwrite) {
