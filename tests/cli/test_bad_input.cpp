@@ -267,6 +267,10 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.blocks[0].x_max_m", "6e-05 m is right of the domain's 5e-05 m"}},
                       BadSet{"block_below_domain", "fluid.blocks[0].y_min_m=-1e-5",
                              {"fluid.blocks[0].y_min_m", "-1e-05 m is below the domain's 0 m"}},
+                      // Caught only by the solver's own validation: `check` builds the solver as `run` does.
+                      BadSet{"graded_periodic_too_narrow",
+                             "fluid.spacing.kind=\"graded\"' --set 'fluid.spacing.spacing_max_m=2e-5",
+                             {"conjugate_contact.toml", "periodic_x", "coarsest row"}},
                       BadSet{"floor_ratio_zero", "fluid.time_step.min_ratio=0", {"fluid.time_step.min_ratio", "> 0"}},
                       BadSet{"floor_ratio_one", "fluid.time_step.min_ratio=1", {"fluid.time_step.min_ratio", "< 1"}},
                       BadSet{"circle_centre_outside",
