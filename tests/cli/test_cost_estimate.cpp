@@ -51,13 +51,6 @@ double estimated(const std::string& check_output, const std::string& steps_of) {
   return std::stod(m[1]);
 }
 
-std::vector<std::string> shipped_scenes() {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(CASES_DIR))
-    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 class CostEstimate : public ::testing::TestWithParam<std::string> {};
 
@@ -75,7 +68,7 @@ TEST_P(CostEstimate, StepsWithinTwiceTheRun) {
   EXPECT_NE(r.output.find("wall time: about"), std::string::npos) << r.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, CostEstimate, ::testing::ValuesIn(shipped_scenes()),
+INSTANTIATE_TEST_SUITE_P(Cases, CostEstimate, ::testing::ValuesIn(boilcht::testing::shipped_scenes()),
                          [](const auto& p) { return p.param; });
 
 // The table is what the code does: the dam break (2 s) rerun takes the steps recorded.

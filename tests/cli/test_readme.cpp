@@ -13,14 +13,12 @@
 
 #include <fmt/format.h>
 
+#include "cli_harness.hpp"
+
 namespace {
 
-std::string read_text(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using boilcht::testing::read_text;
+
 
 std::map<std::string, double> measured_wall_s() {
   std::map<std::string, double> out;

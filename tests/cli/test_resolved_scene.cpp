@@ -12,24 +12,12 @@ namespace {
 
 using boilcht::testing::run_boilcht;
 using boilcht::testing::scratch_dir;
+using boilcht::testing::read_text;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The resolved text without its first line (a comment naming the file it came from).
 std::string body(const std::string& text) { return text.substr(text.find('\n') + 1); }
 
-std::vector<std::string> shipped_scenes() {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(CASES_DIR))
-    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 class ResolvedScene : public ::testing::TestWithParam<std::string> {};
 
@@ -50,7 +38,7 @@ TEST_P(ResolvedScene, RunsAgainToTheSameResult) {
             body(read_text(dir / "first" / "scene.resolved.toml")));
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, ResolvedScene, ::testing::ValuesIn(shipped_scenes()),
+INSTANTIATE_TEST_SUITE_P(Cases, ResolvedScene, ::testing::ValuesIn(boilcht::testing::shipped_scenes()),
                          [](const auto& p) { return p.param; });
 
 }  // namespace

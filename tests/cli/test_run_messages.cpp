@@ -14,13 +14,8 @@ namespace {
 
 using boilcht::testing::run_boilcht;
 using boilcht::testing::scratch_dir;
+using boilcht::testing::read_text;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(RunMessages, SummaryLineOffATerminal) {
   const auto out = scratch_dir("summary_line") / "out";
