@@ -1,31 +1,32 @@
-# boilcht fluid: the MPS-MAFL particle fluid. MPS core (particles, neighbour search, operators,
-# pressure, walls, free surface, liquid conduction), graded layouts, the re-configuration and MAFL
-# convection phases, and the liquid–vapour interface. Depends on no other boilcht module.
+# boilcht fluid: the MPS-MAFL particle fluid. Depends on no other boilcht module.
+# fluid/src in folders by what the seed's step is made of: particles and operators, the Lagrangian
+# phase, the liquid–vapour interface, the ALE phases (re-configuration, MAFL convection, point
+# population), water properties; the solver (fluid_solver*.cpp and its checks) calls them in order.
 add_library(boilcht_fluid
   src/properties/water_properties.cpp
-  src/setup.cpp
-  src/spacing_field.cpp
-  src/neighbour_search.cpp
-  src/operators.cpp
-  src/surface_tension.cpp
-  src/pressure_poisson.cpp
-  src/pressure_solver_hypre.cpp
-  src/mafl_convection.cpp
-  src/reconfiguration.cpp
-  src/convection_phase.cpp
-  src/point_population.cpp
+  src/particles/setup.cpp
+  src/particles/spacing_field.cpp
+  src/particles/neighbour_search.cpp
+  src/particles/operators.cpp
+  src/particles/number_density.cpp
+  src/lagrangian/viscous_prediction.cpp
+  src/lagrangian/pressure_poisson.cpp
+  src/lagrangian/pressure_solver_hypre.cpp
+  src/lagrangian/pressure_equation.cpp
+  src/lagrangian/pressure_correction.cpp
+  src/lagrangian/free_surface.cpp
+  src/lagrangian/collisions.cpp
+  src/lagrangian/conduction.cpp
+  src/interface/interface_particles.cpp
+  src/interface/capillary_jump.cpp
+  src/interface/surface_tension.cpp
+  src/ale/ale_phases.cpp
+  src/ale/reconfiguration.cpp
+  src/ale/convection_phase.cpp
+  src/ale/mafl_convection.cpp
+  src/ale/point_population.cpp
   src/fluid_solver.cpp
   src/neighbour_update.cpp
-  src/number_density.cpp
-  src/free_surface.cpp
-  src/interface_particles.cpp
-  src/capillary_jump.cpp
-  src/conduction.cpp
-  src/viscous_prediction.cpp
-  src/pressure_equation.cpp
-  src/pressure_correction.cpp
-  src/collisions.cpp
-  src/ale_phases.cpp
   src/state_check.cpp
   src/time_step_limits.cpp)
 add_library(boilcht::fluid ALIAS boilcht_fluid)

@@ -13,15 +13,15 @@
 
 #include <Eigen/Sparse>
 
-#include "ale_motion.hpp"
+#include "ale/ale_motion.hpp"
 #include "boilcht/fluid/fluid.hpp"
-#include "kernel.hpp"
-#include "neighbour_search.hpp"
-#include "operators.hpp"
-#include "point_population.hpp"
-#include "pressure_poisson.hpp"
-#include "setup.hpp"
-#include "surface_tension.hpp"
+#include "particles/kernel.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/operators.hpp"
+#include "ale/point_population.hpp"
+#include "lagrangian/pressure_poisson.hpp"
+#include "particles/setup.hpp"
+#include "interface/surface_tension.hpp"
 
 namespace boilcht::fluid {
 

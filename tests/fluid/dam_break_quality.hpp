@@ -23,8 +23,8 @@
 
 #include "boilcht/fluid/fluid.hpp"
 #include "dam_break_front.hpp"
-#include "kernel.hpp"
-#include "neighbour_search.hpp"
+#include "particles/kernel.hpp"
+#include "particles/neighbour_search.hpp"
 
 namespace boilcht::fluid::testing {
 

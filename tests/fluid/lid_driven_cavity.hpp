@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "neighbour_search.hpp"
-#include "operators.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/operators.hpp"
 
 namespace boilcht::fluid::testing {
 

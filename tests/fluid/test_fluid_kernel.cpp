@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "kernel.hpp"
-#include "operators.hpp"
+#include "particles/kernel.hpp"
+#include "particles/operators.hpp"
 
 using namespace boilcht::fluid;
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <random>
 
-#include "neighbour_search.hpp"
+#include "particles/neighbour_search.hpp"
 
 using namespace boilcht::fluid;
 

@@ -12,10 +12,10 @@
 #include <cstdio>
 #include <random>
 
-#include "kernel.hpp"
-#include "neighbour_search.hpp"
-#include "operators.hpp"
-#include "spacing_field.hpp"
+#include "particles/kernel.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/operators.hpp"
+#include "particles/spacing_field.hpp"
 
 using namespace boilcht::fluid;
 

@@ -11,9 +11,9 @@
 #include "boilcht/fluid/fluid.hpp"
 #include "two_phase_blocks.hpp"
 #include "periodic_channel.hpp"
-#include "pressure_poisson.hpp"
-#include "setup.hpp"
-#include "surface_tension.hpp"
+#include "lagrangian/pressure_poisson.hpp"
+#include "particles/setup.hpp"
+#include "interface/surface_tension.hpp"
 
 using namespace boilcht::fluid;
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "mafl_convection.hpp"
+#include "ale/mafl_convection.hpp"
 
 using namespace boilcht::fluid;
 

@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "neighbour_search.hpp"
-#include "point_population.hpp"
+#include "particles/neighbour_search.hpp"
+#include "ale/point_population.hpp"
 
 using namespace boilcht::fluid;
 

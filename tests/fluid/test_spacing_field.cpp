@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "spacing_field.hpp"
+#include "particles/spacing_field.hpp"
 
 using namespace boilcht::fluid;
 

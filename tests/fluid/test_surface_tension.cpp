@@ -15,9 +15,9 @@
 #include <cstdio>
 #include <numbers>
 
-#include "kernel.hpp"
-#include "neighbour_search.hpp"
-#include "surface_tension.hpp"
+#include "particles/kernel.hpp"
+#include "particles/neighbour_search.hpp"
+#include "interface/surface_tension.hpp"
 
 using namespace boilcht::fluid;
 

@@ -19,8 +19,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "kernel.hpp"
-#include "operators.hpp"
+#include "particles/kernel.hpp"
+#include "particles/operators.hpp"
 
 using namespace boilcht::fluid;
 

@@ -1,5 +1,5 @@
 // MPS-MAFL convection phase; see mafl_convection.hpp for the scheme.
-#include "mafl_convection.hpp"
+#include "ale/mafl_convection.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

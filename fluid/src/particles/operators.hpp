@@ -27,8 +27,8 @@
 #include <span>
 #include <type_traits>
 
-#include "kernel.hpp"
-#include "neighbour_search.hpp"
+#include "particles/kernel.hpp"
+#include "particles/neighbour_search.hpp"
 
 namespace boilcht::fluid {
 

@@ -39,7 +39,7 @@
 #include <utility>
 #include <vector>
 
-#include "operators.hpp"
+#include "particles/operators.hpp"
 
 namespace boilcht::fluid {
 

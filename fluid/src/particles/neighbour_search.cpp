@@ -1,4 +1,4 @@
-#include "neighbour_search.hpp"
+#include "particles/neighbour_search.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "pressure_poisson.hpp"
+#include "lagrangian/pressure_poisson.hpp"
 
 namespace boilcht::fluid {
 namespace {

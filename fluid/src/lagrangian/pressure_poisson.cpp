@@ -1,4 +1,4 @@
-#include "pressure_poisson.hpp"
+#include "lagrangian/pressure_poisson.hpp"
 
 #include <Eigen/CholmodSupport>
 

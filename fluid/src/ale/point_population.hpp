@@ -61,7 +61,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "neighbour_search.hpp"
+#include "particles/neighbour_search.hpp"
 
 namespace boilcht::fluid {
 

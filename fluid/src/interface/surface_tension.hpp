@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "boilcht/fluid/particles.hpp"
-#include "operators.hpp"
+#include "particles/operators.hpp"
 
 namespace boilcht::fluid {
 

@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ale_motion.hpp"
-#include "point_population.hpp"
+#include "ale/ale_motion.hpp"
+#include "ale/point_population.hpp"
 
 namespace boilcht::fluid {
 

@@ -1,4 +1,4 @@
-#include "surface_tension.hpp"
+#include "interface/surface_tension.hpp"
 
 #include <algorithm>
 #include <cmath>

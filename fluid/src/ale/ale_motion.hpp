@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "mafl_convection.hpp"
-#include "neighbour_search.hpp"
-#include "operators.hpp"
+#include "ale/mafl_convection.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/operators.hpp"
 
 namespace boilcht::fluid {
 

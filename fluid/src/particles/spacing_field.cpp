@@ -1,5 +1,5 @@
 // Graded target spacing and initial particle layout (spacing_field.hpp).
-#include "spacing_field.hpp"
+#include "particles/spacing_field.hpp"
 
 #include <algorithm>
 #include <cmath>

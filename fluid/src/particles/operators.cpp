@@ -1,4 +1,4 @@
-#include "operators.hpp"
+#include "particles/operators.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "setup.hpp"
+#include "particles/setup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "kernel.hpp"
-#include "spacing_field.hpp"
+#include "particles/kernel.hpp"
+#include "particles/spacing_field.hpp"
 
 namespace boilcht::fluid {
 

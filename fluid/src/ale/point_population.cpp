@@ -1,13 +1,13 @@
 // Point insertion (split) and merging of the re-configuration phase (point_population.hpp,
 // method.md §3 step R).
-#include "point_population.hpp"
+#include "ale/point_population.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "spacing_field.hpp"
+#include "particles/spacing_field.hpp"
 
 namespace boilcht::fluid {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "ale_motion.hpp"
+#include "ale/ale_motion.hpp"
 
 namespace boilcht::fluid {
 
