@@ -11,6 +11,8 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <type_traits>
+
 #include "vtk_xml_file.hpp"
 
 namespace boilcht::output {
@@ -61,16 +63,15 @@ void write_fluid_frame(const std::filesystem::path& file, const fluid::ParticleS
   poly->SetPoints(points);
   poly->SetVerts(vertices);
   poly->GetPointData()->AddArray(velocity);
-  add_array<vtkDoubleArray>(poly, "pressure_Pa", p.pressure);
-  add_array<vtkDoubleArray>(poly, "temperature_K", p.temperature);
-  add_array<vtkIntArray>(poly, "kind", p.kind);
-  add_array<vtkIntArray>(poly, "phase", p.phase);
-  add_array<vtkDoubleArray>(poly, "density_kg_m3", p.density);
-  add_array<vtkDoubleArray>(poly, "spacing_m", p.spacing);
-  add_array<vtkDoubleArray>(poly, "number_density", p.number_density);
-  add_array<vtkIntArray>(poly, "free_surface", p.free_surface);
-  add_array<vtkIntArray>(poly, "interface", p.interface);
-  add_array<vtkDoubleArray>(poly, "curvature_1_m", p.curvature);
+  // Every field the particle registry marks for frames, under its own name (interface.md).
+  p.for_each_field([&](const fluid::FieldInfo& f, const auto& values) {
+    if (!f.in_frames) return;
+    using T = typename std::decay_t<decltype(values)>::value_type;
+    if constexpr (std::is_floating_point_v<T>)
+      add_array<vtkDoubleArray>(poly, f.name, values);
+    else
+      add_array<vtkIntArray>(poly, f.name, values);
+  });
   poly->GetPointData()->AddArray(displacement);
   poly->GetPointData()->AddArray(courant);
 

@@ -19,7 +19,7 @@ namespace {
 constexpr double kDr = 1.0e-3;     // target spacing, m
 constexpr double kConserved = 1e-12;  // relative tolerance of every conserved total
 
-// Mass, momentum, heat and the first moment of the fluid points (m_i = ρ_i Δr_i²).
+// Mass, momentum, heat and the first moment of the fluid points (m_i, the particles' own mass).
 struct Totals {
   double mass = 0.0, px = 0.0, py = 0.0, heat = 0.0, mx = 0.0, my = 0.0;
   std::size_t count = 0;
@@ -28,7 +28,7 @@ Totals totals(const ParticleSet& ps) {
   Totals t;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    const double m = ps.density[i] * ps.spacing[i] * ps.spacing[i];
+    const double m = ps.mass[i];
     t.mass += m;
     t.px += m * ps.u[i];
     t.py += m * ps.v[i];
@@ -99,13 +99,9 @@ ParticleSet lattice(const FluidConfig& c) {
       ps.v[k] = 0.1 * std::cos(0.4 * i - 0.9 * j);
       ps.temperature[k] = 293.15 + 5.0 * std::sin(0.5 * i * j);
       ps.pressure[k] = 10.0 * j;
-      ps.density[k] = c.liquid.density_kg_m3;
-      ps.specific_heat[k] = c.liquid.specific_heat_J_kgK;
-      ps.viscosity[k] = c.liquid.viscosity_Pa_s;
-      ps.conductivity[k] = c.liquid.conductivity_W_mK;
-      ps.sound_speed[k] = c.liquid.sound_speed_m_s;
       ps.spacing[k] = kDr;
       ps.effective_radius[k] = c.re_laplacian * kDr;
+      ps.set_phase(k, Phase::liquid, c.liquid);
       ps.free_surface[k] = (i == 0 || j == 0 || i == 11 || j == 11) ? 1 : 0;
     }
   return ps;
@@ -179,8 +175,8 @@ TEST(PointPopulation, ClosePairMergesConservingMassMomentumAndHeat) {
   ParticleSet ps = lattice(c);
   const std::size_t k = ps.size(), near = site(5, 5);
   ps.resize(k + 1);
-  for (auto* f : {&ps.density, &ps.specific_heat, &ps.viscosity, &ps.conductivity, &ps.sound_speed, &ps.spacing,
-                  &ps.effective_radius})
+  for (auto* f : {&ps.density, &ps.mass, &ps.specific_heat, &ps.viscosity, &ps.conductivity, &ps.sound_speed,
+                  &ps.spacing, &ps.effective_radius})
     (*f)[k] = (*f)[near];
   ps.x[k] = ps.x[near] + 0.3 * kDr;
   ps.y[k] = ps.y[near];

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 #include "particles/spacing_field.hpp"
 
@@ -230,10 +231,8 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
     choice_.resize(n);
     used_.resize(n);
     dead_.resize(n);
-    new_index_.resize(n);
     merges_.reserve(n);
     splits_.reserve(n);
-    written_.reserve(n);
     appended_.reserve(n);
     origin_.reserve(2 * n);
   }
@@ -245,67 +244,53 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
   find_splits(ps, nl, per);
   if (merges_.empty() && splits_.empty()) return {};
 
-  // New states from the old arrays (point_population.hpp for the conservation rules).
-  written_.clear();
+  // New states, written in place before the re-indexing (point_population.hpp for the
+  // conservation rules): a merge's survivor a from a and b (no point is in two merges, and none is
+  // both merged and split); a split's first child in the parent's place, the second appended. The
+  // fields with a rule of the registry (ParticleSet::for_each_field) are blended by it.
   appended_.clear();
   for (const Merge& m : merges_) {
     const std::size_t a = m.a, b = m.b;  // a < b: a survives
     const double ma = ps.mass[a], mb = ps.mass[b];
     const double mc = ma + mb, wb = mb / mc, wa = ma / mc;
-    const double ea = ma * ps.specific_heat[a] * ps.temperature[a];
-    const double eb = mb * ps.specific_heat[b] * ps.temperature[b];
-    NewPoint c{a,
-               per.wrap(ps.x[a] + wb * per.dx(ps.x[a], ps.x[b])),
-               ps.y[a] + wb * (ps.y[b] - ps.y[a]),
-               wa * ps.u[a] + wb * ps.u[b],
-               wa * ps.v[a] + wb * ps.v[b],
-               (ea + eb) / (mc * ps.specific_heat[a]),
-               wa * ps.pressure[a] + wb * ps.pressure[b],
-               std::sqrt(mc / ps.density[a]),
-               mc,
-               wa * ps.curvature[a] + wb * ps.curvature[b],
-               static_cast<std::uint8_t>(ps.free_surface[a] | ps.free_surface[b]),
-               static_cast<std::uint8_t>(ps.interface[a] | ps.interface[b])};
-    written_.push_back(c);
+    const double heat = ma * ps.specific_heat[a] * ps.temperature[a] + mb * ps.specific_heat[b] * ps.temperature[b];
+    ps.for_each_field([&](const FieldInfo& f, auto& values) {
+      using T = typename std::decay_t<decltype(values)>::value_type;
+      if constexpr (std::is_floating_point_v<T>) {
+        if (f.blend == Blend::mass_mean) values[a] = wa * values[a] + wb * values[b];
+      } else if constexpr (std::is_same_v<T, std::uint8_t>) {
+        if (f.blend == Blend::either) values[a] = static_cast<std::uint8_t>(values[a] | values[b]);
+      }
+    });
+    ps.x[a] = per.wrap(ps.x[a] + wb * per.dx(ps.x[a], ps.x[b]));
+    ps.y[a] = ps.y[a] + wb * (ps.y[b] - ps.y[a]);
+    ps.temperature[a] = heat / (mc * ps.specific_heat[a]);
+    ps.spacing[a] = std::sqrt(mc / ps.density[a]);
+    ps.effective_radius[a] = kernel_ratio_ * ps.spacing[a];
+    ps.mass[a] = mc;
     dead_[b] = 1;
   }
-  for (const Split& s : splits_) {
-    const std::size_t i = s.i;
+  for (const Split& sp : splits_) {
+    const std::size_t i = sp.i;
     const double dr = ps.spacing[i] / std::numbers::sqrt2, half = 0.5 * dr;
-    NewPoint a{i, per.wrap(ps.x[i] + half * s.ex), ps.y[i] + half * s.ey, ps.u[i], ps.v[i],
-               ps.temperature[i], ps.pressure[i], dr, 0.5 * ps.mass[i], ps.curvature[i], ps.free_surface[i],
-               ps.interface[i]};
-    NewPoint b = a;
-    b.x = per.wrap(ps.x[i] - half * s.ex);
-    b.y = ps.y[i] - half * s.ey;
-    written_.push_back(a);
-    appended_.push_back(b);
+    appended_.push_back({i, per.wrap(ps.x[i] - half * sp.ex), ps.y[i] - half * sp.ey});
+    ps.x[i] = per.wrap(ps.x[i] + half * sp.ex);
+    ps.y[i] = ps.y[i] + half * sp.ey;
+    ps.spacing[i] = dr;
+    ps.effective_radius[i] = kernel_ratio_ * dr;
+    ps.mass[i] = 0.5 * ps.mass[i];
   }
 
-  // Re-index: survivors in order, then the second children.
-  for (std::size_t i = 0; i < n; ++i) {
-    new_index_[i] = origin_.size();
+  // Re-index: survivors in order, then the second children (copies of the first, moved).
+  for (std::size_t i = 0; i < n; ++i)
     if (!dead_[i]) origin_.push_back(i);
-  }
-  for (const NewPoint& p : appended_) origin_.push_back(p.old_index);
+  for (const SecondChild& c : appended_) origin_.push_back(c.parent);
   remap(ps, origin_);
-  auto write = [&](std::size_t k, const NewPoint& p) {
-    ps.x[k] = p.x;
-    ps.y[k] = p.y;
-    ps.u[k] = p.u;
-    ps.v[k] = p.v;
-    ps.temperature[k] = p.temperature;
-    ps.pressure[k] = p.pressure;
-    ps.spacing[k] = p.spacing;
-    ps.mass[k] = p.mass;
-    ps.effective_radius[k] = kernel_ratio_ * p.spacing;
-    ps.curvature[k] = p.curvature;
-    ps.free_surface[k] = p.free_surface;
-    ps.interface[k] = p.interface;
-  };
-  for (const NewPoint& p : written_) write(new_index_[p.old_index], p);
   const std::size_t first_appended = origin_.size() - appended_.size();
-  for (std::size_t s = 0; s < appended_.size(); ++s) write(first_appended + s, appended_[s]);
+  for (std::size_t k = 0; k < appended_.size(); ++k) {
+    ps.x[first_appended + k] = appended_[k].x;
+    ps.y[first_appended + k] = appended_[k].y;
+  }
   return {splits_.size(), merges_.size()};
 }
 

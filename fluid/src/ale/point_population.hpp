@@ -109,11 +109,10 @@ class PointPopulation {
     std::size_t i;
     double ex, ey;   // unit direction from i toward the middle of the widest gap
   };
-  // State written onto a point after the re-indexing.
-  struct NewPoint {
-    std::size_t old_index;  // the point whose other fields it inherits
-    double x, y, u, v, temperature, pressure, spacing, mass, curvature;
-    std::uint8_t free_surface, interface;
+  // The second child of a split: a copy of the first, at its own position.
+  struct SecondChild {
+    std::size_t parent;
+    double x, y;
   };
 
   void find_merges(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per);
@@ -134,8 +133,8 @@ class PointPopulation {
   std::vector<std::uint8_t> used_, dead_;
   std::vector<Merge> merges_;
   std::vector<Split> splits_;
-  std::vector<NewPoint> written_, appended_;
-  std::vector<std::size_t> origin_, new_index_;
+  std::vector<SecondChild> appended_;
+  std::vector<std::size_t> origin_;
 };
 
 }  // namespace boilcht::fluid

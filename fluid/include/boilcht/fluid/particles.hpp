@@ -26,6 +26,23 @@ enum class WallThermal : std::uint8_t { adiabatic = 0, temperature = 1 };
 // Which side of the tank a solid particle belongs to (none for fluid particles).
 enum class Side : std::uint8_t { none = 0, bottom = 1, top = 2, left = 3, right = 4 };
 
+// How the point population (ale/point_population.hpp) gives a field to the point that merges two
+// (a survives, b is absorbed); a split point's two children take every field of their parent but
+// those with their own rule.
+enum class Blend : std::uint8_t {
+  keep_first,  // the survivor's value (properties of the phase, solid data, n_i recomputed anyway)
+  mass_mean,   // (m_a f_a + m_b f_b)/(m_a + m_b): momentum and pressure-like fields
+  either,      // a | b of a flag
+  own_rule,    // position (centre of mass), spacing and mass (Σ m), temperature (Σ m c_p T)
+};
+
+struct FieldInfo {
+  const char* name;   // the frame array's name (interface.md) or the field's, with its unit suffix
+  const char* unit;
+  bool in_frames;     // written as a point array of its own name to every fluid frame
+  Blend blend;
+};
+
 struct ParticleSet {
   std::vector<double> x, y;                  // position, m
   std::vector<double> u, v;                  // velocity, m/s
@@ -59,14 +76,53 @@ struct ParticleSet {
   // Gives particle i the phase and the properties that go with it; its mass becomes ρ Δr_i²
   // (the particle keeps its area). Phase change and set-up call it; nothing else writes phase.
   void set_phase(std::size_t i, Phase phase, const PhaseProperties& properties);
-  // f(array) for every per-particle array above (resize, re-indexing after point insertion and
-  // merging, point_population.hpp): a field added to the set must be listed here.
+  // The one registry of per-particle fields: f(field, array) for every array above, in this order,
+  // with its name, unit and rules (FieldInfo). resize, the point population's re-indexing and
+  // blending, checkpoints and the frame writer all go through it, so a field is added here only.
+  template <class F>
+  void for_each_field(F&& f) {
+    for_each_field_of(*this, f);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    for_each_field_of(*this, f);
+  }
   template <class F>
   void for_each_array(F&& f) {
-    f(x), f(y), f(u), f(v), f(pressure), f(temperature), f(density), f(mass), f(viscosity), f(conductivity);
-    f(specific_heat), f(sound_speed), f(phase), f(kind), f(spacing), f(effective_radius);
-    f(number_density), f(free_surface), f(interface), f(curvature), f(side), f(wall_thermal);
-    f(wall_normal_x), f(wall_normal_y), f(wall_depth), f(wall_u), f(wall_v);
+    for_each_field([&](const FieldInfo&, auto& a) { f(a); });
+  }
+
+ private:
+  template <class Set, class F>
+  static void for_each_field_of(Set& s, F& f) {
+    using B = Blend;
+    f(FieldInfo{"x", "m", false, B::own_rule}, s.x);
+    f(FieldInfo{"y", "m", false, B::own_rule}, s.y);
+    f(FieldInfo{"u", "m/s", false, B::mass_mean}, s.u);  // framed as velocity_m_s
+    f(FieldInfo{"v", "m/s", false, B::mass_mean}, s.v);
+    f(FieldInfo{"pressure_Pa", "Pa", true, B::mass_mean}, s.pressure);
+    f(FieldInfo{"temperature_K", "K", true, B::own_rule}, s.temperature);  // heat-weighted
+    f(FieldInfo{"density_kg_m3", "kg/m^3", true, B::keep_first}, s.density);
+    f(FieldInfo{"mass_kg_m", "kg/m", false, B::own_rule}, s.mass);  // summed / halved
+    f(FieldInfo{"viscosity_Pa_s", "Pa s", false, B::keep_first}, s.viscosity);
+    f(FieldInfo{"conductivity_W_mK", "W/(m K)", false, B::keep_first}, s.conductivity);
+    f(FieldInfo{"specific_heat_J_kgK", "J/(kg K)", false, B::keep_first}, s.specific_heat);
+    f(FieldInfo{"sound_speed_m_s", "m/s", false, B::keep_first}, s.sound_speed);
+    f(FieldInfo{"phase", "", true, B::keep_first}, s.phase);
+    f(FieldInfo{"kind", "", true, B::keep_first}, s.kind);
+    f(FieldInfo{"spacing_m", "m", true, B::own_rule}, s.spacing);
+    f(FieldInfo{"effective_radius_m", "m", false, B::own_rule}, s.effective_radius);
+    f(FieldInfo{"number_density", "", true, B::keep_first}, s.number_density);
+    f(FieldInfo{"free_surface", "", true, B::either}, s.free_surface);
+    f(FieldInfo{"interface", "", true, B::either}, s.interface);
+    f(FieldInfo{"curvature_1_m", "1/m", true, B::mass_mean}, s.curvature);
+    f(FieldInfo{"side", "", false, B::keep_first}, s.side);
+    f(FieldInfo{"wall_thermal", "", false, B::keep_first}, s.wall_thermal);
+    f(FieldInfo{"wall_normal_x", "", false, B::keep_first}, s.wall_normal_x);
+    f(FieldInfo{"wall_normal_y", "", false, B::keep_first}, s.wall_normal_y);
+    f(FieldInfo{"wall_depth_m", "m", false, B::keep_first}, s.wall_depth);
+    f(FieldInfo{"wall_u_m_s", "m/s", false, B::keep_first}, s.wall_u);
+    f(FieldInfo{"wall_v_m_s", "m/s", false, B::keep_first}, s.wall_v);
   }
 };
 
