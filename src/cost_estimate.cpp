@@ -55,7 +55,7 @@ std::string cost_estimate(const Scene& scene) {
     // Explicit diffusion limit of method.md §7 with the seed kernel's lattice λ = 2.38 Δr² (r_e = 3.1 Δr).
     const double alpha = f.liquid.conductivity_W_mK / (f.liquid.density_kg_m3 * f.liquid.specific_heat_J_kgK);
     const double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
-    const double dt = std::min(f.dt_max_s, f.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
+    const double dt = std::min(f.time_step.max_s, f.time_step.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
     out += fmt::format("#   fluid particles: about {:.0f} (fluid only; walls and dummies add a layer of r_e around)\n",
                        particles);
     out += fmt::format("#   fluid time step: at most {:.3e} s from diffusion (the flow's CFL limit comes on top)\n", dt);

@@ -157,59 +157,59 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.viscous_stress = t.choice("viscous_stress", defaults.viscous_stress);
 
   const SceneTable pressure = t.table("pressure");
-  f.pressure_solver = pressure.choice("solver", defaults.pressure_solver);
-  f.pressure_tolerance = pressure.real("tolerance", defaults.pressure_tolerance, Range{1e-14, 1e-2, false, false});
-  f.pressure_max_iterations =
-      static_cast<int>(pressure.integer("max_iterations", defaults.pressure_max_iterations, Range::between(1, 1e7)));
-  if (f.pressure_solver == fluid::PressureSolver::amg_cg)  // the only solver that keeps anything between solves
-    f.amg_setup_interval =
-        static_cast<int>(pressure.integer("amg_setup_interval", defaults.amg_setup_interval, Range::between(1, 1e6)));
-  f.source_relaxation = pressure.real("source_relaxation", defaults.source_relaxation, Range::between(0.0, 1.0));
+  f.pressure.solver = pressure.choice("solver", defaults.pressure.solver);
+  f.pressure.tolerance = pressure.real("tolerance", defaults.pressure.tolerance, Range{1e-14, 1e-2, false, false});
+  f.pressure.max_iterations =
+      static_cast<int>(pressure.integer("max_iterations", defaults.pressure.max_iterations, Range::between(1, 1e7)));
+  if (f.pressure.solver == fluid::PressureSolver::amg_cg)  // the only solver that keeps anything between solves
+    f.pressure.amg_setup_interval =
+        static_cast<int>(pressure.integer("amg_setup_interval", defaults.pressure.amg_setup_interval, Range::between(1, 1e6)));
+  f.pressure.source_relaxation = pressure.real("source_relaxation", defaults.pressure.source_relaxation, Range::between(0.0, 1.0));
 
-  f.wall_pressure = pressure.choice("wall_pressure", defaults.wall_pressure);
-  f.density_error = pressure.choice("density_error", defaults.density_error);
-  f.pressure_laplacian = pressure.choice("laplacian", defaults.pressure_laplacian);
-  f.pressure_first_moment = pressure.choice("first_moment", defaults.pressure_first_moment);
-  f.pressure_compatibility = pressure.choice("compatibility", defaults.pressure_compatibility);
+  f.pressure.wall_pressure = pressure.choice("wall_pressure", defaults.pressure.wall_pressure);
+  f.pressure.density_error = pressure.choice("density_error", defaults.pressure.density_error);
+  f.pressure.laplacian = pressure.choice("laplacian", defaults.pressure.laplacian);
+  f.pressure.first_moment = pressure.choice("first_moment", defaults.pressure.first_moment);
+  f.pressure.compatibility = pressure.choice("compatibility", defaults.pressure.compatibility);
 
   const SceneTable surface = t.table("free_surface");
-  f.free_surface_detection = surface.boolean("detect", defaults.free_surface_detection);
-  f.surface_beta = surface.real("beta", defaults.surface_beta, Range{0.5, 1.0, false, true});
-  f.surface_asymmetry = surface.real("asymmetry", defaults.surface_asymmetry, Range::non_negative());
-  f.surface_asymmetry_min = surface.real("asymmetry_min", defaults.surface_asymmetry_min, Range::non_negative());
-  f.surface_beta_isolated = surface.real("beta_isolated", defaults.surface_beta_isolated, Range{0.0, 1.0, true, true});
+  f.free_surface.detect = surface.boolean("detect", defaults.free_surface.detect);
+  f.free_surface.beta = surface.real("beta", defaults.free_surface.beta, Range{0.5, 1.0, false, true});
+  f.free_surface.asymmetry = surface.real("asymmetry", defaults.free_surface.asymmetry, Range::non_negative());
+  f.free_surface.asymmetry_min = surface.real("asymmetry_min", defaults.free_surface.asymmetry_min, Range::non_negative());
+  f.free_surface.beta_isolated = surface.real("beta_isolated", defaults.free_surface.beta_isolated, Range{0.0, 1.0, true, true});
 
   const SceneTable collision = t.table("collision");
-  f.collision_distance_ratio =
-      collision.real("distance_ratio", defaults.collision_distance_ratio, Range{0.0, 1.0, false, true});
-  f.collision_restitution = collision.real("restitution", defaults.collision_restitution, Range::between(0.0, 1.0));
+  f.collision.distance_ratio =
+      collision.real("distance_ratio", defaults.collision.distance_ratio, Range{0.0, 1.0, false, true});
+  f.collision.restitution = collision.real("restitution", defaults.collision.restitution, Range::between(0.0, 1.0));
 
   const SceneTable step = t.table("time_step");
-  f.courant = step.real("courant", defaults.courant, Range{0.0, 1.0, true, false});
-  f.diffusion_factor = step.real("diffusion_factor", defaults.diffusion_factor, Range{0.0, 1.0, true, false});
-  f.dt_max_s = step.real("max_s", defaults.dt_max_s, Range::positive());
+  f.time_step.courant = step.real("courant", defaults.time_step.courant, Range{0.0, 1.0, true, false});
+  f.time_step.diffusion_factor = step.real("diffusion_factor", defaults.time_step.diffusion_factor, Range{0.0, 1.0, true, false});
+  f.time_step.max_s = step.real("max_s", defaults.time_step.max_s, Range::positive());
 
   // Computing-point motion (method.md §3 steps R and C); the [fluid.ale] keys only where they act.
   f.motion = t.choice("motion", defaults.motion);
   if (f.motion != fluid::Motion::lagrangian) {
     const SceneTable ale = t.table("ale");
-    f.mafl_max_courant = ale.real("max_courant", defaults.mafl_max_courant, Range{0.0, 1.0, true, false});
-    f.wall_extension = ale.choice("wall_extension", defaults.wall_extension);
+    f.ale.max_courant = ale.real("max_courant", defaults.ale.max_courant, Range{0.0, 1.0, true, false});
+    f.ale.wall_extension = ale.choice("wall_extension", defaults.ale.wall_extension);
     if (f.motion == fluid::Motion::ale) {
-      f.shift_coefficient = ale.real("shift_coefficient", defaults.shift_coefficient, Range::between(0.0, 1.0));
-      f.max_shift_ratio = ale.real("max_shift_ratio", defaults.max_shift_ratio, Range::between(0.0, 1.0));
-      if (f.max_shift_ratio > f.mafl_max_courant)
+      f.ale.shift_coefficient = ale.real("shift_coefficient", defaults.ale.shift_coefficient, Range::between(0.0, 1.0));
+      f.ale.max_shift_ratio = ale.real("max_shift_ratio", defaults.ale.max_shift_ratio, Range::between(0.0, 1.0));
+      if (f.ale.max_shift_ratio > f.ale.max_courant)
         ale.fail("max_shift_ratio", fmt::format("must not exceed max_courant = {} (q of a shifted point is "
-                                                "|δr|/Δr)", f.mafl_max_courant));
-      f.shift_scaling = ale.choice("shift_scaling", defaults.shift_scaling);
+                                                "|δr|/Δr)", f.ale.max_courant));
+      f.ale.shift_scaling = ale.choice("shift_scaling", defaults.ale.shift_scaling);
       // Point insertion and merging (fluid/src/point_population.hpp): a square lattice of the
       // target spacing has diagonal gaps of √2 Δr_t, and the halves of a split point are Δr_t/√2
       // apart, so insertion needs a ratio above √2 and merging one below 1/√2.
-      f.insert_spacing_ratio = ale.real("insert_spacing_ratio", defaults.insert_spacing_ratio, Range::between(0.0, 4.0));
-      if (f.insert_spacing_ratio != 0.0 && f.insert_spacing_ratio <= std::numbers::sqrt2)
+      f.ale.insert_spacing_ratio = ale.real("insert_spacing_ratio", defaults.ale.insert_spacing_ratio, Range::between(0.0, 4.0));
+      if (f.ale.insert_spacing_ratio != 0.0 && f.ale.insert_spacing_ratio <= std::numbers::sqrt2)
         ale.fail("insert_spacing_ratio", "must be 0 (off) or above √2 = 1.414 (the diagonal gap of a square lattice)");
-      f.merge_spacing_ratio =
-          ale.real("merge_spacing_ratio", defaults.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
+      f.ale.merge_spacing_ratio =
+          ale.real("merge_spacing_ratio", defaults.ale.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
     }
   }
   return f;

@@ -48,9 +48,9 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
   if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly
     periodicity.length = std::round(periodicity.length / cfg.spacing_m) * cfg.spacing_m;
-  linear_solver = make_pressure_solver(cfg.pressure_solver, cfg.pressure_tolerance,
-                                       cfg.pressure_max_iterations);
-  linear_solver->set_setup_interval(cfg.amg_setup_interval);
+  linear_solver = make_pressure_solver(cfg.pressure.solver, cfg.pressure.tolerance,
+                                       cfg.pressure.max_iterations);
+  linear_solver->set_setup_interval(cfg.pressure.amg_setup_interval);
   lat_nd = lattice_values(kernel, k_nd);
   lat_lap = lattice_values(kernel, k_lap);
   lat_src = lattice_values(source_kernel, k_src);

@@ -41,7 +41,7 @@ double FluidSolver::Impl::max_dt() const {
     nu = std::max(nu, ps.viscosity[i] / ps.density[i]);
     alpha = std::max(alpha, ps.conductivity[i] / (ps.density[i] * ps.specific_heat[i]));
   }
-  if (!std::isfinite(drmin)) return cfg.dt_max_s;
+  if (!std::isfinite(drmin)) return cfg.time_step.max_s;
   // Across the interface the viscous pair coefficient is the harmonic mean of the two phases and
   // it acts on the lighter particle: ν = 2μ_lμ_v/(μ_l + μ_v)/ρ_v exceeds both phases' own ν
   // (Hysing case 2: 0.198 against 0.1; case 1: 0.0182 against 0.01), and the run blew up at
@@ -49,15 +49,15 @@ double FluidSolver::Impl::max_dt() const {
   if (two_phase)
     nu = std::max(nu, harmonic(cfg.liquid.viscosity_Pa_s, cfg.vapour.viscosity_Pa_s) /
                           std::min(cfg.liquid.density_kg_m3, cfg.vapour.density_kg_m3));
-  double dt = std::min(cfg.dt_max_s, capillary_limit());
-  if (umax > 0.0) dt = std::min(dt, cfg.courant * drmin / umax);
+  double dt = std::min(cfg.time_step.max_s, capillary_limit());
+  if (umax > 0.0) dt = std::min(dt, cfg.time_step.courant * drmin / umax);
   if (umax > 0.0 && ale.motion() != Motion::lagrangian)  // MAFL q ≤ mafl_max_courant for u^a = u
-    dt = std::min(dt, cfg.mafl_max_courant * drmin / umax);
+    dt = std::min(dt, cfg.ale.max_courant * drmin / umax);
   const double g = std::hypot(gx(), gy());
-  if (g > 0.0) dt = std::min(dt, cfg.courant * std::sqrt(drmin / g));
+  if (g > 0.0) dt = std::min(dt, cfg.time_step.courant * std::sqrt(drmin / g));
   const double lam_min = lat_lap.lambda0 * drmin * drmin;
-  if (nu > 0.0) dt = std::min(dt, cfg.diffusion_factor * lam_min / (2.0 * kDim * nu));
-  if (alpha > 0.0) dt = std::min(dt, cfg.diffusion_factor * lam_min / (2.0 * kDim * alpha));
+  if (nu > 0.0) dt = std::min(dt, cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * nu));
+  if (alpha > 0.0) dt = std::min(dt, cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * alpha));
   return dt;
 }
 

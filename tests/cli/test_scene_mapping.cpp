@@ -58,22 +58,22 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_FALSE(f.left.present);  // periodic
   EXPECT_EQ(f.liquid.sound_speed_m_s, 1200.0);
   EXPECT_EQ(f.liquid.conductivity_W_mK, 0.6097396362519268);
-  EXPECT_EQ(f.pressure_solver, PressureSolver::cholmod);
-  EXPECT_EQ(f.pressure_tolerance, 1e-9);
-  EXPECT_EQ(f.pressure_max_iterations, 77);
-  EXPECT_EQ(f.source_relaxation, 0.3);
-  EXPECT_EQ(f.wall_pressure, WallPressure::truncated);
-  EXPECT_EQ(f.density_error, DensityError::equation_of_state);
-  EXPECT_FALSE(f.free_surface_detection);
-  EXPECT_EQ(f.surface_beta, 0.95);
-  EXPECT_EQ(f.surface_asymmetry, 0.3);
-  EXPECT_EQ(f.surface_asymmetry_min, 0.07);
-  EXPECT_EQ(f.surface_beta_isolated, 0.7);
-  EXPECT_EQ(f.collision_distance_ratio, 0.4);
-  EXPECT_EQ(f.collision_restitution, 0.3);
-  EXPECT_EQ(f.courant, 0.1);
-  EXPECT_EQ(f.diffusion_factor, 0.4);
-  EXPECT_EQ(f.dt_max_s, 1e-3);
+  EXPECT_EQ(f.pressure.solver, PressureSolver::cholmod);
+  EXPECT_EQ(f.pressure.tolerance, 1e-9);
+  EXPECT_EQ(f.pressure.max_iterations, 77);
+  EXPECT_EQ(f.pressure.source_relaxation, 0.3);
+  EXPECT_EQ(f.pressure.wall_pressure, WallPressure::truncated);
+  EXPECT_EQ(f.pressure.density_error, DensityError::equation_of_state);
+  EXPECT_FALSE(f.free_surface.detect);
+  EXPECT_EQ(f.free_surface.beta, 0.95);
+  EXPECT_EQ(f.free_surface.asymmetry, 0.3);
+  EXPECT_EQ(f.free_surface.asymmetry_min, 0.07);
+  EXPECT_EQ(f.free_surface.beta_isolated, 0.7);
+  EXPECT_EQ(f.collision.distance_ratio, 0.4);
+  EXPECT_EQ(f.collision.restitution, 0.3);
+  EXPECT_EQ(f.time_step.courant, 0.1);
+  EXPECT_EQ(f.time_step.diffusion_factor, 0.4);
+  EXPECT_EQ(f.time_step.max_s, 1e-3);
   ASSERT_EQ(f.blocks.size(), 1u);
   EXPECT_EQ(f.blocks[0].temperature_K, 300.0);
   EXPECT_EQ(f.blocks[0].velocity_x_m_s, 0.01);
@@ -81,16 +81,16 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.spacing_m, 5e-6);
   EXPECT_EQ(f.domain.y_max, 4e-4);
   EXPECT_EQ(f.motion, Motion::ale);
-  EXPECT_EQ(f.mafl_max_courant, 0.7);
-  EXPECT_EQ(f.shift_coefficient, 0.02);
-  EXPECT_EQ(f.max_shift_ratio, 0.15);
-  EXPECT_EQ(f.insert_spacing_ratio, 1.8);
-  EXPECT_EQ(f.merge_spacing_ratio, 0.4);
-  EXPECT_EQ(f.shift_scaling, ShiftScaling::flow);
-  EXPECT_EQ(f.wall_extension, WallExtension::slip);
-  EXPECT_EQ(f.pressure_laplacian, PressureLaplacian::conservative);
-  EXPECT_EQ(f.pressure_first_moment, FirstMoment::hydrostatic);
-  EXPECT_EQ(f.pressure_compatibility, Compatibility::mean_free);
+  EXPECT_EQ(f.ale.max_courant, 0.7);
+  EXPECT_EQ(f.ale.shift_coefficient, 0.02);
+  EXPECT_EQ(f.ale.max_shift_ratio, 0.15);
+  EXPECT_EQ(f.ale.insert_spacing_ratio, 1.8);
+  EXPECT_EQ(f.ale.merge_spacing_ratio, 0.4);
+  EXPECT_EQ(f.ale.shift_scaling, ShiftScaling::flow);
+  EXPECT_EQ(f.ale.wall_extension, WallExtension::slip);
+  EXPECT_EQ(f.pressure.laplacian, PressureLaplacian::conservative);
+  EXPECT_EQ(f.pressure.first_moment, FirstMoment::hydrostatic);
+  EXPECT_EQ(f.pressure.compatibility, Compatibility::mean_free);
   EXPECT_EQ(f.spacing_field.kind, SpacingLayout::graded);
   EXPECT_EQ(f.spacing_field.wall, GradedFrom::top);
   EXPECT_EQ(f.spacing_field.spacing_max_m, 1e-5);
@@ -125,10 +125,10 @@ TEST(SceneMapping, CavitySceneIsTheVerifiedCavity) {
   EXPECT_EQ(f.liquid.density_kg_m3, t.liquid.density_kg_m3);
   EXPECT_DOUBLE_EQ(f.liquid.viscosity_Pa_s, t.liquid.viscosity_Pa_s);
   EXPECT_EQ(f.liquid.sound_speed_m_s, t.liquid.sound_speed_m_s);
-  EXPECT_EQ(f.courant, t.courant);
-  EXPECT_EQ(f.mafl_max_courant, t.mafl_max_courant);
-  EXPECT_EQ(f.pressure_solver, t.pressure_solver);
-  EXPECT_EQ(f.wall_pressure, t.wall_pressure);
+  EXPECT_EQ(f.time_step.courant, t.time_step.courant);
+  EXPECT_EQ(f.ale.max_courant, t.ale.max_courant);
+  EXPECT_EQ(f.pressure.solver, t.pressure.solver);
+  EXPECT_EQ(f.pressure.wall_pressure, t.pressure.wall_pressure);
   ASSERT_EQ(f.blocks.size(), 1u);
   EXPECT_EQ(f.blocks[0].region.x_max, t.domain.x_max);
   EXPECT_EQ(f.blocks[0].region.y_max, t.domain.y_max);
@@ -161,7 +161,7 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
   EXPECT_EQ(f.blocks[0].radius_m, 4e-4);
   EXPECT_EQ(f.blocks[1].phase, boilcht::fluid::Phase::liquid);
   EXPECT_EQ(f.blocks[1].shape, boilcht::fluid::FluidBlock::Shape::rectangle);
-  EXPECT_FALSE(f.free_surface_detection);
+  EXPECT_FALSE(f.free_surface.detect);
 }
 
 // Without the key there is no wall-adhesion condition (FluidConfig's 0), and a circle may be cut
@@ -175,10 +175,10 @@ TEST(SceneMapping, ContactAngleAbsentMeansNoAdhesion) {
 
 // amg_setup_interval belongs to amg_cg (the default solver) alone; default 8.
 TEST(SceneMapping, AmgSetupIntervalReachesFluidConfig) {
-  EXPECT_EQ(load("dam_break.toml", {}).fluid->amg_setup_interval, 8);
+  EXPECT_EQ(load("dam_break.toml", {}).fluid->pressure.amg_setup_interval, 8);
   const boilcht::Scene s = load("dam_break.toml", {"fluid.pressure.amg_setup_interval=6"});
   ASSERT_TRUE(s.fluid.has_value());
-  EXPECT_EQ(s.fluid->amg_setup_interval, 6);
+  EXPECT_EQ(s.fluid->pressure.amg_setup_interval, 6);
 }
 
 TEST(SceneMapping, CouplingKeysReachCouplingConfig) {

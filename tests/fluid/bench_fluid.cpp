@@ -26,13 +26,13 @@ namespace {
 constexpr double column_width_m = 0.05;  // a
 constexpr int warm_up_steps = 10;
 // amg_cg is timed with the default amg_setup_interval and with a new hierarchy every solve.
-const int kDefaultAmgSetupInterval = FluidConfig{}.amg_setup_interval;
+const int kDefaultAmgSetupInterval = FluidConfig{}.pressure.amg_setup_interval;
 
 FluidConfig dam_break(int per_a, PressureSolver solver, int threads, int setup_interval) {
   FluidConfig c = boilcht::fluid::testing::dam_break_tank(column_width_m, per_a);
-  c.pressure_solver = solver;
+  c.pressure.solver = solver;
   c.threads = threads;
-  c.amg_setup_interval = setup_interval;
+  c.pressure.amg_setup_interval = setup_interval;
   return c;
 }
 
@@ -101,11 +101,11 @@ void static_bubble_step(benchmark::State& state, double density_ratio, Motion mo
   c.domain = {0.0, 0.0, side, side};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
-  c.free_surface_detection = false;
+  c.free_surface.detect = false;
   c.threads = 1;
   c.spacing_m = radius / 10.0;
   c.motion = motion;
-  if (motion == Motion::ale) c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  if (motion == Motion::ale) c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
   c.liquid = water::kSaturation1atm.liquid;
   if (density_ratio > 0.0) {
     c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;

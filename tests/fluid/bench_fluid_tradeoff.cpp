@@ -34,7 +34,7 @@ void dam_break_table() {
   std::vector<double> experiment;
   for (const dam::FrontPoint& r : ref) experiment.push_back(r.Z);
   boilcht::fluid::FluidConfig finest = dam::dam_break_tank(a, 80);
-  finest.pressure_tolerance = 1e-8;
+  finest.pressure.tolerance = 1e-8;
   const dam::FrontRun best = dam::dam_break_front(finest, a, ref);
   std::printf("dam break, reference a/dr = 80, tolerance 1e-8: %zu particles, %ld steps, %.1f CPU s; "
               "max |Z/Z_MM - 1| = %.4f\n\n", best.particles, best.steps, best.cpu_s,
@@ -44,7 +44,7 @@ void dam_break_table() {
   for (const int per_a : {10, 20, 40}) {
     for (const double tol : {1e-4, 1e-6, 1e-8}) {
       boilcht::fluid::FluidConfig c = dam::dam_break_tank(a, per_a);
-      c.pressure_tolerance = tol;
+      c.pressure.tolerance = tol;
       try {
         const dam::FrontRun r = dam::dam_break_front(c, a, ref);
         std::printf("| %d | %.0e | %.4f | %.4f | %ld | %.1f | %.2f | %.3g |\n", per_a, tol,
@@ -72,7 +72,7 @@ void dam_break_table() {
     for (const int per_a : {10, 20, 40}) {
       boilcht::fluid::FluidConfig c = dam::dam_break_tank(a, per_a);
       c.motion = m.motion;
-      c.wall_extension = m.wall_extension;
+      c.ale.wall_extension = m.wall_extension;
       try {
         const dam::FrontRun r = dam::dam_break_front(c, a, ref);
         const dam::TimeShift shift = dam::best_time_shift(r.trace, ref);

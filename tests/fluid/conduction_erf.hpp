@@ -35,8 +35,8 @@ inline ConductionResult conduction_erf(double dr, LaplacianNormalisation normali
   c.bottom.temperature_K = t_wall;
   c.top.thermal = WallThermal::adiabatic;
   c.blocks[0].temperature_K = t0;
-  c.dt_max_s = 1.0e3;  // stagnant: the viscous and thermal limits of method.md §7 set Δt
-  c.diffusion_factor = diffusion_factor;
+  c.time_step.max_s = 1.0e3;  // stagnant: the viscous and thermal limits of method.md §7 set Δt
+  c.time_step.diffusion_factor = diffusion_factor;
   c.threads = 1;
   const std::clock_t cpu0 = std::clock();
   FluidSolver s(c);

@@ -39,8 +39,8 @@ inline FluidConfig lid_driven_cavity(int n_per_side, double reynolds, Motion mot
   // gives 7.0 % / 9.0 %, γ = 0.2 with truncated walls 5.5 % / 18 %, neumann walls with γ = 0
   // 18.5 % / 29 %: with the points returned to r^n every step, the number-density correction acts on
   // predicted positions that are never kept.
-  c.wall_pressure = WallPressure::truncated;
-  c.source_relaxation = 0.0;
+  c.pressure.wall_pressure = WallPressure::truncated;
+  c.pressure.source_relaxation = 0.0;
   return c;
 }
 

@@ -19,10 +19,10 @@ class AleParticleQuality : public ::testing::Test {
     lag_ = dam::dam_break_quality(dam::dam_break_config(Motion::lagrangian));
     FluidConfig c = dam::dam_break_config(Motion::ale);
     ale_ = dam::dam_break_quality(c);
-    c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+    c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
     ale_fixed_count_ = dam::dam_break_quality(c);
     c = dam::dam_break_config(Motion::ale);
-    c.wall_extension = WallExtension::slip;
+    c.ale.wall_extension = WallExtension::slip;
     ale_slip_ = dam::dam_break_quality(c);
   }
   static dam::QualityTrace lag_, ale_, ale_fixed_count_, ale_slip_;

@@ -56,13 +56,13 @@ TEST(CavityRe100, EulerianCentrelinesMatchGhia) {
   EXPECT_LT(e.v, 0.03);
 }
 
-// The same with the convection phase's slip wall extension (FluidConfig::wall_extension): its
+// The same with the convection phase's slip wall extension (FluidConfig::ale.wall_extension): its
 // ghosts take the fluid's tangential velocity, not the lid's, so this checks that a driven wall
 // still drives the cavity through the viscous term alone. Measured: 1.41 % / 1.49 % (1.26 % /
 // 1.80 % with the default "mirror").
 TEST(CavityRe100, EulerianCentrelinesMatchGhiaWithSlipWallExtension) {
   FluidConfig c = cavity::lid_driven_cavity(20, 100.0, Motion::eulerian);
-  c.wall_extension = WallExtension::slip;
+  c.ale.wall_extension = WallExtension::slip;
   const cavity::CavityError e = run_cavity(c, 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);
@@ -97,10 +97,10 @@ TEST(CavityRe100, DISABLED_EulerianCentrelinesMatchGhiaFine) {
 // either way, and the scatter between neighbouring settings is larger than the target.
 TEST(CavityRe100, DISABLED_AleCentrelinesMatchGhia) {
   FluidConfig c = cavity::lid_driven_cavity(20, 100.0, Motion::ale);
-  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
-  c.wall_pressure = WallPressure::neumann;
-  c.source_relaxation = 0.2;
-  c.shift_coefficient = 0.2;
+  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
+  c.pressure.wall_pressure = WallPressure::neumann;
+  c.pressure.source_relaxation = 0.2;
+  c.ale.shift_coefficient = 0.2;
   const cavity::CavityError e = run_cavity(c, 20);
   EXPECT_LT(e.u, 0.03);
   EXPECT_LT(e.v, 0.03);

@@ -176,13 +176,13 @@ SessileResult sessile_bubble(double vapour_density, double theta_deg, double dr,
   c.liquid = water::kSaturation1atm.liquid;
   c.liquid.viscosity_Pa_s *= 100.0;
   c.vapour.density_kg_m3 = vapour_density;
-  c.free_surface_detection = false;  // the box is full
+  c.free_surface.detect = false;  // the box is full
   c.spacing_m = dr;
   c.threads = 1;
   c.contact_angle_deg = theta_deg;
   // ALE, population off: the bulk points shifted toward uniform spacing (fluid.ale).
   c.motion = Motion::ale;
-  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
   // Centred on the wall surface: a half-disc.
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * width, 0.0, kR0, c.domain, t_sat);
   FluidSolver s(c);

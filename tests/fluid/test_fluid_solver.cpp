@@ -123,7 +123,7 @@ TEST(FluidSolverUnit, RejectsInvalidConfiguration) {
   c.contact_angle_deg = -10.0;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
-  c.surface_beta_isolated = 0.99;  // above surface_beta
+  c.free_surface.beta_isolated = 0.99;  // above surface_beta
   EXPECT_THROW(FluidSolver{c}, ConfigError);
   c = shear_channel(0);
   EXPECT_NO_THROW(FluidSolver{c});
@@ -138,7 +138,7 @@ TEST(FluidSolverUnit, PressureSolversAgree) {
     c.top.present = false;
     c.domain.y_max = 24e-3;  // free surface at 16 Δr
     c.blocks[0].region.y_max = 16e-3;
-    c.pressure_solver = kind;
+    c.pressure.solver = kind;
     FluidSolver s(c);
     s.step(1.0e-4);
     double pb = 0.0;  // mean bottom-row fluid pressure
@@ -169,7 +169,7 @@ struct CollapsingColumn {
 CollapsingColumn collapsing_column() {
   FluidConfig c = open_tank(0.08, 0.06, 0.02, 0.04, 1.0e-3);
   c.threads = 1;
-  c.amg_setup_interval = 1;  // a new AMG hierarchy every solve: the start keeps none
+  c.pressure.amg_setup_interval = 1;  // a new AMG hierarchy every solve: the start keeps none
   FluidSolver warm(c);
   for (int k = 0; k < 5; ++k) warm.step(warm.max_dt());
   return {c, warm.checkpoint(), warm.max_dt()};
@@ -183,14 +183,14 @@ TEST(FluidSolverUnit, AmgCgMatchesCholmodOnCollapsingColumn) {
   const double dt = column.dt;
   std::vector<std::vector<double>> p;
   for (const PressureSolver kind : {PressureSolver::cholmod, PressureSolver::amg_cg}) {
-    c.pressure_solver = kind;
+    c.pressure.solver = kind;
     FluidSolver s(c);
     s.restore(start);
     s.step(dt);
     p.push_back(s.particles().pressure);
     if (kind == PressureSolver::amg_cg) {
       EXPECT_GT(s.last_step().pressure_iterations, 0);
-      EXPECT_LE(s.last_step().pressure_residual, c.pressure_tolerance);
+      EXPECT_LE(s.last_step().pressure_residual, c.pressure.tolerance);
     }
   }
   double p_max = 0.0, diff = 0.0;
@@ -214,13 +214,13 @@ TEST(FluidSolverUnit, KeptAmgHierarchyStaysWithinToleranceAndRestoresBitForBit) 
   const double dt = column.dt;
   FluidSolver fresh(c);
   fresh.restore(start);
-  c.amg_setup_interval = 3;
+  c.pressure.amg_setup_interval = 3;
   FluidSolver kept(c);
   kept.restore(start);
   for (int k = 0; k < 4; ++k) {
     fresh.step(dt);
     kept.step(dt);
-    EXPECT_LE(kept.last_step().pressure_residual, c.pressure_tolerance);
+    EXPECT_LE(kept.last_step().pressure_residual, c.pressure.tolerance);
     EXPECT_LE(kept.last_step().pressure_iterations, 2 * fresh.last_step().pressure_iterations + 2);
   }
   const auto& pf = fresh.particles().pressure;
@@ -361,8 +361,8 @@ TEST(FluidSolverUnit, NeumannWallsKeepTankCornersAtRestAfterOneStep) {
   auto corner_speed = [](WallPressure model) {
     const double dr = 5.0e-3;
     FluidConfig c = open_tank(0.1, 0.3, 0.1, 0.2, dr);
-    c.source_relaxation = 0.0;
-    c.wall_pressure = model;
+    c.pressure.source_relaxation = 0.0;
+    c.pressure.wall_pressure = model;
     FluidSolver s(c);
     s.step(s.max_dt());
     double umax = 0.0;
@@ -387,7 +387,7 @@ TEST(FluidSolverUnit, StepBeyondTheCapillaryLimitIsRefused) {
   c.domain = {0.0, 0.0, 1.0e-3, 1.0e-3};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
-  c.free_surface_detection = false;
+  c.free_surface.detect = false;
   c.spacing_m = 5.0e-5;
   c.threads = 1;
   c.liquid.density_kg_m3 = 958.37;
@@ -458,7 +458,7 @@ TEST(FluidSolverUnit, ParticleCrossingTheWallSurfaceRebounds) {
     c.gravity_y_m_s2 = 0.0;
     c.blocks.push_back({{0.004, 0.004, 0.005, 0.005}, 293.15, 0.0, 0.0});  // one lattice site
     c.spacing_m = dr;
-    c.collision_distance_ratio = pair_ratio;
+    c.collision.distance_ratio = pair_ratio;
     c.threads = 1;
     FluidSolver s(c);
     FluidCheckpoint cp = s.checkpoint();
@@ -474,8 +474,8 @@ TEST(FluidSolverUnit, ParticleCrossingTheWallSurfaceRebounds) {
     ASSERT_NO_THROW(s.step(dt));
     const ParticleSet& p = s.particles();
     std::printf("pair collisions %.1f: after one step x - x_max = %+.3f dr, u = %+.4f m/s (e = %.1f)\n", pair_ratio,
-                (p.x[k] - c.domain.x_max) / dr, p.u[k], c.collision_restitution);
-    EXPECT_NEAR(p.u[k], -c.collision_restitution * u0, 0.01 * u0);
+                (p.x[k] - c.domain.x_max) / dr, p.u[k], c.collision.restitution);
+    EXPECT_NEAR(p.u[k], -c.collision.restitution * u0, 0.01 * u0);
     EXPECT_LT(p.x[k], c.domain.x_max + 0.5 * dr);
     for (int step = 0; step < 20; ++step) ASSERT_NO_THROW(s.step(dt));
     EXPECT_LT(s.particles().x[k], c.domain.x_max);
@@ -500,8 +500,8 @@ TEST(FluidSolverUnit, VapourParticleCaughtInWaterRespondsLikeWater) {
     c.bottom.present = c.top.present = c.left.present = c.right.present = true;
     c.gravity_y_m_s2 = 0.0;
     c.surface_tension_N_m = 0.0;
-    c.free_surface_detection = false;
-    c.pressure_compatibility = Compatibility::mean_free;
+    c.free_surface.detect = false;
+    c.pressure.compatibility = Compatibility::mean_free;
     c.liquid = water::kSaturation1atm.liquid;
     // The one site at (10.5, 10.5) Δr steam (disc_in_box: the rest is water) or all water.
     c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 10.5 * dr, 10.5 * dr, 0.4 * dr, c.domain,

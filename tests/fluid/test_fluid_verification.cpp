@@ -96,8 +96,8 @@ constexpr double kHydroDr = 5.0e-3, kHydroW = 0.1, kHydroH = 0.2;
 // corrected gradient with the hydrostatic-deviation repulsion, hydrostatic-ghost walls, the mixed
 // source with γ = 0.2.
 void use_resting_scheme(FluidConfig& c) {
-  c.wall_pressure = WallPressure::neumann;
-  c.source_relaxation = 0.2;
+  c.pressure.wall_pressure = WallPressure::neumann;
+  c.pressure.source_relaxation = 0.2;
 }
 
 void run_for(FluidSolver& s, double dt, double duration) {
@@ -220,8 +220,8 @@ TEST(FluidVerification, HydrostaticPeriodicLayerStaysAtRest) {
 // repulsion at all: 0.180 Δr, and a free block in a straining flow blows up), so it is not
 // tuned to pass.
 // Earlier history: the column-sliding mode of the stabilised gradient (see
-// FluidConfig::pressure_gradient and HydrostaticPeriodicLayerStaysAtRest), wall particles above
-// the liquid at P < 0 and the flicker of the row under the surface (surface_rule "both") were
+// cases/README.md, options removed, and HydrostaticPeriodicLayerStaysAtRest), wall particles above
+// the liquid at P < 0 and the flicker of the row under the surface (the free-surface rule asking for both) were
 // found and fixed first. Measured and rejected: dry solids (P = 0 walls and the dummies behind
 // them) left out of the gradient (3.3 Δr); ghosts extrapolated along the wall normal only
 // (4.7 Δr); a pairwise wall-penetration guard (particles piled into the corners, NaN by 0.2 s);
@@ -280,7 +280,7 @@ TEST(FluidVerification, HydrostaticColumnStaysAtRestInTheRestingScheme) {
       "resting scheme",
       [](FluidConfig& c) {
         c.re_source_density = 2.0;
-        c.pressure_first_moment = FirstMoment::hydrostatic;
+        c.pressure.first_moment = FirstMoment::hydrostatic;
       },
       1.0);
 }
@@ -390,7 +390,7 @@ TEST(FluidVerification, AleDamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
   expect_martin_moyce_with_one_lag("ale", {10, 20}, [](FluidConfig& c) { c.motion = Motion::ale; });
 }
 
-// The same in ALE with the convection phase's slip wall extension (FluidConfig::wall_extension
+// The same in ALE with the convection phase's slip wall extension (FluidConfig::ale.wall_extension
 // "slip": the remap adds no wall friction of its own), up to a/Δr = 40, where the default fails.
 // Measured: 3.6 % (ΔT 0.215), 2.9 % (0.260), 2.8 % (0.275) at a/Δr = 10 / 20 / 40 (scratch
 // copies: 3.2 % at 16, 3.0 % at 30, 3.9 % at 36). With the default "mirror" the wall row of the
@@ -399,7 +399,7 @@ TEST(FluidVerification, AleDamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
 TEST(FluidVerification, AleDamBreakWithSlipWallExtensionIsMartinMoyceDelayedUpToTheFinest) {
   expect_martin_moyce_with_one_lag("ale, slip wall extension", {10, 20, 40}, [](FluidConfig& c) {
     c.motion = Motion::ale;
-    c.wall_extension = WallExtension::slip;
+    c.ale.wall_extension = WallExtension::slip;
   });
 }
 

@@ -106,9 +106,9 @@ TEST(GradedCloud, ConductionNextToHeatedWallMatchesErf) {
   c.bottom.temperature_K = t_wall;
   c.top.thermal = WallThermal::adiabatic;
   c.blocks[0].temperature_K = t0;
-  c.dt_max_s = 1.0e3;  // stagnant: the viscous and thermal limits of method.md §7 set Δt
+  c.time_step.max_s = 1.0e3;  // stagnant: the viscous and thermal limits of method.md §7 set Δt
   c.threads = 1;
-  c.source_relaxation = 0.0;
+  c.pressure.source_relaxation = 0.0;
   c.laplacian_normalisation = LaplacianNormalisation::local;
   FluidSolver s(c);
   const ParticleSet& p = s.particles();
@@ -225,9 +225,9 @@ LayerResult graded_layer(const char* label, const std::function<void(FluidConfig
 // cloud does not have (see the disabled test below).
 TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRest) {
   const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, gamma 0", [](FluidConfig& c) {
-    c.pressure_laplacian = PressureLaplacian::conservative;
-    c.pressure_first_moment = FirstMoment::hydrostatic;
-    c.source_relaxation = 0.0;
+    c.pressure.laplacian = PressureLaplacian::conservative;
+    c.pressure.first_moment = FirstMoment::hydrostatic;
+    c.pressure.source_relaxation = 0.0;
   });
   EXPECT_LT(std::abs(r.slope), 0.01);
   EXPECT_LT(r.drift, 0.1);
@@ -261,8 +261,8 @@ TEST(GradedCloud, HydrostaticPeriodicLayerStaysAtRest) {
 // changed): still failing.
 TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRest) {
   const LayerResult r = graded_layer("conservative PPE, first moment hydrostatic, gamma 0.2", [](FluidConfig& c) {
-    c.pressure_laplacian = PressureLaplacian::conservative;
-    c.pressure_first_moment = FirstMoment::hydrostatic;
+    c.pressure.laplacian = PressureLaplacian::conservative;
+    c.pressure.first_moment = FirstMoment::hydrostatic;
   });
   EXPECT_LT(std::abs(r.slope), 0.01);
   EXPECT_LT(r.drift, 0.1);
@@ -280,13 +280,13 @@ TEST(GradedCloud, DISABLED_HydrostaticPeriodicLayerWithSourceRelaxationStaysAtRe
 void expect_graded_layer_rests_in_ale(ShiftScaling scaling, double coefficient) {
   {
     const LayerResult r = graded_layer("ale", [scaling, coefficient](FluidConfig& c) {
-      c.pressure_laplacian = PressureLaplacian::conservative;
-      c.pressure_first_moment = FirstMoment::hydrostatic;
-      c.source_relaxation = 0.0;
+      c.pressure.laplacian = PressureLaplacian::conservative;
+      c.pressure.first_moment = FirstMoment::hydrostatic;
+      c.pressure.source_relaxation = 0.0;
       c.motion = Motion::ale;
-      c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
-      c.shift_scaling = scaling;
-      c.shift_coefficient = coefficient;
+      c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
+      c.ale.shift_scaling = scaling;
+      c.ale.shift_coefficient = coefficient;
     });
     EXPECT_LT(std::abs(r.slope), 0.01);
     EXPECT_LT(r.drift, 0.1);

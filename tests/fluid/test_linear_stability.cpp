@@ -42,7 +42,7 @@ FluidConfig closed_box(double re_source_density) {
   FluidConfig c;
   c.domain = {0.0, 0.0, kSide, kSide};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.free_surface_detection = false;
+  c.free_surface.detect = false;
   c.gravity_y_m_s2 = 0.0;
   c.blocks.push_back({{0.0, 0.0, kSide, kSide}, 293.15, 0.0, 0.0});
   c.spacing_m = kSpacing;
@@ -70,14 +70,14 @@ FluidConfig static_bubble(double ratio, double sigma) {
   FluidConfig c = boilcht::fluid::testing::static_bubble_config(ratio, 10, Compatibility::mean_free);
   c.surface_tension_N_m = sigma;
   c.re_source_density = 2.0;
-  c.dt_max_s = 1.33e-5;  // the capillary limit of σ = 0.0589 N/m, with or without σ
+  c.time_step.max_s = 1.33e-5;  // the capillary limit of σ = 0.0589 N/m, with or without σ
   return c;
 }
 
 // Largest |eigenvalue| of the linearised step map at the state reached after settle_s.
 double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.0) {
   c.threads = 1;
-  c.pressure_solver = PressureSolver::cholmod;
+  c.pressure.solver = PressureSolver::cholmod;
   FluidSolver s(c);
   const double dt = s.max_dt();
   for (long k = 0; k < static_cast<long>(std::ceil(settle_s / dt - 1e-9)); ++k) s.step(dt);
@@ -125,7 +125,7 @@ double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.
   }
   std::printf("%s at rest, re_source_density %.1f, first moment %s: largest amplification per step "
               "%.4f (%d power iterations, dt %.2e s)\n", c.periodic_x ? "periodic layer" : (c.blocks.size() > 1 ? "two-phase box" : "closed box"),
-              c.re_source_density.value_or(c.re_number_density), std::string(name_of(c.pressure_first_moment)).c_str(), lambda, iterations, dt);
+              c.re_source_density.value_or(c.re_number_density), std::string(name_of(c.pressure.first_moment)).c_str(), lambda, iterations, dt);
   return lambda;
 }
 
@@ -150,9 +150,9 @@ TEST(LinearStability, DISABLED_ClosedBoxAtRestIsNeutral) {
 TEST(LinearStability, HydrostaticLayerIsNeutralInTheRestingScheme) {
   FluidConfig c = periodic_layer();
   c.re_source_density = 2.0;
-  c.pressure_first_moment = FirstMoment::hydrostatic;
+  c.pressure.first_moment = FirstMoment::hydrostatic;
   const double resting = largest_amplification(c, 600, 0.3);
-  c.pressure_first_moment = FirstMoment::none;
+  c.pressure.first_moment = FirstMoment::none;
   const double source_only = largest_amplification(c, 600, 0.3);
   EXPECT_LT(resting, 1.003);
   EXPECT_GT(source_only, resting);

@@ -44,9 +44,9 @@ TEST(MaflSolver, LagrangianMotionIsBitForBitPureMps) {
   FluidConfig plain = column(Motion::lagrangian);
   FluidConfig keyed = plain;
   keyed.motion = Motion::lagrangian;
-  keyed.shift_coefficient = 0.3;
-  keyed.max_shift_ratio = 0.1;
-  keyed.mafl_max_courant = 0.9;
+  keyed.ale.shift_coefficient = 0.3;
+  keyed.ale.max_shift_ratio = 0.1;
+  keyed.ale.max_courant = 0.9;
   plain.threads = keyed.threads = 1;
   FluidSolver a(plain), b(keyed);
   for (int k = 0; k < 60; ++k) {
@@ -82,7 +82,7 @@ TEST(MaflSolver, EulerianPointsStayFixed) {
   std::printf("Eulerian cavity, 40 steps: |u|max = %.3g U, max q = %.3f\n", umax / boilcht::fluid::testing::kCavityU, qmax);
   EXPECT_GT(umax, 0.1 * boilcht::fluid::testing::kCavityU);  // the lid has set the fluid moving
   EXPECT_GT(qmax, 0.0);
-  EXPECT_LE(qmax, c.mafl_max_courant);
+  EXPECT_LE(qmax, c.ale.max_courant);
   const auto dx = s.displacement_x_m(), q = s.courant();
   ASSERT_EQ(dx.size(), p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -92,7 +92,7 @@ TEST(MaflSolver, EulerianPointsStayFixed) {
     }
 }
 
-// The convection phase's wall ghosts (FluidConfig::wall_extension): a uniform stream U along
+// The convection phase's wall ghosts (FluidConfig::ale.wall_extension): a uniform stream U along
 // the no-slip walls of a periodic channel, Eulerian points (every step remaps the whole field,
 // q = UΔt/Δr), a viscosity so small that the viscous term's own wall friction is nil over the run
 // (ν t/Δr² = 1e-7), γ = 0. With "slip" the reconstruction sees the uniform field on the ghosts too and
@@ -105,8 +105,8 @@ double wall_row_speed_after_remaps(WallExtension extension, int steps) {
   c.blocks.front().velocity_x_m_s = 0.1;
   c.liquid.viscosity_Pa_s = 1.0e-9;
   c.motion = Motion::eulerian;
-  c.wall_extension = extension;
-  c.source_relaxation = 0.0;  // the γ term answers the fluid rows sliding past the wall rows (1e-4 of U here)
+  c.ale.wall_extension = extension;
+  c.pressure.source_relaxation = 0.0;  // the γ term answers the fluid rows sliding past the wall rows (1e-4 of U here)
   c.threads = 1;
   FluidSolver s(c);
   for (int k = 0; k < steps; ++k) s.step(s.max_dt());
@@ -148,7 +148,7 @@ TEST(MaflSolver, AleKeepsFreeSurfaceLagrangianAndCapsTheShift) {
       } else if (d > 0.0) {
         ++shifted;
       }
-      ASSERT_LE(q[i], c.mafl_max_courant) << i;
+      ASSERT_LE(q[i], c.ale.max_courant) << i;
     }
   }
   std::printf("ALE column, 40 steps: %zu free-surface point-steps, %zu shifted or fixed point-steps\n", surface,
@@ -164,7 +164,7 @@ TEST(MaflSolver, AleKeepsFreeSurfaceLagrangianAndCapsTheShift) {
 TEST(MaflSolver, AleHoldsTheBandUnderTheFreeSurfaceLagrangian) {
   {
     FluidConfig c = column(Motion::ale);
-    c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;  // a child may land in the band
+    c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;  // a child may land in the band
     FluidSolver s(c);
     std::size_t band = 0, band_shifted = 0;
     for (int k = 0; k < 40; ++k) {
@@ -191,12 +191,12 @@ TEST(MaflSolver, AleHoldsTheBandUnderTheFreeSurfaceLagrangian) {
 
 TEST(MaflSolver, RejectsBadMotionConfiguration) {
   FluidConfig c = column(Motion::ale);
-  c.mafl_max_courant = 1.5;
+  c.ale.max_courant = 1.5;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c.mafl_max_courant = 0.5;
-  c.max_shift_ratio = 0.6;
+  c.ale.max_courant = 0.5;
+  c.ale.max_shift_ratio = 0.6;
   EXPECT_THROW(FluidSolver{c}, ConfigError);
-  c.max_shift_ratio = 0.2;
+  c.ale.max_shift_ratio = 0.2;
   EXPECT_NO_THROW(FluidSolver{c});
 }
 
@@ -225,11 +225,11 @@ PairShift shift_of_the_pair(ShiftScaling shift_scaling, double shift_coefficient
   c.blocks.push_back({c.domain, 293.15, velocity_x_m_s, 0.0});
   c.spacing_m = 1.0e-3;
   c.gravity_y_m_s2 = 0.0;
-  c.free_surface_detection = false;
+  c.free_surface.detect = false;
   c.motion = Motion::ale;
-  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
-  c.shift_scaling = shift_scaling;
-  c.shift_coefficient = shift_coefficient;
+  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
+  c.ale.shift_scaling = shift_scaling;
+  c.ale.shift_coefficient = shift_coefficient;
   c.threads = 1;
   FluidSolver s(c);
   FluidCheckpoint cp = s.checkpoint();
@@ -254,7 +254,7 @@ PairShift shift_of_the_pair(ShiftScaling shift_scaling, double shift_coefficient
 }  // namespace
 
 TEST(MaflSolver, ConcentrationShiftOpensAClosePair) {
-  const double conc = shift_of_the_pair(ShiftScaling::step, FluidConfig{}.shift_coefficient, 0.0).opening;
+  const double conc = shift_of_the_pair(ShiftScaling::step, FluidConfig{}.ale.shift_coefficient, 0.0).opening;
   std::printf("phase-R opening of a pair at 0.55 dr in one step: %.4f dr\n", conc);
   EXPECT_GT(conc, 0.02);
 }
@@ -268,7 +268,7 @@ TEST(MaflSolver, ConcentrationShiftOpensAClosePair) {
 // convection), so it is not asserted. A fluid wholly at rest is not shifted:
 // GradedCloud.*WithFlowScaledShift.
 TEST(MaflSolver, FlowScaledShiftIsThePerStepShiftTimesTheFlowCourantNumber) {
-  const double dt = 1.0e-4, dr = 1.0e-3, u = 0.5, c_step = FluidConfig{}.shift_coefficient, c_flow = 1.0;
+  const double dt = 1.0e-4, dr = 1.0e-3, u = 0.5, c_step = FluidConfig{}.ale.shift_coefficient, c_flow = 1.0;
   const PairShift step = shift_of_the_pair(ShiftScaling::step, c_step, u);
   const PairShift flow = shift_of_the_pair(ShiftScaling::flow, c_flow, u);
   const double expected = flow.speed_m_s * dt / dr * c_flow / c_step;

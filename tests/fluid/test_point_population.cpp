@@ -202,13 +202,13 @@ TEST(PointPopulation, ClosePairMergesConservingMassMomentumAndHeat) {
 
 TEST(PointPopulation, RejectsBadThresholds) {
   FluidConfig c = config();
-  c.insert_spacing_ratio = 1.4;  // below √2: a square lattice would split everywhere
+  c.ale.insert_spacing_ratio = 1.4;  // below √2: a square lattice would split everywhere
   EXPECT_THROW(PointPopulation{c}, ConfigError);
-  c.insert_spacing_ratio = 1.5;
-  c.merge_spacing_ratio = 0.75;  // above 1/√2: split halves would merge at once
+  c.ale.insert_spacing_ratio = 1.5;
+  c.ale.merge_spacing_ratio = 0.75;  // above 1/√2: split halves would merge at once
   EXPECT_THROW(PointPopulation{c}, ConfigError);
-  c.merge_spacing_ratio = 0.0;
-  c.insert_spacing_ratio = 0.0;
+  c.ale.merge_spacing_ratio = 0.0;
+  c.ale.insert_spacing_ratio = 0.0;
   EXPECT_FALSE(PointPopulation{c}.active());
 }
 
@@ -314,8 +314,8 @@ TEST(PointPopulation, DamBreakInAleRunsThroughConservingMass) {
     c.blocks.push_back({{0.0, 0.0, a, 2.0 * a}, 293.15, 0.0, 0.0});
     c.spacing_m = a / 20.0;
     c.motion = Motion::ale;
-    c.insert_spacing_ratio = insert_ratio;
-    c.wall_extension = run.wall_extension;
+    c.ale.insert_spacing_ratio = insert_ratio;
+    c.ale.wall_extension = run.wall_extension;
     c.threads = 1;
     FluidSolver s(c);
     const double mass0 = s.fluid_mass_kg_m(), t_end = 3.0 / std::sqrt(2.0 * 9.80665 / a);

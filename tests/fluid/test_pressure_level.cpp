@@ -1,4 +1,4 @@
-// The pressure level of a closed domain (FluidConfig::pressure_compatibility): a bubble rising in
+// The pressure level of a closed domain (FluidConfig::pressure.compatibility): a bubble rising in
 // a full, closed box (Hysing et al. 2009 case 2: ratio 1000, no P = 0 particle) at 40 particles
 // per unit (R/Δr = 10, the scene's resolution) to t = 0.5 (20 s). Measured each run: the level L = Σ P_i/(ρ_i c_i²) / Σ 1/(ρ_i c_i²)
 // over the unknowns, and the bubble's area (the vapour particles' Voronoi area, vapour_area.hpp).
@@ -27,7 +27,7 @@ namespace {
 
 FluidConfig closed_box_bubble(Compatibility compatibility) {
   FluidConfig c = boilcht::fluid::testing::hysing_bubble(2, 40);
-  c.pressure_compatibility = compatibility;
+  c.pressure.compatibility = compatibility;
   return c;
 }
 
@@ -81,8 +81,8 @@ double speed_after_resolved_acoustics(DensityError density_error) {
   FluidConfig c = boilcht::fluid::testing::hysing_bubble(2, 40);
   c.blocks.clear();
   c.blocks.push_back({{0.0, 0.0, 1.0, 2.0}, 293.15, 0.0, 0.0});
-  c.pressure_compatibility = Compatibility::mean_free;
-  c.density_error = density_error;
+  c.pressure.compatibility = Compatibility::mean_free;
+  c.pressure.density_error = density_error;
   FluidSolver s(c);
   for (int k = 0; k < 120; ++k) s.step(4.2e-4);
   return boilcht::fluid::largest_fluid_speed(s.particles());
@@ -90,7 +90,7 @@ double speed_after_resolved_acoustics(DensityError density_error) {
 
 }  // namespace
 
-// FluidConfig::density_error: with the γ term correcting (n* − n⁰)/n⁰ the resting box's vertical
+// FluidConfig::pressure.density_error: with the γ term correcting (n* − n⁰)/n⁰ the resting box's vertical
 // acoustic mode grows (measured: |u|max 0.36 m/s and KE 69 J/m at 0.05 s, growing ×1.7 every 10
 // steps, the largest speeds beside the side walls at mid-height); correcting the deviation from
 // the equation of state it stays at rest (measured: KE 2.5e-7 J/m). Tolerance: 1e-3 m/s, 0.4 % of

@@ -30,7 +30,7 @@ namespace {
 FluidConfig hysing_case1(int per_unit) {
   FluidConfig c = boilcht::fluid::testing::hysing_bubble(1, per_unit);
   c.motion = Motion::ale;
-  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
   return c;
 }
 
@@ -126,16 +126,16 @@ SteamRise steam_rise() {
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.free_surface_detection = false;  // the box is full
+  c.free_surface.detect = false;  // the box is full
   c.threads = 1;
-  c.pressure_compatibility = Compatibility::mean_free;  // the box is closed (the scene sets it too)
+  c.pressure.compatibility = Compatibility::mean_free;  // the box is closed (the scene sets it too)
   // Saturated water and steam at 1 atm (IAPWS-95); σ: the default.
   c.liquid = water::kSaturation1atm.liquid;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);
   c.spacing_m = radius / 10.0;
   // ALE, population off, as the scene: the bulk points shifted along the concentration gradient.
   c.motion = Motion::ale;
-  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
   FluidSolver s(c);
   SteamRise r;
   r.v0 = s.vapour_summary();

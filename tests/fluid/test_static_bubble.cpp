@@ -1,7 +1,7 @@
 // Static steam bubble in saturated water (issue [two-phase], first verification; method.md §4,
 // §8 validation ladder step 3, Laplace law). R = 0.5 mm, Δr = R/10, closed 2 mm box, no
 // gravity, σ = 0.0589 N/m (IAPWS-95 at 1 atm), so σ/R = 117.8 Pa, pressure_compatibility
-// "mean_free" (the box is closed: FluidConfig::pressure_compatibility). After 1000 steps:
+// "mean_free" (the box is closed: FluidConfig::pressure.compatibility). After 1000 steps:
 //  - Laplace jump: the mean over steps 501–1000 of P̄_vapour(r < R/2 from the centroid) −
 //    P̄_liquid(1.5 R < r < 1.9 R) within 2 % of σ/R. The per-step value is not: the pressure
 //    that holds the liquid incompressible against the parasitic velocities, ~ρ_l |u| Δr/Δt,

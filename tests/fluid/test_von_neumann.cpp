@@ -105,7 +105,7 @@ TEST(VonNeumann, RestingLatticeIsNeutralWithTheSourceRadiusOnTheSecondShell) {
 // The default radii: a grid-scale mode grows by 2.3 % a step at the default γ = 0.2 (documented
 // defect; the power iteration on the solver finds 1.0187 on a closed box).
 TEST(VonNeumann, DefaultSourceRadiusGrowsAGridScaleMode) {
-  const Growth g = largest_growth(FluidConfig{}.source_relaxation, FluidConfig{}.re_number_density);  // the source's default
+  const Growth g = largest_growth(FluidConfig{}.pressure.source_relaxation, FluidConfig{}.re_number_density);  // the source's default
   EXPECT_NEAR(g.modulus, 1.0227, 5e-4);
   EXPECT_GT(g.kx + g.ky, 1.5) << "a grid-scale mode";
 }

@@ -28,7 +28,7 @@ FilmFlux vapour_film_flux(int rows) {
   FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 8, rows);
   c.blocks.front().phase = Phase::vapour;
   c.blocks.front().temperature_K = 0.5 * (t_hot + t_cold);
-  c.free_surface_detection = false;
+  c.free_surface.detect = false;
   c.bottom.thermal = c.top.thermal = WallThermal::temperature;
   c.bottom.temperature_K = t_hot;
   c.top.temperature_K = t_cold;

@@ -36,8 +36,8 @@ void remap(ParticleSet& ps, std::span<const std::size_t> origin) {
 }
 
 PointPopulation::PointPopulation(const FluidConfig& c)
-    : insert_ratio_(c.insert_spacing_ratio),
-      merge_ratio_(c.merge_spacing_ratio),
+    : insert_ratio_(c.ale.insert_spacing_ratio),
+      merge_ratio_(c.ale.merge_spacing_ratio),
       kernel_ratio_(std::max(c.re_number_density, c.re_laplacian)),
       field_(c.spacing_field),
       spacing_m_(c.spacing_m),

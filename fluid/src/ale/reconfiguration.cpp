@@ -8,23 +8,23 @@
 namespace boilcht::fluid {
 
 Motion motion_mode(const FluidConfig& c) {
-  if (!(c.mafl_max_courant > 0.0 && c.mafl_max_courant <= 1.0))
+  if (!(c.ale.max_courant > 0.0 && c.ale.max_courant <= 1.0))
     throw ConfigError("fluid: mafl_max_courant must lie in (0, 1] (the MAFL stencil holds one upstream cell)");
-  if (!(c.shift_coefficient >= 0.0 && std::isfinite(c.shift_coefficient)))
+  if (!(c.ale.shift_coefficient >= 0.0 && std::isfinite(c.ale.shift_coefficient)))
     throw ConfigError("fluid: shift_coefficient must be a finite value >= 0");
-  if (!(c.max_shift_ratio >= 0.0 && c.max_shift_ratio <= c.mafl_max_courant))
+  if (!(c.ale.max_shift_ratio >= 0.0 && c.ale.max_shift_ratio <= c.ale.max_courant))
     throw ConfigError("fluid: max_shift_ratio must lie in [0, mafl_max_courant] (q of a shifted point is |δr|/Δr)");
   return c.motion;
 }
 
 AleMotion::AleMotion(const FluidConfig& c)
     : motion_(motion_mode(c)),
-      shift_coefficient_(c.shift_coefficient),
-      max_shift_ratio_(c.max_shift_ratio),
-      max_courant_(c.mafl_max_courant),
-      guard_ratio_(c.collision_distance_ratio),
-      flow_scaled_shift_(c.shift_scaling == ShiftScaling::flow),
-      slip_extension_(c.wall_extension == WallExtension::slip),
+      shift_coefficient_(c.ale.shift_coefficient),
+      max_shift_ratio_(c.ale.max_shift_ratio),
+      max_courant_(c.ale.max_courant),
+      guard_ratio_(c.collision.distance_ratio),
+      flow_scaled_shift_(c.ale.shift_scaling == ShiftScaling::flow),
+      slip_extension_(c.ale.wall_extension == WallExtension::slip),
       free_slip_(free_slip_sides(c)) {}
 
 void AleMotion::resize(std::size_t n) {

@@ -10,9 +10,9 @@ namespace boilcht::fluid {
 //      beyond a wall surface moving outward rebounds from it. -------------------------------
 void FluidSolver::Impl::collide(double dt) {
   const double t0 = now();
-  const bool pairs = cfg.collision_distance_ratio > 0.0;  // 0: no pair collisions, walls still rebound
+  const bool pairs = cfg.collision.distance_ratio > 0.0;  // 0: no pair collisions, walls still rebound
   const std::size_t n = ps.size();
-  const double e = cfg.collision_restitution;
+  const double e = cfg.collision.restitution;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     du[i] = dv[i] = 0.0;
@@ -21,7 +21,7 @@ void FluidSolver::Impl::collide(double dt) {
       const auto j = static_cast<std::size_t>(jj);
       // α times the pair's mean spacing: the same limit seen from either side, so that both
       // take their share of a pair's impulse when the sizes differ ("ale" population).
-      const double lim = cfg.collision_distance_ratio * (0.5 * (ps.spacing[i] + ps.spacing[j]));
+      const double lim = cfg.collision.distance_ratio * (0.5 * (ps.spacing[i] + ps.spacing[j]));
       const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
       const double r2 = dx * dx + dy * dy;
       if (r2 >= lim * lim || r2 <= 0.0) continue;

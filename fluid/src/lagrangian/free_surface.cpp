@@ -13,11 +13,11 @@ void FluidSolver::Impl::detect_free_surface() {
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
     bool s = false;
-    if (cfg.free_surface_detection && ps.kind[i] == Kind::fluid) {
+    if (cfg.free_surface.detect && ps.kind[i] == Kind::fluid) {
       const double nd = ps.number_density[i];
       // Deficient AND one-sided, or nearly isolated, or strongly one-sided.
-      s = (nd < cfg.surface_beta * n0 && asym[i] > cfg.surface_asymmetry_min) ||
-          nd < cfg.surface_beta_isolated * n0 || asym[i] > cfg.surface_asymmetry;
+      s = (nd < cfg.free_surface.beta * n0 && asym[i] > cfg.free_surface.asymmetry_min) ||
+          nd < cfg.free_surface.beta_isolated * n0 || asym[i] > cfg.free_surface.asymmetry;
     }
     ps.free_surface[i] = s ? 1 : 0;
     count += s ? 1 : 0;
@@ -33,9 +33,9 @@ void FluidSolver::Impl::detect_free_surface() {
       });
       attached[i] = a ? 1 : 0;
     }
-    if (!cfg.free_surface_detection || ps.kind[i] != Kind::wall) continue;
-    bool s = ps.number_density[i] < cfg.surface_beta * n0;
-    if (cfg.wall_pressure == WallPressure::neumann) {
+    if (!cfg.free_surface.detect || ps.kind[i] != Kind::wall) continue;
+    bool s = ps.number_density[i] < cfg.free_surface.beta * n0;
+    if (cfg.pressure.wall_pressure == WallPressure::neumann) {
       // P = 0 also on a wall particle that no liquid below the surface touches: dry, or touched
       // only by free-surface particles (a splash particle sliding along a dry wall made it
       // "wet", and its solve with hydrostatic ghosts gave P ≈ −400 Pa that sucked the particle

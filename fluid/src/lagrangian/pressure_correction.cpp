@@ -26,7 +26,7 @@ inline double FluidSolver::Impl::pair_density_weight(std::size_t i, std::size_t 
 // jump (ghost fluid, capillary_jump). Inline: called per pair, used in this file only.
 inline double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
   const bool ghost = ps.kind[j] == Kind::dummy ||
-                     (ps.kind[j] == Kind::wall && cfg.wall_pressure == WallPressure::neumann && ps.free_surface[j] && attached[i]);
+                     (ps.kind[j] == Kind::wall && cfg.pressure.wall_pressure == WallPressure::neumann && ps.free_surface[j] && attached[i]);
   if (!ghost) return ps.pressure[j] - capillary_jump(i, j);
   const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
   return ps.pressure[i] + ps.density[i] * (gx() * dx + gy() * dy);
@@ -112,7 +112,7 @@ void FluidSolver::Impl::correct(double dt) {
     auto pmin = [&] {
       double m = ps.pressure[i];
       for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
-        if (cfg.wall_pressure == WallPressure::neumann && ps.kind[p.j] == Kind::dummy) return;
+        if (cfg.pressure.wall_pressure == WallPressure::neumann && ps.kind[p.j] == Kind::dummy) return;
         m = std::min(m, pressure_seen_by(i, p.j));
       });
       return m;

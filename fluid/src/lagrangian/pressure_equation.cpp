@@ -25,7 +25,7 @@ double FluidSolver::Impl::bulk_modulus(std::size_t i) const {
   return ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i];
 }
 
-// The number-density error the γ term of the source corrects (FluidConfig::density_error). With
+// The number-density error the γ term of the source corrects (FluidConfig::pressure.density_error). With
 // "equation_of_state" a fluid compressed by its own pressure, n = n⁰(1 + P^n/(ρc²)), is not in
 // error, and the γ term no longer pumps a closed box's acoustic modes (the two forms agree as
 // c → ∞). In number-density units, n* − n⁰ or n* − n⁰(1 + P^n/(ρc²)); the source divides by n⁰
@@ -33,11 +33,11 @@ double FluidSolver::Impl::bulk_modulus(std::size_t i) const {
 double FluidSolver::Impl::density_error(std::size_t i) const {
   const double n0i = lat_src.n0;
   const double dn = source_density[i] - n0i;
-  if (cfg.density_error == DensityError::reference) return dn;
+  if (cfg.pressure.density_error == DensityError::reference) return dn;
   return dn - n0i * ps.pressure[i] / bulk_modulus(i);
 }
 
-// FluidConfig::pressure_compatibility "mean_free": removes from every row the share w_r S/Σw of the
+// FluidConfig::pressure.compatibility "mean_free": removes from every row the share w_r S/Σw of the
 // net source S = Σ_r (b_r − comp_r P_r^n) (w_r = 1, or the area Δr² of the "conservative" rows),
 // so that Σ_r comp_r (P_r^{n+1} − P_r^n) = 0: the level no longer integrates the net source.
 void FluidSolver::Impl::make_sources_mean_free(double dt, bool conservative) {
@@ -64,7 +64,7 @@ void FluidSolver::Impl::make_sources_mean_free(double dt, bool conservative) {
 //   a_ij = ½(N_i + N_j) · 2/(ρ_i + ρ_j) · w_ij over fluid and wall particles (dummies excluded:
 //   the wall condition enters through the wall velocity in ⟨∇·u*⟩),
 // written as the SPD system A P = b with A_ii = Σ_j a_ij + 1/(ρc²Δt²), A_ij = −a_ij.
-// Graded clouds (FluidConfig::pressure_laplacian, pressure_first_moment):
+// Graded clouds (FluidConfig::pressure.laplacian, pressure_first_moment):
 // "conservative" multiplies row i by V_i = Δr_i² and takes a_ij with ½(V_i N_i + V_j N_j) (A
 // stays symmetric); "hydrostatic" subtracts m_i·ρ_i g, m_i = Σ_j a_ij r_ij (the first moment of
 // operators.hpp, summed here in the assembly's own pair loop), on the right-hand side; n⁰ of
@@ -91,7 +91,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
   auto uu = [&](std::size_t j) { return u_star[j]; };
   auto vv = [&](std::size_t j) { return v_star[j]; };
-  const bool neu = cfg.wall_pressure == WallPressure::neumann;
+  const bool neu = cfg.pressure.wall_pressure == WallPressure::neumann;
   auto div_from = [&](std::size_t j) { return !neu || ps.kind[j] == Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
@@ -114,9 +114,9 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   row_nnz.resize(static_cast<std::size_t>(m));
   rhs.resize(m);
   sol.resize(m);
-  const double gamma = cfg.source_relaxation;
-  const bool first_moment = cfg.pressure_first_moment == FirstMoment::hydrostatic;
-  const bool conservative = cfg.pressure_laplacian == PressureLaplacian::conservative;
+  const double gamma = cfg.pressure.source_relaxation;
+  const bool first_moment = cfg.pressure.first_moment == FirstMoment::hydrostatic;
+  const bool conservative = cfg.pressure.laplacian == PressureLaplacian::conservative;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t r = unknown[i];
@@ -184,7 +184,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     std::copy_n(slot_col.begin() + from, row_nnz[static_cast<std::size_t>(r)], inner + outer[r]);
     std::copy_n(slot_val.begin() + from, row_nnz[static_cast<std::size_t>(r)], val + outer[r]);
   }
-  if (cfg.pressure_compatibility == Compatibility::mean_free && closed) make_sources_mean_free(dt, conservative);
+  if (cfg.pressure.compatibility == Compatibility::mean_free && closed) make_sources_mean_free(dt, conservative);
   stats.t_assembly += now() - t0;
   t0 = now();
   const LinearSolveResult res = linear_solver->solve(matrix, rhs, sol);

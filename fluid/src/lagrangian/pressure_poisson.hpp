@@ -1,6 +1,6 @@
 // Linear solvers for the pressure Poisson equation A P = b (A symmetric positive definite: the
 // pair-averaged MPS Laplacian, Dirichlet P = 0 on the free surface, plus the compressibility
-// diagonal 1/(ρc²Δt²)), behind one interface, built once from FluidConfig::pressure_solver:
+// diagonal 1/(ρc²Δt²)), behind one interface, built once from FluidConfig::pressure.solver:
 //   amg_cg   Hypre PCG, one BoomerAMG V-cycle as preconditioner, warm-started (the default:
 //            fastest by measurement against Eigen's CG-Jacobi, CG-IC and BiCGSTAB, cases/README.md)
 //   cholmod  SuiteSparse CHOLMOD supernodal LLᵀ (direct: the exact reference of the tests)

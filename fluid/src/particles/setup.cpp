@@ -48,8 +48,8 @@ void validate(const FluidConfig& c) {
           "kernel radius ratios must lie in (1, 10)");
   require(!c.re_source_density || (*c.re_source_density > 1.0 && *c.re_source_density <= c.re_number_density),
           "re_source_density must lie in (1, re_number_density]");
-  require(c.surface_asymmetry_min >= 0.0 && c.surface_beta_isolated >= 0.0 &&
-              c.surface_beta_isolated <= c.surface_beta,
+  require(c.free_surface.asymmetry_min >= 0.0 && c.free_surface.beta_isolated >= 0.0 &&
+              c.free_surface.beta_isolated <= c.free_surface.beta,
           "surface_asymmetry_min must be >= 0 and surface_beta_isolated lie in [0, surface_beta]");
   for (const PhaseProperties* p : {&c.liquid, &c.vapour})
     require(positive_finite(p->density_kg_m3) && positive_finite(p->viscosity_Pa_s) &&
@@ -61,20 +61,20 @@ void validate(const FluidConfig& c) {
   require(c.contact_angle_deg == 0.0 || (c.contact_angle_deg > 0.0 && c.contact_angle_deg < 180.0),
           "contact_angle_deg must be 0 (no wall adhesion) or lie in (0, 180)");
   require(std::isfinite(c.gravity_x_m_s2) && std::isfinite(c.gravity_y_m_s2), "gravity must be finite");
-  require(c.source_relaxation >= 0.0 && c.source_relaxation <= 1.0, "source_relaxation must lie in [0, 1]");
-  require(positive_finite(c.pressure_tolerance) && c.pressure_tolerance < 1.0,
+  require(c.pressure.source_relaxation >= 0.0 && c.pressure.source_relaxation <= 1.0, "source_relaxation must lie in [0, 1]");
+  require(positive_finite(c.pressure.tolerance) && c.pressure.tolerance < 1.0,
           "pressure_tolerance must lie in (0, 1)");
-  require(c.pressure_max_iterations > 0, "pressure_max_iterations must be > 0");
-  require(c.amg_setup_interval >= 1, "amg_setup_interval must be >= 1");
-  require(c.surface_beta > 0.0 && c.surface_beta < 1.0, "surface_beta must lie in (0, 1)");
-  require(c.surface_asymmetry > 0.0, "surface_asymmetry must be > 0");
-  require(c.collision_distance_ratio >= 0.0 && c.collision_distance_ratio < 1.0,
+  require(c.pressure.max_iterations > 0, "pressure_max_iterations must be > 0");
+  require(c.pressure.amg_setup_interval >= 1, "amg_setup_interval must be >= 1");
+  require(c.free_surface.beta > 0.0 && c.free_surface.beta < 1.0, "surface_beta must lie in (0, 1)");
+  require(c.free_surface.asymmetry > 0.0, "surface_asymmetry must be > 0");
+  require(c.collision.distance_ratio >= 0.0 && c.collision.distance_ratio < 1.0,
           "collision_distance_ratio must lie in [0, 1)");
-  require(c.collision_restitution >= 0.0 && c.collision_restitution <= 1.0,
+  require(c.collision.restitution >= 0.0 && c.collision.restitution <= 1.0,
           "collision_restitution must lie in [0, 1]");
-  require(c.courant > 0.0 && c.courant <= 1.0, "courant must lie in (0, 1]");
-  require(c.diffusion_factor > 0.0 && c.diffusion_factor <= 1.0, "diffusion_factor must lie in (0, 1]");
-  require(positive_finite(c.dt_max_s), "dt_max_s must be > 0");
+  require(c.time_step.courant > 0.0 && c.time_step.courant <= 1.0, "courant must lie in (0, 1]");
+  require(c.time_step.diffusion_factor > 0.0 && c.time_step.diffusion_factor <= 1.0, "diffusion_factor must lie in (0, 1]");
+  require(positive_finite(c.time_step.max_s), "dt_max_s must be > 0");
   require(c.threads >= 0, "threads must be >= 0");
   double largest = c.spacing_m;  // largest row thickness of the layout
   if (graded(c)) {

@@ -87,56 +87,67 @@ struct FluidConfig {
 
   // Pressure equation (eq. 12 + compressibility of method.md §3, [fluid.pressure]):
   //   Σ_j a_ij (P_j − P_i) − P_i/(ρc²Δt²) = ∇·u*/Δt − γ (n* − n⁰)/(n⁰ Δt²) − P_i^n/(ρc²Δt²)
-  double source_relaxation = 0.2;     // γ (Tanaka & Masunaga 2010); 0 = eq. 12
-  DensityError density_error = DensityError::reference;
-  PressureSolver pressure_solver = PressureSolver::amg_cg;
-  double pressure_tolerance = 1.0e-8;  // relative residual |b − AP|/|b|
-  int pressure_max_iterations = 2000;
-  // Solves one AMG hierarchy serves before it is rebuilt (also on a size change or a failed
-  // solve); a checkpoint carries the kept hierarchy, so a restored run repeats bit for bit.
-  int amg_setup_interval = 8;
-  WallPressure wall_pressure = WallPressure::neumann;
-  PressureLaplacian pressure_laplacian = PressureLaplacian::pair_average;
-  FirstMoment pressure_first_moment = FirstMoment::none;
-  Compatibility pressure_compatibility = Compatibility::none;
+  struct Pressure {
+    double source_relaxation = 0.2;     // γ (Tanaka & Masunaga 2010); 0 = eq. 12
+    DensityError density_error = DensityError::reference;
+    PressureSolver solver = PressureSolver::amg_cg;
+    double tolerance = 1.0e-8;          // relative residual |b − AP|/|b|
+    int max_iterations = 2000;
+    // Solves one AMG hierarchy serves before it is rebuilt (also on a size change or a failed
+    // solve); a checkpoint carries the kept hierarchy, so a restored run repeats bit for bit.
+    int amg_setup_interval = 8;
+    WallPressure wall_pressure = WallPressure::neumann;
+    PressureLaplacian laplacian = PressureLaplacian::pair_average;
+    FirstMoment first_moment = FirstMoment::none;
+    Compatibility compatibility = Compatibility::none;
+  } pressure;
 
   // Free surface ([fluid.free_surface]): a fluid particle is on it where n_i < β n⁰ and its
-  // neighbourhood is one-sided (asymmetry > surface_asymmetry_min), or n_i < surface_beta_isolated
-  // n⁰, or the asymmetry exceeds surface_asymmetry. false: a closed domain, no P = 0 particle.
-  bool free_surface_detection = true;
-  double surface_beta = 0.97;
-  double surface_asymmetry = 0.2;     // |Σ (r_j − r_i) w_ij| / (n⁰ Δr_i)
-  double surface_asymmetry_min = 0.05;
-  double surface_beta_isolated = 0.8;
+  // neighbourhood is one-sided (asymmetry > asymmetry_min), or n_i < beta_isolated n⁰, or the
+  // asymmetry exceeds `asymmetry`. detect = false: a closed domain, no P = 0 particle.
+  struct FreeSurface {
+    bool detect = true;
+    double beta = 0.97;
+    double asymmetry = 0.2;             // |Σ (r_j − r_i) w_ij| / (n⁰ Δr_i)
+    double asymmetry_min = 0.05;
+    double beta_isolated = 0.8;
+  } free_surface;
 
-  // Collision model (Koshizuka): pairs closer than ratio·(Δr_i + Δr_j)/2 lose approach velocity;
-  // 0 = off.
-  double collision_distance_ratio = 0.5;
-  double collision_restitution = 0.2;
+  // Collision model (Koshizuka, [fluid.collision]): pairs closer than distance_ratio·(Δr_i + Δr_j)/2
+  // lose approach velocity; 0 = off.
+  struct Collision {
+    double distance_ratio = 0.5;
+    double restitution = 0.2;
+  } collision;
 
-  // Time step limits (method.md §7): Δt = min(C_u Δr/|u|max, C_u sqrt(Δr/|g|),
-  //   f λ/(2dν), f λ/(2dα), dt_max).
-  double courant = 0.2;
-  double diffusion_factor = 0.5;
-  double dt_max_s = 1.0e-2;
+  // Time step limits (method.md §7, [fluid.time_step]): Δt = min(C_u Δr/|u|max, C_u sqrt(Δr/|g|),
+  //   f λ/(2dν), f λ/(2dα), max_s).
+  struct TimeStep {
+    double courant = 0.2;
+    double diffusion_factor = 0.5;
+    double max_s = 1.0e-2;
+  } time_step;
 
   int threads = 0;                    // OpenMP threads for the fluid loops; 0 = leave as is
 
-  // Computing-point motion (method.md §1, §3 steps R and C; [fluid.ale]). "ale": points next to
-  // the free surface stay Lagrangian, the others are shifted from r^L by δr = −C Δr² G_i along the
-  // particle concentration gradient (Xu et al. 2009, Lind et al. 2012), |δr| ≤ max_shift_ratio Δr.
+  // Computing-point motion (method.md §1, §3 steps R and C). "ale": points next to the free
+  // surface stay Lagrangian, the others are shifted from r^L by δr = −C Δr² G_i along the particle
+  // concentration gradient (Xu et al. 2009, Lind et al. 2012), |δr| ≤ max_shift_ratio Δr.
   Motion motion = Motion::lagrangian;
-  double shift_coefficient = 0.05;
-  double max_shift_ratio = 0.2;
-  ShiftScaling shift_scaling = ShiftScaling::step;
-  WallExtension wall_extension = WallExtension::mirror;
-  // Courant number of the convection phase, q = |u^a|Δt/Δr ≤ this (≤ 1: one upstream cell).
-  double mafl_max_courant = 0.5;
-  // Point insertion and merging ("ale"; method.md §3 step R, fluid/src/point_population.hpp): a
-  // point whose widest neighbour gap exceeds insert_spacing_ratio Δr_t is split in two, two points
-  // closer than merge_spacing_ratio Δr_t are merged, conserving mass, momentum and heat; 0 = off.
-  double insert_spacing_ratio = 1.9;  // 0 or in (√2, 4]
-  double merge_spacing_ratio = 0.5;   // in [0, 1/√2)
+  struct Ale {  // [fluid.ale]
+    double shift_coefficient = 0.05;
+    double max_shift_ratio = 0.2;
+    ShiftScaling shift_scaling = ShiftScaling::step;
+    WallExtension wall_extension = WallExtension::mirror;
+    // Courant number of the convection phase, q = |u^a|Δt/Δr ≤ this (≤ 1: one upstream cell).
+    double max_courant = 0.5;
+    // Point insertion and merging (method.md §3 step R, fluid/src/ale/point_population.hpp): a
+    // point whose widest neighbour gap exceeds insert_spacing_ratio Δr_t is split in two, two
+    // points closer than merge_spacing_ratio Δr_t are merged, conserving mass, momentum and heat;
+    // 0 = off.
+    double insert_spacing_ratio = 1.9;  // 0 or in (√2, 4]
+    double merge_spacing_ratio = 0.5;   // in [0, 1/√2)
+  } ale;
 };
 
 // Free-slip flag of each side, indexed by Side (Side::none: false). Built once by the solver and
