@@ -111,7 +111,7 @@ std::string cost_estimate(const Scene& scene, const ModuleFacts& facts) {
     const double u = implied_speed(f);
     std::string limit = "the solver's first step (capillary, gravity, diffusion or time_step.max_s)";
     if (u > 0.0) {
-      const double cfl = (f.motion == fluid::Motion::lagrangian ? f.courant : std::min(f.courant, f.mafl_max_courant)) *
+      const double cfl = (f.motion == fluid::Motion::lagrangian ? f.time_step.courant : std::min(f.time_step.courant, f.ale.max_courant)) *
                          f.spacing_m / u;
       if (cfl < dt) {
         dt = cfl;

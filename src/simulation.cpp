@@ -290,7 +290,7 @@ class Run {
         "a CFL limit courant x spacing / |u| = {:.3e} s",
         dt_max, t, scene_.fluid_dt_floor_ratio, first_dt_, fastest,
         p.phase[fastest] == fluid::Phase::vapour ? "vapour" : "liquid", p.x[fastest], p.y[fastest], umax,
-        scene_.fluid->courant * p.spacing[fastest] / std::max(umax, 1e-300)));
+        scene_.fluid->time_step.courant * p.spacing[fastest] / std::max(umax, 1e-300)));
   }
 
   // A heater alone: the melting time found inside the advance that passed it.
