@@ -25,6 +25,7 @@ add_library(boilcht_fluid
   src/ale/convection_phase.cpp
   src/ale/mafl_convection.cpp
   src/ale/point_population.cpp
+  src/config_limits.cpp
   src/fluid_solver.cpp
   src/neighbour_update.cpp
   src/state_check.cpp
@@ -35,7 +36,7 @@ target_include_directories(boilcht_fluid
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(boilcht_fluid PUBLIC cxx_std_20)
 target_link_libraries(boilcht_fluid
-  PRIVATE Eigen3::Eigen SuiteSparse::cholmod HYPRE::HYPRE OpenMP::OpenMP_CXX)
+  PRIVATE Eigen3::Eigen SuiteSparse::cholmod HYPRE::HYPRE OpenMP::OpenMP_CXX fmt::fmt)
 boilcht_warnings(boilcht_fluid)
 
 # Internal headers for the unit tests of the operators, neighbour search and solvers.

@@ -14,6 +14,16 @@ namespace boilcht {
 
 namespace {
 
+// A key's range, as the fluid library defines it (boilcht/fluid/config_limits.hpp).
+Range range(const fluid::Interval& i) {
+  Range r;
+  if (std::isfinite(i.min)) r.min = i.min;
+  if (std::isfinite(i.max)) r.max = i.max;
+  r.min_exclusive = i.min_open;
+  r.max_exclusive = i.max_open;
+  return r;
+}
+
 fluid::Rect read_rect(const SceneTable& t) {
   fluid::Rect r;
   r.x_min = t.real("x_min_m", Range{});
@@ -79,12 +89,12 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
     if (f.spacing_field.spacing_max_m < f.spacing_m)
       spacing.fail("spacing_max_m", fmt::format("must be at least fluid.spacing_m = {}", f.spacing_m));
     f.spacing_field.growth_ratio =
-        spacing.real("growth_ratio", defaults.spacing_field.growth_ratio, Range{1.0, 1.5, true, false});
+        spacing.real("growth_ratio", defaults.spacing_field.growth_ratio, range(fluid::limits::growth_ratio));
   }
-  f.re_number_density = t.real("re_number_density_ratio", defaults.re_number_density, Range::between(1.5, 5.0));
-  f.re_laplacian = t.real("re_laplacian_ratio", defaults.re_laplacian, Range::between(1.5, 5.0));
+  f.re_number_density = t.real("re_number_density_ratio", defaults.re_number_density, range(fluid::limits::kernel_radius_ratio));
+  f.re_laplacian = t.real("re_laplacian_ratio", defaults.re_laplacian, range(fluid::limits::kernel_radius_ratio));
   f.re_source_density =
-      t.real("re_source_density_ratio", f.re_number_density, Range::between(1.5, 5.0));
+      t.real("re_source_density_ratio", f.re_number_density, range(fluid::limits::kernel_radius_ratio));
   if (*f.re_source_density > f.re_number_density)
     t.fail("re_source_density_ratio",
            fmt::format("must not exceed re_number_density_ratio = {}", f.re_number_density));
@@ -153,18 +163,18 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.surface_tension_N_m = t.real("surface_tension_N_m", defaults.surface_tension_N_m, Range::non_negative());
   // Absent: no wall-adhesion condition (0 in the resolved scene). Given: θ through the liquid,
   // strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).
-  f.contact_angle_deg = t.real("contact_angle_deg", defaults.contact_angle_deg, Range{0.0, 180.0, true, true});
+  f.contact_angle_deg = t.real("contact_angle_deg", defaults.contact_angle_deg, range(fluid::limits::contact_angle_deg));
   f.viscous_stress = t.choice("viscous_stress", defaults.viscous_stress);
 
   const SceneTable pressure = t.table("pressure");
   f.pressure.solver = pressure.choice("solver", defaults.pressure.solver);
-  f.pressure.tolerance = pressure.real("tolerance", defaults.pressure.tolerance, Range{1e-14, 1e-2, false, false});
+  f.pressure.tolerance = pressure.real("tolerance", defaults.pressure.tolerance, range(fluid::limits::pressure_tolerance));
   f.pressure.max_iterations =
-      static_cast<int>(pressure.integer("max_iterations", defaults.pressure.max_iterations, Range::between(1, 1e7)));
+      static_cast<int>(pressure.integer("max_iterations", defaults.pressure.max_iterations, range(fluid::limits::pressure_max_iterations)));
   if (f.pressure.solver == fluid::PressureSolver::amg_cg)  // the only solver that keeps anything between solves
     f.pressure.amg_setup_interval =
-        static_cast<int>(pressure.integer("amg_setup_interval", defaults.pressure.amg_setup_interval, Range::between(1, 1e6)));
-  f.pressure.source_relaxation = pressure.real("source_relaxation", defaults.pressure.source_relaxation, Range::between(0.0, 1.0));
+        static_cast<int>(pressure.integer("amg_setup_interval", defaults.pressure.amg_setup_interval, range(fluid::limits::amg_setup_interval)));
+  f.pressure.source_relaxation = pressure.real("source_relaxation", defaults.pressure.source_relaxation, range(fluid::limits::source_relaxation));
 
   f.pressure.wall_pressure = pressure.choice("wall_pressure", defaults.pressure.wall_pressure);
   f.pressure.density_error = pressure.choice("density_error", defaults.pressure.density_error);
@@ -174,30 +184,30 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
 
   const SceneTable surface = t.table("free_surface");
   f.free_surface.detect = surface.boolean("detect", defaults.free_surface.detect);
-  f.free_surface.beta = surface.real("beta", defaults.free_surface.beta, Range{0.5, 1.0, false, true});
-  f.free_surface.asymmetry = surface.real("asymmetry", defaults.free_surface.asymmetry, Range::non_negative());
-  f.free_surface.asymmetry_min = surface.real("asymmetry_min", defaults.free_surface.asymmetry_min, Range::non_negative());
-  f.free_surface.beta_isolated = surface.real("beta_isolated", defaults.free_surface.beta_isolated, Range{0.0, 1.0, true, true});
+  f.free_surface.beta = surface.real("beta", defaults.free_surface.beta, range(fluid::limits::surface_beta));
+  f.free_surface.asymmetry = surface.real("asymmetry", defaults.free_surface.asymmetry, range(fluid::limits::surface_asymmetry));
+  f.free_surface.asymmetry_min = surface.real("asymmetry_min", defaults.free_surface.asymmetry_min, range(fluid::limits::surface_asymmetry_min));
+  f.free_surface.beta_isolated = surface.real("beta_isolated", defaults.free_surface.beta_isolated, range(fluid::limits::surface_beta_isolated));
 
   const SceneTable collision = t.table("collision");
   f.collision.distance_ratio =
-      collision.real("distance_ratio", defaults.collision.distance_ratio, Range{0.0, 1.0, false, true});
-  f.collision.restitution = collision.real("restitution", defaults.collision.restitution, Range::between(0.0, 1.0));
+      collision.real("distance_ratio", defaults.collision.distance_ratio, range(fluid::limits::collision_distance_ratio));
+  f.collision.restitution = collision.real("restitution", defaults.collision.restitution, range(fluid::limits::collision_restitution));
 
   const SceneTable step = t.table("time_step");
-  f.time_step.courant = step.real("courant", defaults.time_step.courant, Range{0.0, 1.0, true, false});
-  f.time_step.diffusion_factor = step.real("diffusion_factor", defaults.time_step.diffusion_factor, Range{0.0, 1.0, true, false});
-  f.time_step.max_s = step.real("max_s", defaults.time_step.max_s, Range::positive());
+  f.time_step.courant = step.real("courant", defaults.time_step.courant, range(fluid::limits::courant));
+  f.time_step.diffusion_factor = step.real("diffusion_factor", defaults.time_step.diffusion_factor, range(fluid::limits::diffusion_factor));
+  f.time_step.max_s = step.real("max_s", defaults.time_step.max_s, range(fluid::limits::positive));
 
   // Computing-point motion (method.md §3 steps R and C); the [fluid.ale] keys only where they act.
   f.motion = t.choice("motion", defaults.motion);
   if (f.motion != fluid::Motion::lagrangian) {
     const SceneTable ale = t.table("ale");
-    f.ale.max_courant = ale.real("max_courant", defaults.ale.max_courant, Range{0.0, 1.0, true, false});
+    f.ale.max_courant = ale.real("max_courant", defaults.ale.max_courant, range(fluid::limits::mafl_max_courant));
     f.ale.wall_extension = ale.choice("wall_extension", defaults.ale.wall_extension);
     if (f.motion == fluid::Motion::ale) {
-      f.ale.shift_coefficient = ale.real("shift_coefficient", defaults.ale.shift_coefficient, Range::between(0.0, 1.0));
-      f.ale.max_shift_ratio = ale.real("max_shift_ratio", defaults.ale.max_shift_ratio, Range::between(0.0, 1.0));
+      f.ale.shift_coefficient = ale.real("shift_coefficient", defaults.ale.shift_coefficient, range(fluid::limits::shift_coefficient));
+      f.ale.max_shift_ratio = ale.real("max_shift_ratio", defaults.ale.max_shift_ratio, range(fluid::limits::max_shift_ratio));
       if (f.ale.max_shift_ratio > f.ale.max_courant)
         ale.fail("max_shift_ratio", fmt::format("must not exceed max_courant = {} (q of a shifted point is "
                                                 "|δr|/Δr)", f.ale.max_courant));
@@ -205,11 +215,11 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       // Point insertion and merging (fluid/src/point_population.hpp): a square lattice of the
       // target spacing has diagonal gaps of √2 Δr_t, and the halves of a split point are Δr_t/√2
       // apart, so insertion needs a ratio above √2 and merging one below 1/√2.
-      f.ale.insert_spacing_ratio = ale.real("insert_spacing_ratio", defaults.ale.insert_spacing_ratio, Range::between(0.0, 4.0));
-      if (f.ale.insert_spacing_ratio != 0.0 && f.ale.insert_spacing_ratio <= std::numbers::sqrt2)
+      f.ale.insert_spacing_ratio = ale.real("insert_spacing_ratio", defaults.ale.insert_spacing_ratio, range(fluid::limits::insert_spacing_ratio));
+      if (f.ale.insert_spacing_ratio != 0.0 && f.ale.insert_spacing_ratio <= fluid::limits::kInsertSpacingRatioMin)
         ale.fail("insert_spacing_ratio", "must be 0 (off) or above √2 = 1.414 (the diagonal gap of a square lattice)");
       f.ale.merge_spacing_ratio =
-          ale.real("merge_spacing_ratio", defaults.ale.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
+          ale.real("merge_spacing_ratio", defaults.ale.merge_spacing_ratio, range(fluid::limits::merge_spacing_ratio));
     }
   }
   return f;

@@ -42,10 +42,11 @@ PointPopulation::PointPopulation(const FluidConfig& c)
       field_(c.spacing_field),
       spacing_m_(c.spacing_m),
       domain_(c.domain) {
-  if (!(insert_ratio_ == 0.0 || (insert_ratio_ > std::numbers::sqrt2 && insert_ratio_ <= 4.0)))
+  if (!(insert_ratio_ == 0.0 ||
+        (limits::insert_spacing_ratio.contains(insert_ratio_) && insert_ratio_ > limits::kInsertSpacingRatioMin)))
     throw ConfigError("fluid: insert_spacing_ratio must be 0 (off) or lie in (√2, 4] (a square lattice "
                       "of the target spacing has diagonal gaps of √2 Δr_t)");
-  if (!(merge_ratio_ >= 0.0 && merge_ratio_ < 1.0 / std::numbers::sqrt2))
+  if (!limits::merge_spacing_ratio.contains(merge_ratio_))
     throw ConfigError("fluid: merge_spacing_ratio must lie in [0, 1/√2) (0 = off; the two halves of a "
                       "split target-size point are Δr_t/√2 apart)");
 }

@@ -8,12 +8,13 @@
 namespace boilcht::fluid {
 
 Motion motion_mode(const FluidConfig& c) {
-  if (!(c.ale.max_courant > 0.0 && c.ale.max_courant <= 1.0))
-    throw ConfigError("fluid: mafl_max_courant must lie in (0, 1] (the MAFL stencil holds one upstream cell)");
-  if (!(c.ale.shift_coefficient >= 0.0 && std::isfinite(c.ale.shift_coefficient)))
-    throw ConfigError("fluid: shift_coefficient must be a finite value >= 0");
-  if (!(c.ale.max_shift_ratio >= 0.0 && c.ale.max_shift_ratio <= c.ale.max_courant))
-    throw ConfigError("fluid: max_shift_ratio must lie in [0, mafl_max_courant] (q of a shifted point is |δr|/Δr)");
+  if (!limits::mafl_max_courant.contains(c.ale.max_courant))
+    throw ConfigError("fluid: ale.max_courant must lie in " + limits::mafl_max_courant.text() +
+                      " (the MAFL stencil holds one upstream cell)");
+  if (!limits::shift_coefficient.contains(c.ale.shift_coefficient))
+    throw ConfigError("fluid: ale.shift_coefficient must lie in " + limits::shift_coefficient.text());
+  if (!limits::max_shift_ratio.contains(c.ale.max_shift_ratio) || c.ale.max_shift_ratio > c.ale.max_courant)
+    throw ConfigError("fluid: ale.max_shift_ratio must lie in [0, ale.max_courant] (q of a shifted point is |δr|/Δr)");
   return c.motion;
 }
 

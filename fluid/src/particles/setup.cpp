@@ -31,6 +31,11 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw ConfigError("fluid: " + what);
 }
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+// The key's value must lie in its interval of config_limits.hpp.
+void require_in(double v, const Interval& range, const char* key) {
+  if (!range.contains(v))
+    throw ConfigError("fluid: " + std::string(key) + " must lie in " + range.text() + " (got " + std::to_string(v) + ")");
+}
 bool graded(const FluidConfig& c) { return c.spacing_field.kind == SpacingLayout::graded; }
 GradedSpacing graded_spec(const FluidConfig& c) {
   return {c.spacing_m, c.spacing_field.spacing_max_m, c.spacing_field.growth_ratio};
@@ -43,14 +48,18 @@ void validate(const FluidConfig& c) {
               std::isfinite(d.y_min) && std::isfinite(d.y_max) && d.y_max > d.y_min,
           "domain must be a non-empty rectangle");
   require(positive_finite(c.spacing_m), "spacing_m must be > 0");
-  require(c.re_number_density > 1.0 && c.re_laplacian > 1.0 && c.re_number_density < 10.0 &&
-              c.re_laplacian < 10.0,
-          "kernel radius ratios must lie in (1, 10)");
-  require(!c.re_source_density || (*c.re_source_density > 1.0 && *c.re_source_density <= c.re_number_density),
-          "re_source_density must lie in (1, re_number_density]");
-  require(c.free_surface.asymmetry_min >= 0.0 && c.free_surface.beta_isolated >= 0.0 &&
-              c.free_surface.beta_isolated <= c.free_surface.beta,
-          "surface_asymmetry_min must be >= 0 and surface_beta_isolated lie in [0, surface_beta]");
+  require_in(c.re_number_density, limits::kernel_radius_ratio, "re_number_density");
+  require_in(c.re_laplacian, limits::kernel_radius_ratio, "re_laplacian");
+  if (c.re_source_density) {
+    require_in(*c.re_source_density, limits::kernel_radius_ratio, "re_source_density");
+    require(*c.re_source_density <= c.re_number_density, "re_source_density must not exceed re_number_density");
+  }
+  if (graded(c)) require_in(c.spacing_field.growth_ratio, limits::growth_ratio, "spacing_field.growth_ratio");
+  require_in(c.free_surface.beta, limits::surface_beta, "free_surface.beta");
+  require_in(c.free_surface.asymmetry, limits::surface_asymmetry, "free_surface.asymmetry");
+  require_in(c.free_surface.asymmetry_min, limits::surface_asymmetry_min, "free_surface.asymmetry_min");
+  require_in(c.free_surface.beta_isolated, limits::surface_beta_isolated, "free_surface.beta_isolated");
+  require(c.free_surface.beta_isolated <= c.free_surface.beta, "free_surface.beta_isolated must not exceed free_surface.beta");
   for (const PhaseProperties* p : {&c.liquid, &c.vapour})
     require(positive_finite(p->density_kg_m3) && positive_finite(p->viscosity_Pa_s) &&
                 positive_finite(p->conductivity_W_mK) && positive_finite(p->specific_heat_J_kgK) &&
@@ -58,23 +67,17 @@ void validate(const FluidConfig& c) {
             std::string(p == &c.liquid ? "liquid" : "vapour") + " properties must be > 0");
   require(std::isfinite(c.surface_tension_N_m) && c.surface_tension_N_m >= 0.0,
           "surface_tension_N_m must be >= 0");
-  require(c.contact_angle_deg == 0.0 || (c.contact_angle_deg > 0.0 && c.contact_angle_deg < 180.0),
-          "contact_angle_deg must be 0 (no wall adhesion) or lie in (0, 180)");
+  if (c.contact_angle_deg != 0.0) require_in(c.contact_angle_deg, limits::contact_angle_deg, "contact_angle_deg");
   require(std::isfinite(c.gravity_x_m_s2) && std::isfinite(c.gravity_y_m_s2), "gravity must be finite");
-  require(c.pressure.source_relaxation >= 0.0 && c.pressure.source_relaxation <= 1.0, "source_relaxation must lie in [0, 1]");
-  require(positive_finite(c.pressure.tolerance) && c.pressure.tolerance < 1.0,
-          "pressure_tolerance must lie in (0, 1)");
-  require(c.pressure.max_iterations > 0, "pressure_max_iterations must be > 0");
-  require(c.pressure.amg_setup_interval >= 1, "amg_setup_interval must be >= 1");
-  require(c.free_surface.beta > 0.0 && c.free_surface.beta < 1.0, "surface_beta must lie in (0, 1)");
-  require(c.free_surface.asymmetry > 0.0, "surface_asymmetry must be > 0");
-  require(c.collision.distance_ratio >= 0.0 && c.collision.distance_ratio < 1.0,
-          "collision_distance_ratio must lie in [0, 1)");
-  require(c.collision.restitution >= 0.0 && c.collision.restitution <= 1.0,
-          "collision_restitution must lie in [0, 1]");
-  require(c.time_step.courant > 0.0 && c.time_step.courant <= 1.0, "courant must lie in (0, 1]");
-  require(c.time_step.diffusion_factor > 0.0 && c.time_step.diffusion_factor <= 1.0, "diffusion_factor must lie in (0, 1]");
-  require(positive_finite(c.time_step.max_s), "dt_max_s must be > 0");
+  require_in(c.pressure.source_relaxation, limits::source_relaxation, "pressure.source_relaxation");
+  require_in(c.pressure.tolerance, limits::pressure_tolerance, "pressure.tolerance");
+  require_in(c.pressure.max_iterations, limits::pressure_max_iterations, "pressure.max_iterations");
+  require_in(c.pressure.amg_setup_interval, limits::amg_setup_interval, "pressure.amg_setup_interval");
+  require_in(c.collision.distance_ratio, limits::collision_distance_ratio, "collision.distance_ratio");
+  require_in(c.collision.restitution, limits::collision_restitution, "collision.restitution");
+  require_in(c.time_step.courant, limits::courant, "time_step.courant");
+  require_in(c.time_step.diffusion_factor, limits::diffusion_factor, "time_step.diffusion_factor");
+  require_in(c.time_step.max_s, limits::positive, "time_step.max_s");
   require(c.threads >= 0, "threads must be >= 0");
   double largest = c.spacing_m;  // largest row thickness of the layout
   if (graded(c)) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "boilcht/fluid/config_limits.hpp"
 #include "boilcht/fluid/particles.hpp"
 #include "boilcht/fluid/schemes.hpp"
 #include "boilcht/fluid/water_properties.hpp"
