@@ -110,6 +110,12 @@ void FluidSolver::Impl::find_phases() {
   full_stress = two_phase && cfg.viscous_stress == ViscousStress::full;
 }
 
+void FluidSolver::Impl::conduct_heat(double dt) {
+  const double t0 = now();
+  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt);
+  stats.t_operators += now() - t0;
+}
+
 void FluidSolver::Impl::step(double dt) {
   use_own_threads();
   find_phases();

@@ -14,14 +14,16 @@
 #include <Eigen/Sparse>
 
 #include "ale/ale_motion.hpp"
+#include "ale/point_population.hpp"
 #include "boilcht/fluid/fluid.hpp"
+#include "interface/surface_tension.hpp"
+#include "lagrangian/conduction.hpp"
+#include "lagrangian/pressure_poisson.hpp"
 #include "particles/kernel.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/operators.hpp"
-#include "ale/point_population.hpp"
-#include "lagrangian/pressure_poisson.hpp"
 #include "particles/setup.hpp"
-#include "interface/surface_tension.hpp"
+#include "particles/wall_mirror.hpp"
 
 namespace boilcht::fluid {
 
@@ -77,6 +79,7 @@ struct FluidSolver::Impl {
   std::vector<std::int32_t> row_nnz;
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
+  Conduction conduction;
 
   explicit Impl(const FluidConfig& c);
 
@@ -118,10 +121,7 @@ struct FluidSolver::Impl {
   void detect_interface();
   // capillary_jump.cpp
   void capillary_curvature();
-  // conduction.cpp
-  double pair_heat_rate(std::size_t i_fluid, std::size_t j, double w) const;
-  bool conducts(std::size_t j) const;
-  bool isothermal() const;
+  // lagrangian/conduction.hpp, a phase of its own (the call in fluid_solver.cpp times it)
   void conduct_heat(double dt);
   // viscous_prediction.cpp
   void interface_viscous_stress();
@@ -172,14 +172,7 @@ struct FluidSolver::Impl {
   // Velocity a solid particle j shows to fluid particle i in the viscous term: no-slip mirrors
   // the fluid velocity about the wall surface (u_j = u_w − (d_j/d_i)(u_i − u_w), Morris et al.
   // 1997, ratio capped), free-slip drops the wall from the viscous sum.
-  static constexpr double kMirrorCap = 4.0;
-  double mirror_ratio(std::size_t i, std::size_t j) const {
-    const double nxw = ps.wall_normal_x[j], nyw = ps.wall_normal_y[j];
-    if (nxw == 0.0 && nyw == 0.0) return 0.0;
-    const double di = periodicity.dx(ps.x[j], ps.x[i]) * nxw + (ps.y[i] - ps.y[j]) * nyw - ps.wall_depth[j];
-    const double floor_d = 0.25 * ps.spacing[i];
-    return std::min(ps.wall_depth[j] / std::max(di, floor_d), kMirrorCap);
-  }
+  double mirror_ratio(std::size_t i, std::size_t j) const { return wall_mirror_ratio(ps, periodicity, i, j); }
 };
 
 }  // namespace boilcht::fluid

@@ -76,3 +76,6 @@ boilcht_fluid_test(test_wall_conduction verification)
 
 # The key intervals shared by the solver and the scene loader.
 boilcht_fluid_test(test_config_limits unit)
+
+# The conduction phase alone on a small cloud.
+boilcht_fluid_test(test_conduction_phase unit)

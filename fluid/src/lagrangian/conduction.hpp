@@ -1,0 +1,29 @@
+// The conduction phase of the Lagrangian step (energy equation, method.md §5), a phase of its own:
+//   T_i^{n+1} = T_i^n + Δt/(ρ_i c_p,i V_i) Σ_j k_ij ½(V_i N_i + V_j N_j)(T_j − T_i) w_ij
+// over the Laplacian pairs, k_ij the harmonic mean; solids at a prescribed temperature take part
+// through the wall mirror (so the flux is that of a Dirichlet wall at the wall surface) with the
+// fluid partner's conductivity, adiabatic ones do not. The heat each solid particle gives is the
+// sum of exactly these pair terms, so the fluid's energy balance closes to round-off.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "boilcht/fluid/particles.hpp"
+#include "particles/operators.hpp"
+
+namespace boilcht::fluid {
+
+class Conduction {
+ public:
+  // T^{n+1} of the fluid particles of `ps` at the positions of `lap` (its pairs within the
+  // Laplacian radius ratio k_lap); heat_norm = V_i N_i, the volume-weighted normalisation of
+  // number_density; adds each solid particle's heat of the step (J/m) to wall_heat.
+  void step(ParticleSet& ps, const Cloud& lap, double k_lap, std::span<const double> heat_norm,
+            std::span<double> wall_heat, double dt);
+
+ private:
+  std::vector<double> t_new_;  // T^{n+1} while the pair sums read T^n
+};
+
+}  // namespace boilcht::fluid
