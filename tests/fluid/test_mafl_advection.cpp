@@ -199,11 +199,9 @@ TEST(FluidMafl, QuadraticFieldConvectedExactlyWhenUnlimited) {
   std::vector<double> ua(np, 0.7), va(np, -0.4), f(np), g(np);
   for (std::size_t i = 0; i < np; ++i) f[i] = quad(tc.x[i], tc.y[i]);
   const double dt = 0.6 * h / std::hypot(0.7, 0.4);
-  for (const auto nodes : {MaflOptions::Nodes::blended_taylor, MaflOptions::Nodes::nearest_taylor,
-                           MaflOptions::Nodes::centre_taylor}) {
+  {
     MaflOptions opt;
     opt.limiter = MaflOptions::Limiter::none;
-    opt.nodes = nodes;
     mafl_convect(tc.cloud(), {}, ua, va, dt, f, g, opt);
     double err = 0.0;
     std::size_t checked = 0;
@@ -215,7 +213,7 @@ TEST(FluidMafl, QuadraticFieldConvectedExactlyWhenUnlimited) {
       err = std::max(err, std::abs(g[i] - quad(tc.x[i] - dt * ua[i], tc.y[i] - dt * va[i])));
     }
     EXPECT_GT(checked, 100u);
-    EXPECT_LT(err, 1.0e-10) << "nodes " << static_cast<int>(nodes);
+    EXPECT_LT(err, 1.0e-10);
   }
 }
 

@@ -205,7 +205,7 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
     constexpr int node_slot[3] = {0, 1, 3};
     for (int a = 0; a < 3; ++a) {
       const double nx = node_k[a] * h * ex, ny = node_k[a] * h * ey;
-      if (opt.nodes == MaflOptions::Nodes::blended_taylor) {
+      {
         // Kernel-weighted blend of the expansions of the particles within blend_radius·Δr_i of
         // the node (at least the nearest one): continuous in the node position.
         const double rb = opt.blend_radius * h, rb2 = rb * rb;
@@ -230,10 +230,10 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
           continue;
         }
       }
-      // The expansion of the particle nearest to the node (point i itself for centre_taylor).
+      // No particle within the blend radius: the expansion of the particle nearest to the node.
       std::size_t j = i;
       double jx = 0.0, jy = 0.0;
-      if (opt.nodes != MaflOptions::Nodes::centre_taylor) {
+      {
         double best = nx * nx + ny * ny;
         for (const auto& o : cand) {
           const double d2 = (o.x - nx) * (o.x - nx) + (o.y - ny) * (o.y - ny);
@@ -270,15 +270,6 @@ void MaflConvection::build(const Cloud& c, std::span<const std::int32_t> phase,
       lim.push_back(static_cast<std::int32_t>(i));
       for (const auto& o : cand)
         if ((o.x - px) * (o.x - px) + (o.y - py) * (o.y - py) <= r2) lim.push_back(static_cast<std::int32_t>(o.m));
-    } else if (opt.limiter == MaflOptions::Limiter::stencil) {
-      // Every particle the value is built from: the expansion centres and their fits' neighbours.
-      for (const auto& e : row) {
-        lim.push_back(e.b);
-        if (!e.taylor) continue;
-        const auto m = static_cast<std::size_t>(e.b);
-        lim.insert(lim.end(), fit_index_.begin() + static_cast<std::ptrdiff_t>(fit_begin_[m]),
-                   fit_index_.begin() + static_cast<std::ptrdiff_t>(fit_begin_[m] + fit_count_[m]));
-      }
     }
   }
   }

@@ -9,9 +9,9 @@
 //      Taylor expansions about same-phase particles j, f(x) ≈ f_j + ∇f_j·d + ½ dᵀH_j d,
 //      d = x − r_j, with ∇f_j and H_j from a kernel-weighted least-squares fit over j's same-phase
 //      neighbours (exact for quadratics on any cloud; LSMPS-like). method.md takes the expansion
-//      of the particle nearest to x_k (Nodes::nearest_taylor); the default here blends the
-//      expansions of the particles within blend_radius·Δr_i of x_k with kernel weights
-//      (Nodes::blended_taylor): still exact for quadratics, but continuous in the node position,
+//      of the particle nearest to x_k; here the node blends the expansions of the particles
+//      within blend_radius·Δr_i of x_k with kernel weights: still exact for quadratics, but
+//      continuous in the node position,
 //      which removes an interior instability of the nearest-particle switch (growth ≈ 1.02/step
 //      on a lattice in solid-body rotation, unlimited) and halves to thirds the error;
 //      near the edge of a phase (one-sided fits) positive first-order weights are used instead;
@@ -48,20 +48,14 @@ struct MaflOptions {
   double reconstruction_ratio = 3.1;
   // Reject the step when some q_i exceeds this (must be ≤ 1).
   double max_courant = 1.0;
-  enum class Nodes {
-    nearest_taylor,  // method.md: node k from the Taylor expansion about its nearest particle
-    centre_taylor,   // every node from point i's own Taylor expansion (= direct evaluation of the
-                     // quadratic about i at the departure point; no upstream information)
-    blended_taylor,  // node k from a kernel-weighted blend of the expansions of the particles
-                     // within blend_radius·Δr_i of it (continuous in the node position)
-  };
+  // Node k from a kernel-weighted blend of the expansions of the particles within
+  // blend_radius·Δr_i of it (continuous in the node position; the expansion of the nearest
+  // particle alone, method.md's, where none is that close).
   double blend_radius = 1.2;
-  Nodes nodes = Nodes::blended_taylor;
   enum class Limiter {
-    none,           // unlimited (linear) scheme
+    none,           // unlimited (linear) scheme: the tests of its exactness for quadratics
     departure,      // clip to the data range of the particles within limiter_radius·Δr_i of the
                     // departure point, and point i
-    stencil,        // clip to the data range of every particle the value was built from
   };
   Limiter limiter = Limiter::departure;
   double limiter_radius = 1.5;
