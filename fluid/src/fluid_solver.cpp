@@ -116,6 +116,15 @@ void FluidSolver::Impl::conduct_heat(double dt) {
   stats.t_operators += now() - t0;
 }
 
+void FluidSolver::Impl::correct(double dt) {
+  const double t0 = now();
+  const Cloud c = nd_cloud();  // r*, as the number density
+  const CapillaryJump jump = capillary();
+  const PressureGradientInputs in{c, k_nd, lat_nd.n0, gx(), gy(), cfg.pressure.wall_pressure, attached, jump};
+  correction.step(ps, in, u_star, v_star, x0, y0, dt);
+  stats.t_operators += now() - t0;
+}
+
 void FluidSolver::Impl::step(double dt) {
   use_own_threads();
   find_phases();

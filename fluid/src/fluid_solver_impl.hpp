@@ -16,8 +16,10 @@
 #include "ale/ale_motion.hpp"
 #include "ale/point_population.hpp"
 #include "boilcht/fluid/fluid.hpp"
+#include "interface/capillary_jump.hpp"
 #include "interface/surface_tension.hpp"
 #include "lagrangian/conduction.hpp"
+#include "lagrangian/pressure_correction.hpp"
 #include "lagrangian/pressure_poisson.hpp"
 #include "particles/kernel.hpp"
 #include "particles/neighbour_search.hpp"
@@ -80,6 +82,7 @@ struct FluidSolver::Impl {
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
   Conduction conduction;
+  PressureCorrection correction;
 
   explicit Impl(const FluidConfig& c);
 
@@ -132,11 +135,7 @@ struct FluidSolver::Impl {
   double density_error(std::size_t i) const;
   void solve_pressure(double dt);
   void make_sources_mean_free(double dt, bool conservative);
-  // pressure_correction.cpp
-  double pair_density_weight(std::size_t i, std::size_t j) const;
-  double pressure_seen_by(std::size_t i, std::size_t j) const;
-  static constexpr double kSurfaceRepulsionRange = 0.9;  // see corrected_pressure_gradient
-  bool corrected_pressure_gradient(const Cloud& c, std::size_t i, double& gpx, double& gpy) const;
+  // lagrangian/pressure_correction.hpp, a phase of its own (the call in fluid_solver.cpp)
   void correct(double dt);
   // collisions.cpp
   void collide(double dt);
@@ -153,20 +152,8 @@ struct FluidSolver::Impl {
 
   // Shared by several phases (capillary jump: pressure equation and correction; wall mirror:
   // conduction, prediction, convection).
-  // J_ij = P_j − P_i of a resting interface between fluid particles i and j (0 within a phase,
-  // for solids and without surface tension); antisymmetric, so the pressure matrix stays symmetric.
-  // Wall particles take part with the phase of the fluid over them (jump_phase), in their own
-  // rows and as seen by fluid particles alike, so J stays antisymmetric; dummies never. (With the
-  // walls' stored phase, liquid, tested on j only, a wall row under a bubble saw its vapour
-  // neighbours across a jump that the vapour rows did not see, took the liquid's pressure, and
-  // sucked the vapour into the wall at ~20 m/s in the first step; ρ_l/ρ_v = 1604, measured.)
-  double capillary_jump(std::size_t i, std::size_t j) const {
-    if (!two_phase || ps.kind[i] == Kind::dummy || ps.kind[j] == Kind::dummy ||
-        jump_phase[j] == jump_phase[i] || cfg.surface_tension_N_m <= 0.0)
-      return 0.0;
-    const double ki = jump_curvature[i], kj = jump_curvature[j];
-    const double kappa = ki != 0.0 && kj != 0.0 ? 0.5 * (ki + kj) : ki + kj;
-    return cfg.surface_tension_N_m * kappa * (jump_phase[j] == Phase::liquid ? 1.0 : -1.0);
+  CapillaryJump capillary() const {
+    return {ps.kind, jump_phase, jump_curvature, cfg.surface_tension_N_m, two_phase && cfg.surface_tension_N_m > 0.0};
   }
 
   // Velocity a solid particle j shows to fluid particle i in the viscous term: no-slip mirrors

@@ -79,3 +79,6 @@ boilcht_fluid_test(test_config_limits unit)
 
 # The conduction phase alone on a small cloud.
 boilcht_fluid_test(test_conduction_phase unit)
+
+# The correction phase alone on a small cloud.
+boilcht_fluid_test(test_correction_phase unit)

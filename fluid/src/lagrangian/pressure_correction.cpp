@@ -1,15 +1,21 @@
-// FluidSolver, pressure-gradient correction: u^{n+1} = u* − (Δt/ρ)⟨∇P⟩, r^{n+1}.
+// The correction phase (lagrangian/pressure_correction.hpp): u^{n+1} = u* − (Δt/ρ)⟨∇P⟩, r^{n+1}.
+#include "lagrangian/pressure_correction.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "fluid_solver_impl.hpp"
-
 namespace boilcht::fluid {
+
+namespace {
+
+// On a free-surface particle of a liquid body the repulsion acts only through the neighbours
+// closer than this times ½(Δr_i + Δr_j) (below the lattice distance; see corrected_gradient).
+constexpr double kSurfaceRepulsionRange = 0.9;
 
 // Pair weight of a pressure or capillary difference seen by particle i: 2ρ_i/(ρ_i + ρ_j), so
 // that ⟨(1/ρ)∇P⟩_i uses the pair density (ρ_i + ρ_j)/2 of the pressure equation's coefficient
 // 2/(ρ_i + ρ_j); exactly 1 within one phase and for solids.
-inline double FluidSolver::Impl::pair_density_weight(std::size_t i, std::size_t j) const {
+double pair_density_weight(const ParticleSet& ps, std::size_t i, std::size_t j) {
   if (ps.kind[j] != Kind::fluid || ps.density[j] == ps.density[i]) return 1.0;
   return 2.0 * ps.density[i] / (ps.density[i] + ps.density[j]);
 }
@@ -23,13 +29,13 @@ inline double FluidSolver::Impl::pair_density_weight(std::size_t i, std::size_t 
 // rule of corrected_pressure_gradient, measured). A splash particle keeps the stored 0: with
 // only ghosts around it, it floated on their hydrostatic field and slid into the wall (dam
 // break a/Δr = 40, t = 0.06 s). A particle of the other phase: its pressure less the capillary
-// jump (ghost fluid, capillary_jump). Inline: called per pair, used in this file only.
-inline double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
+// jump (ghost fluid, capillary_jump.hpp).
+double pressure_seen_by(const ParticleSet& ps, const PressureGradientInputs& in, std::size_t i, std::size_t j) {
   const bool ghost = ps.kind[j] == Kind::dummy ||
-                     (ps.kind[j] == Kind::wall && cfg.pressure.wall_pressure == WallPressure::neumann && ps.free_surface[j] && attached[i]);
-  if (!ghost) return ps.pressure[j] - capillary_jump(i, j);
-  const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
-  return ps.pressure[i] + ps.density[i] * (gx() * dx + gy() * dy);
+                     (ps.kind[j] == Kind::wall && in.walls == WallPressure::neumann && ps.free_surface[j] && in.attached[i]);
+  if (!ghost) return ps.pressure[j] - in.jump(i, j);
+  const double dx = in.nd.periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+  return ps.pressure[i] + ps.density[i] * (in.gx * dx + in.gy * dy);
 }
 
 // "corrected" pressure gradient at fluid particle i (neighbours as in the stabilised form,
@@ -63,22 +69,23 @@ inline double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) 
 // cross-phase repulsion at all, within 2 ms (all measured).
 // Returns false where C_i is singular: the caller falls back to the stabilised form (whose
 // min_j P_j only it needs, so it is found only then).
-bool FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double& gpx,
-                                                    double& gpy) const {
+bool corrected_gradient(const ParticleSet& ps, const PressureGradientInputs& in, std::size_t i, double& gpx,
+                        double& gpy) {
+  const Cloud& c = in.nd;
   const double pi = ps.pressure[i];
   CorrectedGradientSums sums;
   double sx = 0.0, sy = 0.0, pdev = pi, w_sum = 0.0, wr_sum = 0.0;
-  const bool close_only = ps.free_surface[i] && attached[i];
-  for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
-    const double pj = pressure_seen_by(i, p.j);
-    const double hydro = pj - ps.density[i] * (gx() * p.dx + gy() * p.dy);
+  const bool close_only = ps.free_surface[i] && in.attached[i];
+  for_each_pair(c, in.k_nd, i, all_neighbours, [&](const Pair& p) {
+    const double pj = pressure_seen_by(ps, in, i, p.j);
+    const double hydro = pj - ps.density[i] * (in.gx * p.dx + in.gy * p.dy);
     // Across the interface pj is the ghost pressure (capillary jump removed), and the
     // deviation carries the pair-density weight of the gradient term, so that a vapour
     // particle is pushed by ~(P_i − P_j)/ρ̄_ij, not /ρ_v. Without cross-phase repulsion the two
     // phases interpenetrated at ρ_l/ρ_v = 10 (Ca 1.25e-3, drift 0.62 Δr after 1000 steps);
     // unweighted, a vapour particle left the domain within 3 steps at 1604 (static bubble,
     // R = 10 Δr, measured).
-    const double wr = pair_density_weight(i, p.j);
+    const double wr = pair_density_weight(ps, i, p.j);
     pdev = std::min(pdev, wr == 1.0 ? hydro : pi - wr * (pi - hydro));
     sums.add(p, wr * (pj - pi));
     const double f = p.w / p.r2;
@@ -93,45 +100,50 @@ bool FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t 
   double lin_x = 0.0, lin_y = 0.0;
   if (!sums.solve(lin_x, lin_y)) return false;
   const double inertia = w_sum > 0.0 ? wr_sum / w_sum : 1.0;  // exactly 1 for one phase
-  const double rep = kDim / lat_nd.n0 * (pi - pdev) * inertia;
+  const double rep = kDim / in.n0 * (pi - pdev) * inertia;
   gpx = lin_x + rep * sx;
   gpy = lin_y + rep * sy;
   return true;
 }
 
-// ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
-//      r^{n+1} = r^n + Δt u^{n+1} -----------------------------------------------------------
-void FluidSolver::Impl::correct(double dt) {
-  const double t0 = now();
-  const Cloud c = nd_cloud();  // r*, as the number density
+}  // namespace
+
+void PressureCorrection::gradient(const ParticleSet& ps, const PressureGradientInputs& in, std::size_t i, double& gpx,
+                                  double& gpy) {
+  if (corrected_gradient(ps, in, i, gpx, gpy)) return;
+  // The stabilised eq. 6 (P_j − min_j P_j) where the moment matrix is singular.
+  auto value = [&](std::size_t j) { return pressure_seen_by(ps, in, i, j); };
+  double m = ps.pressure[i];
+  for_each_pair(in.nd, in.k_nd, i, all_neighbours, [&](const Pair& p) {
+    if (in.walls == WallPressure::neumann && ps.kind[p.j] == Kind::dummy) return;
+    m = std::min(m, pressure_seen_by(ps, in, i, p.j));
+  });
+  gradient_at(in.nd, in.k_nd, i, m, ps.number_density[i], all_neighbours, value, gpx, gpy);
+}
+
+void PressureCorrection::step(ParticleSet& ps, const PressureGradientInputs& in, std::span<const double> u_star,
+                              std::span<const double> v_star, std::span<const double> x_n, std::span<const double> y_n,
+                              double dt) {
   const std::size_t n = ps.size();
+  u_new_.resize(n);
+  v_new_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
-    auto pmin = [&] {
-      double m = ps.pressure[i];
-      for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
-        if (cfg.pressure.wall_pressure == WallPressure::neumann && ps.kind[p.j] == Kind::dummy) return;
-        m = std::min(m, pressure_seen_by(i, p.j));
-      });
-      return m;
-    };
     double gpx = 0.0, gpy = 0.0;
-    if (!corrected_pressure_gradient(c, i, gpx, gpy))  // the stabilised eq. 6 where the moment matrix is singular
-      gradient_at(c, k_nd, i, pmin(), ps.number_density[i], all_neighbours, value, gpx, gpy);
-    du[i] = u_star[i] - dt / ps.density[i] * gpx;
-    dv[i] = v_star[i] - dt / ps.density[i] * gpy;
+    gradient(ps, in, i, gpx, gpy);
+    u_new_[i] = u_star[i] - dt / ps.density[i] * gpx;
+    v_new_[i] = v_star[i] - dt / ps.density[i] * gpy;
   }
+  const Periodicity& per = in.nd.periodicity;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    ps.u[i] = du[i];
-    ps.v[i] = dv[i];
-    ps.x[i] = periodicity.wrap(x0[i] + dt * du[i]);
-    ps.y[i] = y0[i] + dt * dv[i];
+    ps.u[i] = u_new_[i];
+    ps.v[i] = v_new_[i];
+    ps.x[i] = per.wrap(x_n[i] + dt * u_new_[i]);
+    ps.y[i] = y_n[i] + dt * v_new_[i];
   }
-  stats.t_operators += now() - t0;
 }
 
 }  // namespace boilcht::fluid

@@ -115,6 +115,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   rhs.resize(m);
   sol.resize(m);
   const double gamma = cfg.pressure.source_relaxation;
+  const CapillaryJump jump = capillary();
   const bool first_moment = cfg.pressure.first_moment == FirstMoment::hydrostatic;
   const bool conservative = cfg.pressure.laplacian == PressureLaplacian::conservative;
 #pragma omp parallel for schedule(static)
@@ -152,7 +153,7 @@ void FluidSolver::Impl::solve_pressure(double dt) {
       }
       if (first_moment) ghost -= hydro();
       diag += a;
-      if (two_phase) ghost -= a * capillary_jump(i, p.j);  // 0 with one phase
+      if (two_phase) ghost -= a * jump(i, p.j);  // 0 with one phase
       if (!solved(p.j)) return;  // P_j = 0 on the free surface
       const std::int32_t col = unknown[p.j];
       if (diag_pos < 0 && col > r) diag_pos = pos++;

@@ -1,0 +1,32 @@
+// The capillary pressure jump seen across a pair (seed eq. 14 as a ghost-fluid jump, Kang, Fedkiw
+// & Liu 2000): J_ij = P_j − P_i of a resting interface between particles i and j, 0 within a phase,
+// for dummies and without surface tension; antisymmetric, so the pressure matrix stays symmetric.
+// Wall particles take part with the phase of the fluid over them, in their own rows and as seen by
+// fluid particles alike (with the walls' stored liquid phase tested on j only, a wall row under a
+// bubble sucked the vapour into the wall at ~20 m/s in the first step at ρ_l/ρ_v = 1604, measured).
+// The pressure equation and the correction both read it.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "boilcht/fluid/particles.hpp"
+
+namespace boilcht::fluid {
+
+struct CapillaryJump {
+  std::span<const Kind> kind;
+  std::span<const Phase> phase;        // a fluid particle's own; a wall particle's, the fluid's over it
+  std::span<const double> curvature;   // κ, 1/m (0 off the interface band)
+  double surface_tension_N_m = 0.0;
+  bool active = false;                 // two phases present and σ > 0
+
+  double operator()(std::size_t i, std::size_t j) const {
+    if (!active || kind[i] == Kind::dummy || kind[j] == Kind::dummy || phase[j] == phase[i]) return 0.0;
+    const double ki = curvature[i], kj = curvature[j];
+    const double kappa = ki != 0.0 && kj != 0.0 ? 0.5 * (ki + kj) : ki + kj;
+    return surface_tension_N_m * kappa * (phase[j] == Phase::liquid ? 1.0 : -1.0);
+  }
+};
+
+}  // namespace boilcht::fluid
