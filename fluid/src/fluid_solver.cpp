@@ -110,6 +110,21 @@ void FluidSolver::Impl::find_phases() {
   full_stress = two_phase && cfg.viscous_stress == ViscousStress::full;
 }
 
+void FluidSolver::Impl::conduct_heat(double dt) {
+  const double t0 = now();
+  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt);
+  stats.t_operators += now() - t0;
+}
+
+void FluidSolver::Impl::correct(double dt) {
+  const double t0 = now();
+  const Cloud c = nd_cloud();  // r*, as the number density
+  const CapillaryJump jump = capillary();
+  const PressureGradientInputs in{c, k_nd, lat_nd.n0, gx(), gy(), cfg.pressure.wall_pressure, attached, jump};
+  correction.step(ps, in, u_star, v_star, x0, y0, dt);
+  stats.t_operators += now() - t0;
+}
+
 void FluidSolver::Impl::step(double dt) {
   use_own_threads();
   find_phases();
