@@ -48,9 +48,6 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
   if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly
     periodicity.length = std::round(periodicity.length / cfg.spacing_m) * cfg.spacing_m;
-  linear_solver = make_pressure_solver(cfg.pressure.solver, cfg.pressure.tolerance,
-                                       cfg.pressure.max_iterations);
-  linear_solver->set_setup_interval(cfg.pressure.amg_setup_interval);
   lat_nd = lattice_values(kernel, k_nd);
   lat_lap = lattice_values(kernel, k_lap);
   lat_src = lattice_values(source_kernel, k_src);
@@ -69,10 +66,9 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
 void FluidSolver::Impl::size_work_arrays() {
   const std::size_t n = ps.size();
   for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                  &div, &asym, &source_density, &du, &dv, &jump_curvature, &stress_x, &stress_y})
+                  &asym, &source_density, &du, &dv, &jump_curvature, &stress_x, &stress_y})
     a->assign(n, 0.0);
   wall_heat.resize(n, 0.0);
-  unknown.assign(n, -1);
   attached.assign(n, 0);
   jump_phase = ps.phase;
   for (std::size_t i = 0; i < n; ++i)
@@ -114,6 +110,19 @@ void FluidSolver::Impl::conduct_heat(double dt) {
   const double t0 = now();
   conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt);
   stats.t_operators += now() - t0;
+}
+
+void FluidSolver::Impl::solve_pressure(double dt) {
+  const Cloud c_nd = nd_cloud(), c_lap = cloud(lap_pairs);  // r*, where the number density was computed
+  const CapillaryJump jump = capillary();
+  const PressureEquationInputs in{c_nd, c_lap, k_nd, k_lap, lat_src.n0, source_density, norm, heat_norm,
+                                  u_star, v_star, gx(), gy(), jump};
+  const PressureSolveStats s = pressure_equation.solve(ps, in, dt, time);
+  stats.pressure_unknowns = s.unknowns;
+  stats.pressure_iterations = s.iterations;
+  stats.pressure_residual = s.residual;
+  stats.t_assembly += s.t_assembly;
+  stats.t_solve += s.t_solve;
 }
 
 void FluidSolver::Impl::correct(double dt) {
@@ -216,7 +225,7 @@ double FluidSolver::thermal_energy_J_m() const {
 
 FluidCheckpoint FluidSolver::checkpoint() const {
   return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats,
-                         impl_->linear_solver->kept_state()};
+                         impl_->pressure_equation.linear_solver().kept_state()};
 }
 
 void FluidSolver::restore(const FluidCheckpoint& cp) {
@@ -234,7 +243,7 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   m.time = cp.time_s;
   m.wall_heat = cp.wall_heat_J_m;
   m.stats = cp.last_step;
-  m.linear_solver->adopt_state(cp.pressure_solver_state);
+  m.pressure_equation.linear_solver().adopt_state(cp.pressure_solver_state);
   if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
     m.size_work_arrays();
     if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points

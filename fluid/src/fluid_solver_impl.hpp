@@ -20,6 +20,7 @@
 #include "interface/surface_tension.hpp"
 #include "lagrangian/conduction.hpp"
 #include "lagrangian/pressure_correction.hpp"
+#include "lagrangian/pressure_equation.hpp"
 #include "lagrangian/pressure_poisson.hpp"
 #include "particles/kernel.hpp"
 #include "particles/neighbour_search.hpp"
@@ -47,7 +48,6 @@ struct FluidSolver::Impl {
   // over nd_pairs (free surface, divergence, pressure gradient), which would recompute it.
   std::vector<double> nd_weight;
   bool nd_weights_valid = false;
-  std::unique_ptr<PressureLinearSolver> linear_solver;
   double k_nd, k_lap, k_src, skin_ratio = 0.5;
   LatticeValues lat_nd, lat_lap, lat_src;
   double time = 0.0;
@@ -60,11 +60,10 @@ struct FluidSolver::Impl {
 
   // Work arrays (length N).
   std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
-  std::vector<double> x0, y0, u_star, v_star, div, asym;
+  std::vector<double> x0, y0, u_star, v_star, asym;
   std::vector<double> source_density;  // n*_i at r_e = re_source_density (the γ source's)
   std::vector<double> wall_heat, du, dv, jump_curvature;
   std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
-  std::vector<std::int32_t> unknown;
   // Fluid particle off the free surface or next to one that is: part of a liquid body, not a
   // splash (detect_free_surface).
   std::vector<std::uint8_t> attached;
@@ -72,16 +71,10 @@ struct FluidSolver::Impl {
   // phase of the fluid over it (capillary_curvature).
   std::vector<Phase> jump_phase;
   std::vector<double> built_x, built_y;  // positions of the last neighbour build
-  Eigen::VectorXd rhs, sol;
-  SparseMatrixR matrix;
-  // The pressure rows before packing (solve_pressure): slot start, column, value, entries per row.
-  std::vector<std::int64_t> row_slot;
-  std::vector<int> slot_col;
-  std::vector<double> slot_val;
-  std::vector<std::int32_t> row_nnz;
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
   Conduction conduction;
+  PressureEquation pressure_equation{cfg.pressure};
   PressureCorrection correction;
 
   explicit Impl(const FluidConfig& c);
@@ -129,12 +122,8 @@ struct FluidSolver::Impl {
   // viscous_prediction.cpp
   void interface_viscous_stress();
   void predict(double dt);
-  // pressure_equation.cpp
-  double pair_density_sum(std::size_t i, std::size_t j) const;
-  double bulk_modulus(std::size_t i) const;
-  double density_error(std::size_t i) const;
+  // lagrangian/pressure_equation.hpp, a phase of its own (the call in fluid_solver.cpp)
   void solve_pressure(double dt);
-  void make_sources_mean_free(double dt, bool conservative);
   // lagrangian/pressure_correction.hpp, a phase of its own (the call in fluid_solver.cpp)
   void correct(double dt);
   // collisions.cpp

@@ -82,3 +82,6 @@ boilcht_fluid_test(test_conduction_phase unit)
 
 # The correction phase alone on a small cloud.
 boilcht_fluid_test(test_correction_phase unit)
+
+# The pressure-equation phase alone on a small cloud.
+boilcht_fluid_test(test_pressure_equation_phase unit)

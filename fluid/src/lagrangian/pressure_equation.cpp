@@ -1,27 +1,32 @@
-// FluidSolver, the pressure Poisson equation: assembly of A P = b, and its solve for P^{n+1}.
-#include <algorithm>
-#include <cstdint>
-#include <span>
-#include <sstream>
-#include <vector>
+// The pressure equation phase (lagrangian/pressure_equation.hpp): assembly of A P = b, and its
+// solve for P^{n+1}.
+#include "lagrangian/pressure_equation.hpp"
 
-#include "fluid_solver_impl.hpp"
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+
+#include "boilcht/fluid/fluid.hpp"
 
 namespace boilcht::fluid {
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // ρ_i + ρ_j of the pressure equation's coefficient 2/(ρ_i + ρ_j). A solid takes the density of
 // the fluid particle it pairs with (walls carry no phase of their own): with the liquid density
 // stored on walls, vapour next to a wall saw a liquid-like coefficient in the pressure equation
 // but a vapour gradient, and a drop in steam blew up in two steps (measured). Symmetric in i, j,
 // and exactly ρ_i + ρ_j within one phase.
-double FluidSolver::Impl::pair_density_sum(std::size_t i, std::size_t j) const {
+double pair_density_sum(const ParticleSet& ps, std::size_t i, std::size_t j) {
   if (ps.kind[i] != Kind::fluid && ps.kind[j] == Kind::fluid) return 2.0 * ps.density[j];
   if (ps.kind[j] != Kind::fluid && ps.kind[i] == Kind::fluid) return 2.0 * ps.density[i];
   return ps.density[i] + ps.density[j];
 }
 
 // ρ_i c_i², the particle's bulk modulus: its compressibility term is V_i/(ρ_i c_i² Δt²).
-double FluidSolver::Impl::bulk_modulus(std::size_t i) const {
+double bulk_modulus(const ParticleSet& ps, std::size_t i) {
   return ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i];
 }
 
@@ -30,32 +35,39 @@ double FluidSolver::Impl::bulk_modulus(std::size_t i) const {
 // error, and the γ term no longer pumps a closed box's acoustic modes (the two forms agree as
 // c → ∞). In number-density units, n* − n⁰ or n* − n⁰(1 + P^n/(ρc²)); the source divides by n⁰
 // (in that order, so that "reference" is bit for bit the former (n* − n⁰)/(n⁰Δt²)).
-double FluidSolver::Impl::density_error(std::size_t i) const {
-  const double n0i = lat_src.n0;
-  const double dn = source_density[i] - n0i;
-  if (cfg.pressure.density_error == DensityError::reference) return dn;
-  return dn - n0i * ps.pressure[i] / bulk_modulus(i);
+double density_error(const ParticleSet& ps, const PressureEquationInputs& in, DensityError form, std::size_t i) {
+  const double n0i = in.n0_source;
+  const double dn = in.source_density[i] - n0i;
+  if (form == DensityError::reference) return dn;
+  return dn - n0i * ps.pressure[i] / bulk_modulus(ps, i);
+}
+
+}  // namespace
+
+PressureEquation::PressureEquation(const FluidConfig::Pressure& options)
+    : opt_(options), solver_(make_pressure_solver(options.solver, options.tolerance, options.max_iterations)) {
+  solver_->set_setup_interval(options.amg_setup_interval);
 }
 
 // FluidConfig::pressure.compatibility "mean_free": removes from every row the share w_r S/Σw of the
 // net source S = Σ_r (b_r − comp_r P_r^n) (w_r = 1, or the area Δr² of the "conservative" rows),
 // so that Σ_r comp_r (P_r^{n+1} − P_r^n) = 0: the level no longer integrates the net source.
-void FluidSolver::Impl::make_sources_mean_free(double dt, bool conservative) {
+void PressureEquation::make_sources_mean_free(const ParticleSet& ps, double dt, bool conservative) {
   double net = 0.0, weights = 0.0;
   const std::size_t n = ps.size();
   for (std::size_t i = 0; i < n; ++i) {  // serial: the same sum for any thread count
-    const std::int32_t r = unknown[i];
+    const std::int32_t r = unknown_[i];
     if (r < 0) continue;
     const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
-    net += rhs[r] - vol / (bulk_modulus(i) * dt * dt) * ps.pressure[i];
+    net += rhs_[r] - vol / (bulk_modulus(ps, i) * dt * dt) * ps.pressure[i];
     weights += vol;
   }
   if (weights <= 0.0) return;
   const double per_area = net / weights;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t r = unknown[i];
-    if (r >= 0) rhs[r] -= (conservative ? ps.spacing[i] * ps.spacing[i] : 1.0) * per_area;
+    const std::int32_t r = unknown_[i];
+    if (r >= 0) rhs_[r] -= (conservative ? ps.spacing[i] * ps.spacing[i] : 1.0) * per_area;
   }
 }
 
@@ -69,11 +81,15 @@ void FluidSolver::Impl::make_sources_mean_free(double dt, bool conservative) {
 // stays symmetric); "hydrostatic" subtracts m_i·ρ_i g, m_i = Σ_j a_ij r_ij (the first moment of
 // operators.hpp, summed here in the assembly's own pair loop), on the right-hand side; n⁰ of
 // the γ term is the lattice's, of the source kernel and radius.
-void FluidSolver::Impl::solve_pressure(double dt) {
+PressureSolveStats PressureEquation::solve(ParticleSet& ps, const PressureEquationInputs& in, double dt, double time_s) {
+  PressureSolveStats st;
   double t0 = now();
   // At r*, where the number density was computed: its pair lists of either radius.
-  const Cloud c_nd = nd_cloud(), c = cloud(lap_pairs);
+  const Cloud& c_nd = in.nd;
+  const Cloud& c = in.lap;
   const std::size_t n = ps.size();
+  unknown_.resize(n);
+  div_.resize(n);
   // Rows: every fluid and wall particle, numbered in particle order. A free-surface particle's
   // row is P_i = 0 (identity, b_i = 0, no column elsewhere), so the system's size is the particle
   // count's, not the surface's: a dam break's surface count changed every 2.7 steps (measured at
@@ -82,69 +98,68 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   std::size_t interior = 0;
   bool closed = true;  // no P = 0 particle fixes the level
   for (std::size_t i = 0; i < n; ++i) {
-    unknown[i] = ps.kind[i] != Kind::dummy ? m++ : -1;
-    if (unknown[i] >= 0 && ps.free_surface[i]) closed = false;
-    if (unknown[i] >= 0 && !ps.free_surface[i]) ++interior;
+    unknown_[i] = ps.kind[i] != Kind::dummy ? m++ : -1;
+    if (unknown_[i] >= 0 && ps.free_surface[i]) closed = false;
+    if (unknown_[i] >= 0 && !ps.free_surface[i]) ++interior;
   }
-  auto solved = [&](std::size_t j) { return unknown[j] >= 0 && !ps.free_surface[j]; };
-  stats.pressure_unknowns = interior;
+  auto solved = [&](std::size_t j) { return unknown_[j] >= 0 && !ps.free_surface[j]; };
+  st.unknowns = interior;
   // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
-  auto uu = [&](std::size_t j) { return u_star[j]; };
-  auto vv = [&](std::size_t j) { return v_star[j]; };
-  const bool neu = cfg.pressure.wall_pressure == WallPressure::neumann;
+  auto uu = [&](std::size_t j) { return in.u_star[j]; };
+  auto vv = [&](std::size_t j) { return in.v_star[j]; };
+  const bool neu = opt_.wall_pressure == WallPressure::neumann;
   auto div_from = [&](std::size_t j) { return !neu || ps.kind[j] == Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    div[i] = solved(i) && !(neu && ps.kind[i] == Kind::wall)
-                 ? divergence_at(c_nd, k_nd, i, u_star[i], v_star[i], ps.number_density[i], div_from,
+    div_[i] = solved(i) && !(neu && ps.kind[i] == Kind::wall)
+                 ? divergence_at(c_nd, in.k_nd, i, in.u_star[i], in.v_star[i], ps.number_density[i], div_from,
                                  uu, vv)
                  : 0.0;
   auto in_ppe = [&](std::size_t j) { return neu || ps.kind[j] != Kind::dummy; };
   // Row r is written into a slot of its Laplacian pair list's length + 1 (at least its entries:
   // the list holds every pair within r_e), then the rows are packed: no counting pass over the pairs.
-  row_slot.resize(static_cast<std::size_t>(m) + 1);
-  row_slot[0] = 0;
+  row_slot_.resize(static_cast<std::size_t>(m) + 1);
+  row_slot_[0] = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (unknown[i] >= 0)
-      row_slot[static_cast<std::size_t>(unknown[i]) + 1] =
-          row_slot[static_cast<std::size_t>(unknown[i])] +
-          (solved(i) ? static_cast<std::int64_t>(lap_pairs.of(i).size()) + 1 : 1);
-  slot_col.resize(static_cast<std::size_t>(row_slot[static_cast<std::size_t>(m)]));
-  slot_val.resize(slot_col.size());
-  row_nnz.resize(static_cast<std::size_t>(m));
-  rhs.resize(m);
-  sol.resize(m);
-  const double gamma = cfg.pressure.source_relaxation;
-  const CapillaryJump jump = capillary();
-  const bool first_moment = cfg.pressure.first_moment == FirstMoment::hydrostatic;
-  const bool conservative = cfg.pressure.laplacian == PressureLaplacian::conservative;
+    if (unknown_[i] >= 0)
+      row_slot_[static_cast<std::size_t>(unknown_[i]) + 1] =
+          row_slot_[static_cast<std::size_t>(unknown_[i])] +
+          (solved(i) ? static_cast<std::int64_t>(in.lap.neighbours->of(i).size()) + 1 : 1);
+  slot_col_.resize(static_cast<std::size_t>(row_slot_[static_cast<std::size_t>(m)]));
+  slot_val_.resize(slot_col_.size());
+  row_nnz_.resize(static_cast<std::size_t>(m));
+  rhs_.resize(m);
+  sol_.resize(m);
+  const double gamma = opt_.source_relaxation;
+    const bool first_moment = opt_.first_moment == FirstMoment::hydrostatic;
+  const bool conservative = opt_.laplacian == PressureLaplacian::conservative;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t r = unknown[i];
+    const std::int32_t r = unknown_[i];
     if (r < 0) continue;
-    int* inner = slot_col.data();
-    double* val = slot_val.data();
+    int* inner = slot_col_.data();
+    double* val = slot_val_.data();
     if (!solved(i)) {  // free surface: P_i = 0
-      const std::int64_t at = row_slot[static_cast<std::size_t>(r)];
+      const std::int64_t at = row_slot_[static_cast<std::size_t>(r)];
       inner[at] = r;
       val[at] = 1.0;
-      row_nnz[static_cast<std::size_t>(r)] = 1;
-      rhs[r] = 0.0;
-      sol[r] = 0.0;
+      row_nnz_[static_cast<std::size_t>(r)] = 1;
+      rhs_[r] = 0.0;
+      sol_[r] = 0.0;
       continue;
     }
     // "conservative": row i times V_i = Δr_i², pair weight ½(V_i N_i + V_j N_j).
     const double vol = conservative ? ps.spacing[i] * ps.spacing[i] : 1.0;
-    const std::span<const double> pair_norm = conservative ? std::span<const double>(heat_norm)
-                                                           : std::span<const double>(norm);
-    const double comp = vol / (bulk_modulus(i) * dt * dt);
-    const std::int64_t first = row_slot[static_cast<std::size_t>(r)];
+    const std::span<const double> pair_norm = conservative ? in.heat_norm
+                                                           : in.norm;
+    const double comp = vol / (bulk_modulus(ps, i) * dt * dt);
+    const std::int64_t first = row_slot_[static_cast<std::size_t>(r)];
     std::int64_t pos = first;
     std::int64_t diag_pos = -1;
     double diag = comp, ghost = 0.0;
-    for_each_pair(c, k_lap, i, in_ppe, [&](const Pair& p) {
-      const double a = 0.5 * (pair_norm[i] + pair_norm[p.j]) * 2.0 / pair_density_sum(i, p.j) * p.w;
-      auto hydro = [&] { return a * ps.density[i] * (gx() * p.dx + gy() * p.dy); };
+    for_each_pair(c, in.k_lap, i, in_ppe, [&](const Pair& p) {
+      const double a = 0.5 * (pair_norm[i] + pair_norm[p.j]) * 2.0 / pair_density_sum(ps, i, p.j) * p.w;
+      auto hydro = [&] { return a * ps.density[i] * (in.gx * p.dx + in.gy * p.dy); };
       // "neumann": a (P_d − P_i) = a ρ_i g·(r_d − r_i); "hydrostatic" first moment: − a r_ij·ρ_i g
       // on every pair (the dummies' two terms cancel).
       if (ps.kind[p.j] == Kind::dummy) {
@@ -153,9 +168,9 @@ void FluidSolver::Impl::solve_pressure(double dt) {
       }
       if (first_moment) ghost -= hydro();
       diag += a;
-      if (two_phase) ghost -= a * jump(i, p.j);  // 0 with one phase
+      if (in.jump.active) ghost -= a * in.jump(i, p.j);  // 0 with one phase
       if (!solved(p.j)) return;  // P_j = 0 on the free surface
-      const std::int32_t col = unknown[p.j];
+      const std::int32_t col = unknown_[p.j];
       if (diag_pos < 0 && col > r) diag_pos = pos++;
       inner[pos] = col;
       val[pos] = -a;
@@ -164,51 +179,52 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     if (diag_pos < 0) diag_pos = pos++;
     inner[diag_pos] = r;
     val[diag_pos] = diag;
-    row_nnz[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(pos - first);
-    const double n0i = lat_src.n0;
-    rhs[r] = ghost + vol * (-(div[i] / dt) + gamma * density_error(i) / (n0i * dt * dt)) +
+    row_nnz_[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(pos - first);
+    const double n0i = in.n0_source;
+    rhs_[r] = ghost + vol * (-(div_[i] / dt) + gamma * density_error(ps, in, opt_.density_error, i) / (n0i * dt * dt)) +
              comp * ps.pressure[i];
-    sol[r] = ps.pressure[i];  // warm start
+    sol_[r] = ps.pressure[i];  // warm start
   }
-  matrix.resize(m, m);
+  matrix_.resize(m, m);
   std::int64_t nnz = 0;
-  for (std::int32_t r = 0; r < m; ++r) nnz += row_nnz[static_cast<std::size_t>(r)];
-  matrix.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-  int* outer = matrix.outerIndexPtr();
+  for (std::int32_t r = 0; r < m; ++r) nnz += row_nnz_[static_cast<std::size_t>(r)];
+  matrix_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  int* outer = matrix_.outerIndexPtr();
   outer[0] = 0;
-  for (std::int32_t r = 0; r < m; ++r) outer[r + 1] = outer[r] + row_nnz[static_cast<std::size_t>(r)];
-  int* inner = matrix.innerIndexPtr();
-  double* val = matrix.valuePtr();
+  for (std::int32_t r = 0; r < m; ++r) outer[r + 1] = outer[r] + row_nnz_[static_cast<std::size_t>(r)];
+  int* inner = matrix_.innerIndexPtr();
+  double* val = matrix_.valuePtr();
 #pragma omp parallel for schedule(static)
   for (std::int32_t r = 0; r < m; ++r) {
-    const auto from = static_cast<std::ptrdiff_t>(row_slot[static_cast<std::size_t>(r)]);
-    std::copy_n(slot_col.begin() + from, row_nnz[static_cast<std::size_t>(r)], inner + outer[r]);
-    std::copy_n(slot_val.begin() + from, row_nnz[static_cast<std::size_t>(r)], val + outer[r]);
+    const auto from = static_cast<std::ptrdiff_t>(row_slot_[static_cast<std::size_t>(r)]);
+    std::copy_n(slot_col_.begin() + from, row_nnz_[static_cast<std::size_t>(r)], inner + outer[r]);
+    std::copy_n(slot_val_.begin() + from, row_nnz_[static_cast<std::size_t>(r)], val + outer[r]);
   }
-  if (cfg.pressure.compatibility == Compatibility::mean_free && closed) make_sources_mean_free(dt, conservative);
-  stats.t_assembly += now() - t0;
+  if (opt_.compatibility == Compatibility::mean_free && closed) make_sources_mean_free(ps, dt, conservative);
+  st.t_assembly = now() - t0;
   t0 = now();
-  const LinearSolveResult res = linear_solver->solve(matrix, rhs, sol);
-  stats.t_solve += now() - t0;
-  stats.pressure_iterations = res.iterations;
-  stats.pressure_residual = res.relative_residual;
-  if (!res.converged || !sol.allFinite()) {
+  const LinearSolveResult res = solver_->solve(matrix_, rhs_, sol_);
+  st.t_solve = now() - t0;
+  st.iterations = res.iterations;
+  st.residual = res.relative_residual;
+  if (!res.converged || !sol_.allFinite()) {
     // Report the particle with the largest residual.
-    const Eigen::VectorXd rr = rhs - matrix * sol;
+    const Eigen::VectorXd rr = rhs_ - matrix_ * sol_;
     Eigen::Index worst = 0;
     if (m > 0) rr.cwiseAbs().maxCoeff(&worst);
     std::ptrdiff_t pi = -1;
     for (std::size_t i = 0; i < n; ++i)
-      if (unknown[i] == worst) pi = static_cast<std::ptrdiff_t>(i);
+      if (unknown_[i] == worst) pi = static_cast<std::ptrdiff_t>(i);
     std::ostringstream s;
-    s << "pressure solve (" << linear_solver->name() << ") did not converge: " << res.iterations
+    s << "pressure solve (" << solver_->name() << ") did not converge: " << res.iterations
       << " iterations, relative residual " << res.relative_residual;
     throw FluidFailure(s.str(), pi, pi >= 0 ? ps.x[static_cast<std::size_t>(pi)] : 0.0,
-                       pi >= 0 ? ps.y[static_cast<std::size_t>(pi)] : 0.0, time);
+                       pi >= 0 ? ps.y[static_cast<std::size_t>(pi)] : 0.0, time_s);
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    ps.pressure[i] = solved(i) ? sol[unknown[i]] : 0.0;
+    ps.pressure[i] = solved(i) ? sol_[unknown_[i]] : 0.0;
+  return st;
 }
 
 }  // namespace boilcht::fluid
