@@ -66,7 +66,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
 void FluidSolver::Impl::size_work_arrays() {
   const std::size_t n = ps.size();
   for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                  &asym, &source_density, &du, &dv, &jump_curvature, &stress_x, &stress_y})
+                  &asym, &source_density, &jump_curvature, &stress_x, &stress_y})
     a->assign(n, 0.0);
   wall_heat.resize(n, 0.0);
   attached.assign(n, 0);
@@ -123,6 +123,16 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   stats.pressure_residual = s.residual;
   stats.t_assembly += s.t_assembly;
   stats.t_solve += s.t_solve;
+}
+
+void FluidSolver::Impl::detect_interface() {
+  if (two_phase) boilcht::fluid::detect_interface(ps, cloud(nd_pairs), k_nd);  // at the number density's positions
+}
+
+void FluidSolver::Impl::collide(double dt) {
+  const double t0 = now();
+  collisions.step(ps, neighbours, periodicity, cfg, dt);
+  stats.t_operators += now() - t0;
 }
 
 void FluidSolver::Impl::correct(double dt) {

@@ -18,6 +18,8 @@
 #include "boilcht/fluid/fluid.hpp"
 #include "interface/capillary_jump.hpp"
 #include "interface/surface_tension.hpp"
+#include "interface/interface_particles.hpp"
+#include "lagrangian/collisions.hpp"
 #include "lagrangian/conduction.hpp"
 #include "lagrangian/pressure_correction.hpp"
 #include "lagrangian/pressure_equation.hpp"
@@ -62,7 +64,7 @@ struct FluidSolver::Impl {
   std::vector<double> search_radius, n_lap, lam, norm, heat_norm;
   std::vector<double> x0, y0, u_star, v_star, asym;
   std::vector<double> source_density;  // n*_i at r_e = re_source_density (the γ source's)
-  std::vector<double> wall_heat, du, dv, jump_curvature;
+  std::vector<double> wall_heat, jump_curvature;
   std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
   // Fluid particle off the free surface or next to one that is: part of a liquid body, not a
   // splash (detect_free_surface).
@@ -74,6 +76,7 @@ struct FluidSolver::Impl {
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
   Conduction conduction;
+  Collisions collisions;
   PressureEquation pressure_equation{cfg.pressure};
   PressureCorrection correction;
 
@@ -113,7 +116,7 @@ struct FluidSolver::Impl {
   void compute_number_density(bool nd_read = true);
   // free_surface.cpp
   void detect_free_surface();
-  // interface_particles.cpp
+  // interface/interface_particles.hpp, a phase of its own (the call in fluid_solver.cpp)
   void detect_interface();
   // capillary_jump.cpp
   void capillary_curvature();
@@ -126,7 +129,7 @@ struct FluidSolver::Impl {
   void solve_pressure(double dt);
   // lagrangian/pressure_correction.hpp, a phase of its own (the call in fluid_solver.cpp)
   void correct(double dt);
-  // collisions.cpp
+  // lagrangian/collisions.hpp, a phase of its own (the call in fluid_solver.cpp)
   void collide(double dt);
   // ale_phases.cpp
   void mirror_wall_velocity();

@@ -1,18 +1,19 @@
-// FluidSolver, collisions of approaching particle pairs (Koshizuka).
-#include <cmath>
+// The collision phase (lagrangian/collisions.hpp).
+#include "lagrangian/collisions.hpp"
 
-#include "fluid_solver_impl.hpp"
+#include <cmath>
 
 namespace boilcht::fluid {
 
-// ---- Phase: collision (Koshizuka): approaching pairs closer than α (Δr_i + Δr_j)/2 exchange the normal
-//      relative velocity with restitution e (equal masses; walls are immovable), and a particle
-//      beyond a wall surface moving outward rebounds from it. -------------------------------
-void FluidSolver::Impl::collide(double dt) {
-  const double t0 = now();
+void Collisions::step(ParticleSet& ps, const NeighbourList& neighbours, const Periodicity& periodicity,
+                      const FluidConfig& cfg, double dt) {
   const bool pairs = cfg.collision.distance_ratio > 0.0;  // 0: no pair collisions, walls still rebound
   const std::size_t n = ps.size();
   const double e = cfg.collision.restitution;
+  du_.resize(n);
+  dv_.resize(n);
+  auto& du = du_;
+  auto& dv = dv_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     du[i] = dv[i] = 0.0;
@@ -30,7 +31,7 @@ void FluidSolver::Impl::collide(double dt) {
       if (vn <= 0.0) continue;
       // Momentum-conserving share m_j/(m_i + m_j) (½ within a phase; walls are immovable).
       const double mi = ps.mass[i], mj = ps.mass[j];
-      const double f = is_solid(j) ? (1.0 + e) : (1.0 + e) * (mj / (mi + mj));
+      const double f = ps.kind[j] != Kind::fluid ? (1.0 + e) : (1.0 + e) * (mj / (mi + mj));
       du[i] -= f * vn * dx / r;
       dv[i] -= f * vn * dy / r;
     }
@@ -59,7 +60,6 @@ void FluidSolver::Impl::collide(double dt) {
     ps.x[i] = periodicity.wrap(ps.x[i] + dt * du[i]);
     ps.y[i] += dt * dv[i];
   }
-  stats.t_operators += now() - t0;
 }
 
 }  // namespace boilcht::fluid
