@@ -5,6 +5,8 @@ add_library(boilcht_app STATIC
   scene_fluid.cpp
   power_table_csv.cpp
   cost_estimate.cpp
+  resource_estimate.cpp
+  stop_signal.cpp
   simulation.cpp
   run_log.cpp
   progress.cpp

@@ -10,6 +10,7 @@
 
 #include "cost_estimate.hpp"
 #include "errors.hpp"
+#include "resource_estimate.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
   std::string out_dir;
   int threads = 1;
   bool quiet = false;
+  double max_memory_GB = machine_memory_bytes() / 1e9;
+  const std::string memory_help =
+      fmt::format("refuse a scene whose estimated peak memory exceeds this (default: this machine's {:.3g} GB)",
+                  max_memory_GB);
 
   CLI::App* run = app.add_subcommand("run", "simulate a scene and write its outputs");
   run->add_option("scene", scene_file, "scene file (TOML)")->required();
@@ -50,10 +55,12 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
   run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
   run->add_flag("--quiet", quiet, "no progress on the terminal");
+  run->add_option("--max-memory-GB", max_memory_GB, memory_help)->check(CLI::PositiveNumber);
 
   CLI::App* check = app.add_subcommand("check", "validate a scene, print it resolved and its cost; run nothing");
   check->add_option("scene", scene_file, "scene file (TOML)")->required();
   check->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
+  check->add_option("--max-memory-GB", max_memory_GB, memory_help)->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -66,10 +73,16 @@ int main(int argc, char** argv) {
 
   try {
     const Scene scene = load_scene(scene_file, overrides);
+    const ResourceEstimate resources = estimate_resources(scene);
+    refuse_beyond_limits(scene, resources, max_memory_GB * 1e9);
     if (check->parsed()) {
       std::cout << "# boilcht " << BOILCHT_VERSION << ": " << scene_file << " resolved\n"
                 << scene.resolved << "\n\n"
-                << cost_estimate(scene);
+                << cost_estimate(scene)
+                << fmt::format("#   particles: at most about {:.0f} ({:.0f} fluid, {:.0f} wall and dummy)\n"
+                               "#   peak memory: about {:.3g} GB (limit {:.3g} GB, --max-memory-GB)\n",
+                               resources.fluid_particles + resources.solid_particles, resources.fluid_particles,
+                               resources.solid_particles, resources.peak_memory_bytes / 1e9, max_memory_GB);
       return exit_ok;
     }
     RunOptions options;
@@ -79,8 +92,8 @@ int main(int argc, char** argv) {
     options.quiet = quiet;
     options.command_line = joined_command_line(argc, argv);
     omp_set_num_threads(threads);
-    run_simulation(scene, options);
-    return exit_ok;
+    const int signal = run_simulation(scene, options);
+    return signal ? 128 + signal : exit_ok;
   } catch (const InputError& e) {
     fmt::print(stderr, "boilcht: error: {}\n", e.what());
     return exit_input;

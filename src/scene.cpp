@@ -94,8 +94,9 @@ heater::PowerConfig read_power(const SceneTable& t, const RunConfig& run) {
   } else {
     p.shape = PowerShape::exponential;
     p.period_s = t.real("period_s", Range::positive());
-    if (run.end_time_s / p.period_s > max_exponential_growth) {
-      t.fail("period_s", fmt::format("end_time_s / period_s = {:.3g} > {}: the power would grow by e^{:.0f}",
+    // Relative slack: end_time_s = 200 periods exactly, written in decimal, divides to 200 + 1 ulp.
+    if (run.end_time_s / p.period_s > max_exponential_growth * (1.0 + 1e-12)) {
+      t.fail("period_s", fmt::format("end_time_s / period_s = {:.9g} > {}: the power would grow by e^{:.0f}",
                                      run.end_time_s / p.period_s, max_exponential_growth,
                                      run.end_time_s / p.period_s));
     }

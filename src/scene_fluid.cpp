@@ -3,6 +3,7 @@
 // shared/reference/liquid_water_1atm.csv).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -15,6 +16,7 @@ namespace boilcht {
 namespace {
 
 fluid::Rect read_rect(const SceneTable& t) {
+  t.expect({"x_min_m", "x_max_m", "y_min_m", "y_max_m"});
   fluid::Rect r;
   r.x_min = t.real("x_min_m", Range{});
   r.x_max = t.real("x_max_m", Range{});
@@ -62,6 +64,28 @@ bool read_side(const SceneTable& t, fluid::WallSide& side, const std::string& fa
     side.thermal = fluid::WallThermal::adiabatic;
   }
   return bc == "coupled";
+}
+
+// The uniform lattice's sites along one side: lo + (i + 1/2) Δr for i in [0, n) up to hi. Does
+// one lie strictly inside (a, b)? (The fluid places a block's particles on these sites.)
+bool site_between(double lo, double hi, double dr, double a, double b) {
+  const double n = std::ceil((hi - lo) / dr - 1e-9);
+  const double first = std::max(0.0, std::floor((a - lo) / dr - 0.5));
+  for (double i = first; i < std::min(n, first + 3.0); i += 1.0) {
+    const double x = lo + (i + 0.5) * dr;
+    if (x > a && x < b && x <= hi) return true;
+  }
+  return false;
+}
+
+// The site nearest to (cx, cy) is the nearest in x and the nearest in y: inside the circle or none is.
+bool site_in_circle(const fluid::Rect& d, double dr, double cx, double cy, double r) {
+  const auto nearest = [dr](double lo, double hi, double c) {
+    const double n = std::ceil((hi - lo) / dr - 1e-9);
+    const double i = std::clamp(std::round((c - lo) / dr - 0.5), 0.0, std::max(0.0, n - 1.0));
+    return lo + (i + 0.5) * dr;
+  };
+  return std::hypot(nearest(d.x_min, d.x_max, cx) - cx, nearest(d.y_min, d.y_max, cy) - cy) < r;
 }
 
 }  // namespace
@@ -127,6 +151,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
                                                                                : fluid::Phase::liquid;
     if (b.text("shape", "rectangle", {"rectangle", "circle"}) == "circle") {
       block.shape = fluid::FluidBlock::Shape::circle;
+      b.expect({"centre_x_m", "centre_y_m", "radius_m"});
       block.centre_x_m = b.real("centre_x_m", Range{});
       block.centre_y_m = b.real("centre_y_m", Range{});
       block.radius_m = b.real("radius_m", Range::positive());
@@ -137,9 +162,24 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
         b.fail("centre_y_m", "the circle's centre must lie inside [fluid.domain]");
     } else {
       block.region = read_rect(b);
-      if (block.region.x_min < d.x_min || block.region.x_max > d.x_max || block.region.y_min < d.y_min ||
-          block.region.y_max > d.y_max) {
-        b.fail("x_min_m", "the block must lie inside [fluid.domain]");
+      const fluid::Rect& r = block.region;
+      const auto outside = [&](const char* key, bool is_outside, const char* edge, double limit) {
+        if (is_outside) b.fail(key, fmt::format("the block must lie inside [fluid.domain] ({} = {})", edge, limit));
+      };
+      outside("x_min_m", r.x_min < d.x_min, "domain x_min_m", d.x_min);
+      outside("x_max_m", r.x_max > d.x_max, "domain x_max_m", d.x_max);
+      outside("y_min_m", r.y_min < d.y_min, "domain y_min_m", d.y_min);
+      outside("y_max_m", r.y_max > d.y_max, "domain y_max_m", d.y_max);
+    }
+    if (f.spacing_field.kind == "uniform") {
+      const double dr = f.spacing_m;
+      const char* hint = "the block holds no particle: no site of the spacing_m lattice lies inside it";
+      if (block.shape == fluid::FluidBlock::Shape::circle) {
+        if (!site_in_circle(d, dr, block.centre_x_m, block.centre_y_m, block.radius_m)) b.fail("radius_m", hint);
+      } else if (!site_between(d.x_min, d.x_max, dr, block.region.x_min, block.region.x_max)) {
+        b.fail("x_max_m", hint);
+      } else if (!site_between(d.y_min, d.y_max, dr, block.region.y_min, block.region.y_max)) {
+        b.fail("y_max_m", hint);
       }
     }
     block.temperature_K = b.real("temperature_K", fluid::FluidBlock{}.temperature_K,

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "errors.hpp"
@@ -37,13 +39,17 @@ std::string leaf_of(const std::string& path) {
   return dot == std::string::npos ? path : path.substr(dot + 1);
 }
 
-// "layers[2]" -> ("layers", 2); "layers" -> ("layers", -1)
+// "layers[2]" -> ("layers", 2); "layers" -> ("layers", -1). An index too large for a long is no
+// element of any scene: it maps to the largest long, which every array lookup then rejects.
 std::pair<std::string, long> split_index(const std::string& segment) {
   const auto open = segment.find('[');
   if (open == std::string::npos || segment.back() != ']') return {segment, -1};
   const std::string digits = segment.substr(open + 1, segment.size() - open - 2);
   if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return {segment, -1};
-  return {segment.substr(0, open), std::stol(digits)};
+  long index = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  if (ec != std::errc() || end != digits.data() + digits.size()) index = std::numeric_limits<long>::max();
+  return {segment.substr(0, open), index};
 }
 
 std::vector<std::string> split_path(const std::string& path) {
@@ -64,7 +70,7 @@ bool bare_word(const std::string& s) {
 std::string describe(const toml::node& n) {
   std::ostringstream out;
   if (n.is_string()) {
-    out << '"' << n.as_string()->get() << '"';
+    out << '"' << shortened(n.as_string()->get()) << '"';
   } else if (n.is_table()) {
     out << "a table";
   } else if (n.is_array()) {
@@ -77,11 +83,25 @@ std::string describe(const toml::node& n) {
 
 }  // namespace
 
+std::string shortened(const std::string& text) {
+  constexpr std::size_t shown = 80;
+  if (text.size() <= shown) return text;
+  return fmt::format("{}... ({} characters)", text.substr(0, shown), text.size());
+}
+
 SceneReader::SceneReader(const std::filesystem::path& file, const std::vector<std::string>& overrides)
     : file_(file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw InputError(fmt::format("{}: scene file not found", file.string()));
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) {
+    throw InputError(fmt::format("{}: scene file not found", shortened(file.string())));
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(fmt::format("{}: is a directory, not a scene file", shortened(file.string())));
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw InputError(fmt::format("{}: is not a regular file (a device or a pipe?), not a scene file",
+                                 shortened(file.string())));
   }
   try {
     doc_ = toml::parse_file(file.string());
@@ -96,7 +116,7 @@ void SceneReader::apply_override(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw InputError(fmt::format("--set {}: expected KEY=VALUE, e.g. --set heater.power.period_s=2e-3",
-                                 assignment));
+                                 shortened(assignment)));
   }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
@@ -106,14 +126,14 @@ void SceneReader::apply_override(const std::string& assignment) {
   } catch (const toml::parse_error& e) {
     // Shells eat quotes: accept a bare word as the string it obviously is.
     if (!bare_word(text)) {
-      throw InputError(fmt::format("--set {}: the value '{}' is not valid TOML ({})", key, text,
-                                   e.description()));
+      throw InputError(fmt::format("--set {}: the value '{}' is not valid TOML ({})", shortened(key),
+                                   shortened(text), e.description()));
     }
     holder = toml::table{{"value", text}};
   }
   const std::vector<std::string> parts = split_path(key);
   if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) {
-    throw InputError(fmt::format("--set {}: malformed key", key));
+    throw InputError(fmt::format("--set {}: malformed key", shortened(key)));
   }
   toml::table* table = &doc_;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
@@ -122,18 +142,22 @@ void SceneReader::apply_override(const std::string& assignment) {
     if (index >= 0) {
       auto* array = child ? child->as_array() : nullptr;
       if (!array || index >= static_cast<long>(array->size()) || !(*array)[index].is_table()) {
-        throw InputError(fmt::format("--set {}: the scene has no table {}", key, parts[k]));
+        throw InputError(fmt::format("--set {}: the scene has no table {}", shortened(key), shortened(parts[k])));
       }
       table = (*array)[index].as_table();
     } else if (child) {
-      if (!child->is_table()) throw InputError(fmt::format("--set {}: {} is not a table", key, name));
+      if (!child->is_table()) {
+        throw InputError(fmt::format("--set {}: {} is not a table", shortened(key), shortened(name)));
+      }
       table = child->as_table();
     } else {
       table = table->insert(name, toml::table{}).first->second.as_table();
     }
   }
   const auto [leaf, leaf_index] = split_index(parts.back());
-  if (leaf_index >= 0) throw InputError(fmt::format("--set {}: cannot replace a whole array element", key));
+  if (leaf_index >= 0) {
+    throw InputError(fmt::format("--set {}: cannot replace a whole array element", shortened(key)));
+  }
   table->insert_or_assign(leaf, *holder.get("value"));
   overridden_.push_back(key);
 }
@@ -147,7 +171,12 @@ void SceneReader::fail(const std::string& key, const toml::node* node, const std
   } else if (node) {
     where += " (--set)";
   }
-  throw InputError(fmt::format("{}: {}: {}", where, key, reason));
+  throw InputError(fmt::format("{}: {}: {}", where, shortened(key), reason));
+}
+
+bool SceneReader::is_known(const std::string& key) const {
+  return std::find(used_.begin(), used_.end(), key) != used_.end() ||
+         std::find(known_.begin(), known_.end(), key) != known_.end();
 }
 
 void SceneReader::collect_unknown(const toml::table& table, const std::string& prefix,
@@ -183,6 +212,7 @@ void SceneReader::reject_unknown_keys() const {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, leaf.size() / 3) + 1;
   for (const auto& asked : used_) {
+    if (leaf.size() > 200) break;  // no key is that long: nothing to suggest (and no quadratic cost)
     if (parent_of(asked) != parent) continue;
     const std::size_t d = edit_distance(leaf, leaf_of(asked));
     if (d < best_distance) {
@@ -207,6 +237,10 @@ std::string SceneTable::key_path(const std::string& key) const {
 const toml::node* SceneTable::node(const std::string& key) const {
   reader_->mark_used(key_path(key));
   return table_ ? table_->get(key) : nullptr;
+}
+
+void SceneTable::expect(const std::vector<std::string>& keys) const {
+  for (const auto& key : keys) reader_->mark_known(key_path(key));
 }
 
 void SceneTable::set_resolved(const std::string& key, const std::string& value) const {
@@ -244,9 +278,12 @@ double SceneTable::checked_real(const std::string& key, const toml::node& n, Ran
 
 void SceneTable::fail_missing(const std::string& key) const {
   // A missing required key is most often a typo of it: point at the typo, on its line.
+  // A near-spelled key that is itself a key of this table (read already, or declared by the
+  // reader with expect()) is no typo: x_min_m next to a missing x_max_m.
   if (table_) {
     for (const auto& [k, v] : *table_) {
       const std::string candidate(k.str());
+      if (reader_->is_known(key_path(candidate))) continue;
       if (candidate != key && edit_distance(candidate, key) <= std::max<std::size_t>(2, key.size() / 4)) {
         reader_->fail(key_path(candidate), &v, fmt::format("unknown key; did you mean {}?", key));
       }
@@ -318,7 +355,7 @@ std::string SceneTable::text(const std::string& key, const std::string& fallback
   if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
-    std::string reason = fmt::format("unknown choice \"{}\"; expected one of {}", v, list);
+    std::string reason = fmt::format("unknown choice \"{}\"; expected one of {}", shortened(v), list);
     std::string best;
     std::size_t best_d = 3;
     for (const auto& c : choices) {

@@ -40,6 +40,9 @@ class SceneReader {
 
   [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& reason) const;
   void mark_used(const std::string& key) { used_.push_back(key); }
+  // A key this scene's readers will ask for (without asking yet): never taken for a typo.
+  void mark_known(const std::string& key) { known_.push_back(key); }
+  bool is_known(const std::string& key) const;
 
  private:
   void apply_override(const std::string& assignment);
@@ -49,6 +52,7 @@ class SceneReader {
   toml::table doc_;
   toml::table resolved_;
   std::vector<std::string> used_;
+  std::vector<std::string> known_;
   std::vector<std::string> overridden_;
 };
 
@@ -65,6 +69,9 @@ class SceneTable {
   std::string text(const std::string& key, const std::vector<std::string>& choices) const;
   std::string text(const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& choices) const;  // empty choices: any text
+  // Declares the keys this table will be asked for, so that a missing one is not blamed on a
+  // near-spelled sibling (x_min_m / x_max_m).
+  void expect(const std::vector<std::string>& keys) const;
   // Records a value in the resolved scene in place of what was read (e.g. an absolute path).
   void set_resolved(const std::string& key, const std::string& value) const;
   SceneTable table(const std::string& key) const;  // missing table: an empty view
@@ -83,6 +90,9 @@ class SceneTable {
   std::string path_;
   toml::table* resolved_;
 };
+
+// At most 80 characters of a user's text, for error messages (a 10 MB value is not echoed).
+std::string shortened(const std::string& text);
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);

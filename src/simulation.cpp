@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -26,7 +27,9 @@
 #include "output/summary.hpp"
 #include "output/timeseries.hpp"
 #include "progress.hpp"
+#include "resource_estimate.hpp"
 #include "run_log.hpp"
+#include "stop_signal.hpp"
 
 namespace boilcht {
 
@@ -34,10 +37,15 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// Output times: 0, Δ, 2Δ, ... and end_time_s itself when it is not a multiple of Δ.
+// Output times: 0, Δ, 2Δ, ... and end_time_s itself when it is not a multiple of Δ. The scene's
+// frame count was bounded before (resource_estimate.hpp), so n fits a long.
 std::vector<double> output_times(const RunConfig& run) {
   std::vector<double> times;
-  const long n = static_cast<long>(std::floor(run.end_time_s / run.output_interval_s + 1e-9));
+  const double frames = std::floor(run.end_time_s / run.output_interval_s + 1e-9);
+  if (!(frames >= 0.0 && frames <= max_output_frames)) {
+    throw std::logic_error(fmt::format("output_times: {} frames", frames));
+  }
+  const long n = static_cast<long>(frames);
   for (long k = 0; k <= n; ++k) times.push_back(std::min(run.end_time_s, k * run.output_interval_s));
   if (run.end_time_s - times.back() > 1e-9 * run.end_time_s) times.push_back(run.end_time_s);
   return times;
@@ -95,6 +103,7 @@ class Run {
         fluid::FluidConfig config = *scene.fluid;
         config.threads = options.threads;
         fluid_.emplace(config);
+        refuse_empty_blocks(config);
         fluid_energy0_ = fluid_->thermal_energy_J_m();
         // Bulk liquid: the first liquid block (a bubble is listed before its pool).
         bulk_temperature_K_ = config.blocks.front().temperature_K;
@@ -116,8 +125,10 @@ class Run {
     }
   }
 
-  void execute() {
+  // Returns 0, or the signal that stopped the run.
+  int execute() {
     const auto wall_start = std::chrono::steady_clock::now();
+    refuse_blocked_outputs();
     for (const auto& dir : {options_.out_dir, options_.out_dir / "heater", options_.out_dir / "fluid"}) {
       if ((dir.filename() == "heater" && !heater_) || (dir.filename() == "fluid" && !fluid_)) continue;
       std::error_code ec;
@@ -133,6 +144,8 @@ class Run {
                           scheme_ ? ", coupling = \"" + scene_.coupling.scheme + "\"" : ""));
     if (fluid_) log_.line(fmt::format("fluid particles: {} (all kinds), {} fluid", fluid_->particles().size(),
                                       fluid_->fluid_particle_count()));
+    // After any kill, run.log says at least what was run.
+    log_.flush();
 
     output::Timeseries series(options_.out_dir / "timeseries.csv", columns(heater_.has_value(), fluid_.has_value(), has_vapour_));
     output::PvdCollection heater_pvd(options_.out_dir / "heater.pvd");
@@ -141,9 +154,10 @@ class Run {
 
     const std::vector<double> times = output_times(scene_.run);
     double t = 0.0;
-    for (std::size_t frame = 0; frame < times.size(); ++frame) {
+    std::size_t frames_written = 0;
+    for (std::size_t frame = 0; frame < times.size() && !stop_.received(); ++frame) {
       try {
-        while (t < times[frame]) {
+        while (t < times[frame] && !stop_.received()) {
           t = advance_window(t, times[frame]);
           progress.update(t, windows_, last_dt_);
         }
@@ -151,14 +165,22 @@ class Run {
         progress.finish();
         fail(e, frame);
       }
+      if (t < times[frame]) break;  // stopped between two output times: no frame is due
       const auto out_start = std::chrono::steady_clock::now();
       write_frame(frame, times[frame], series, heater_pvd, fluid_pvd);
       output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
+      frames_written = frame + 1;
     }
     progress.finish();
+    const int signal = stop_.received();
+    if (signal) {
+      log_.line(fmt::format("stopped by signal {} ({}) at t = {:.9g} s, after {} of {} frames", signal,
+                            signal == SIGINT ? "SIGINT" : "SIGTERM", t, frames_written, times.size()));
+    }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    finish_log(wall_s, times.size());
+    finish_log(wall_s, frames_written);
     write_summary();
+    return signal;
   }
 
  private:
@@ -274,7 +296,7 @@ class Run {
                              o.thermal_layer_m,
                              o.hsu_superheat_K, o.davis_anderson_superheat_K});
     }
-    series.append(row);
+    // Frames first, then their row: after any kill the rows never outnumber the frames.
     if (heater_) {
       const std::string name = fmt::format("heater/heater_{:06d}.vtr", frame);
       output::write_heater_frame(options_.out_dir / name, *heater_);
@@ -286,6 +308,61 @@ class Run {
                                 {fluid_->displacement_x_m(), fluid_->displacement_y_m(), fluid_->courant()});
       fluid_pvd.add_frame(t, name);
     }
+    series.append(row);
+  }
+
+  // Every block must hold a particle of its own phase: one smaller than the spacing, or covered
+  // by a block listed before it (the first block that contains a lattice site takes it), would
+  // leave the scene without what it describes.
+  void refuse_empty_blocks(const fluid::FluidConfig& config) const {
+    const fluid::ParticleSet& p = fluid_->particles();
+    std::vector<std::size_t> held(config.blocks.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != fluid::Kind::fluid) continue;
+      for (std::size_t b = 0; b < config.blocks.size(); ++b) {
+        if (config.blocks[b].phase == p.phase[i] && contains(config.blocks[b], p.x[i], p.y[i])) {
+          ++held[b];
+          break;
+        }
+      }
+    }
+    for (std::size_t b = 0; b < held.size(); ++b) {
+      if (held[b] == 0) {
+        throw InputError(fmt::format("{}: fluid.blocks[{}]: the block holds no particle (smaller than fluid.spacing_m "
+                                     "= {} m, or covered by a block listed before it)",
+                                     scene_.file.string(), b, config.spacing_m));
+      }
+    }
+  }
+
+  static bool contains(const fluid::FluidBlock& b, double x, double y) {
+    if (b.shape == fluid::FluidBlock::Shape::circle) return std::hypot(x - b.centre_x_m, y - b.centre_y_m) < b.radius_m;
+    return x > b.region.x_min && x < b.region.x_max && y > b.region.y_min && y < b.region.y_max;
+  }
+
+  // A folder (or anything but a file) where an output file goes would fail the run after its
+  // set-up: refuse it first (exit 2).
+  void refuse_blocked_outputs() const {
+    const std::filesystem::path& out = options_.out_dir;
+    std::error_code ec;
+    if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
+      throw InputError(fmt::format("{}: the output folder exists and is not a folder", out.string()));
+    }
+    for (const char* name : {"scene.resolved.toml", "run.log", "timeseries.csv", "heater.pvd", "fluid.pvd",
+                             "summary.json"}) {
+      const auto target = out / name;
+      if (std::filesystem::exists(target, ec) && !std::filesystem::is_regular_file(target, ec)) {
+        throw InputError(fmt::format("{}: an output file's place is taken by a folder or a device: remove it "
+                                     "or choose another --out",
+                                     target.string()));
+      }
+    }
+    for (const char* name : {"heater", "fluid"}) {
+      const auto target = out / name;
+      if (std::filesystem::exists(target, ec) && !std::filesystem::is_directory(target, ec)) {
+        throw InputError(fmt::format("{}: the frames' folder exists and is not a folder", target.string()));
+      }
+    }
   }
 
   [[noreturn]] void fail(const std::exception& e, std::size_t frame) {
@@ -293,7 +370,7 @@ class Run {
     if (const auto* h = dynamic_cast<const heater::SolverFailure*>(&e)) {
       what = fmt::format("heater: {} (at t = {:.9g} s)", h->what(), h->time_s());
     } else if (const auto* f = dynamic_cast<const fluid::FluidFailure*>(&e)) {
-      what = fmt::format("fluid: {}", f->what());
+      what = f->what();  // FluidFailure's message begins with "fluid: " already
     } else if (const auto* c = dynamic_cast<const coupling::CouplingFailure*>(&e)) {
       what = fmt::format("coupling: {}", c->what());
     } else {
@@ -358,6 +435,7 @@ class Run {
 
   const Scene& scene_;
   const RunOptions& options_;
+  StopSignal stop_;
   RunLog log_;
   std::optional<heater::HeaterSolver> heater_;
   std::optional<fluid::FluidSolver> fluid_;
@@ -402,9 +480,9 @@ class Run {
 
 }  // namespace
 
-void run_simulation(const Scene& scene, const RunOptions& options) {
+int run_simulation(const Scene& scene, const RunOptions& options) {
   Run run(scene, options);
-  run.execute();
+  return run.execute();
 }
 
 }  // namespace boilcht

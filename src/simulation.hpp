@@ -17,6 +17,7 @@ struct RunOptions {
 };
 
 // Throws InputError (before any computation) or RunFailure (exit 3; outputs so far stay valid).
-void run_simulation(const Scene& scene, const RunOptions& options);
+// Returns 0, or the signal (SIGINT, SIGTERM) that stopped the run after its current step.
+int run_simulation(const Scene& scene, const RunOptions& options);
 
 }  // namespace boilcht

@@ -17,8 +17,10 @@ void replace_atomically(const std::filesystem::path& target,
   std::error_code ec;
   std::filesystem::rename(temporary, target, ec);
   if (ec) {
+    const std::string reason = ec.message();
     std::filesystem::remove(temporary, ec);
-    throw std::runtime_error(fmt::format("{}: cannot rename the finished file into place", target.string()));
+    throw std::runtime_error(
+        fmt::format("{}: cannot rename the finished file into place ({})", target.string(), reason));
   }
 }
 
