@@ -34,3 +34,12 @@ target_include_directories(test_scene_mapping PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_compile_definitions(test_scene_mapping PRIVATE CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 boilcht_warnings(test_scene_mapping)
 gtest_discover_tests(test_scene_mapping TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)
+
+# Issue 27: inputs that crashed, hung or failed late, and the stop on SIGINT / SIGTERM.
+add_executable(test_cli_reliability test_reliability.cpp)
+target_link_libraries(test_cli_reliability PRIVATE GTest::gtest_main fmt::fmt)
+target_compile_definitions(test_cli_reliability PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
+                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(test_cli_reliability)
+add_dependencies(test_cli_reliability boilcht)
+gtest_discover_tests(test_cli_reliability TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
