@@ -30,6 +30,13 @@ double estimated_cvode_steps(const heater::HeaterConfig& h, const RunConfig& run
 
 }  // namespace
 
+double fluid_diffusion_dt(const fluid::FluidConfig& f) {
+  // Explicit diffusion limit of method.md §7 with the seed kernel's lattice λ = 2.38 Δr² (r_e = 3.1 Δr).
+  const double alpha = f.liquid.conductivity_W_mK / (f.liquid.density_kg_m3 * f.liquid.specific_heat_J_kgK);
+  const double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
+  return std::min(f.dt_max_s, f.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
+}
+
 std::string cost_estimate(const Scene& scene) {
   std::string out = "# cost estimate\n";
   const double frames = std::floor(scene.run.end_time_s / scene.run.output_interval_s + 1e-9) + 1.0;
@@ -52,10 +59,7 @@ std::string cost_estimate(const Scene& scene) {
     double area = 0.0;
     for (const auto& b : f.blocks) area += (b.region.x_max - b.region.x_min) * (b.region.y_max - b.region.y_min);
     const double particles = area / (f.spacing_m * f.spacing_m);
-    // Explicit diffusion limit of method.md §7 with the seed kernel's lattice λ = 2.38 Δr² (r_e = 3.1 Δr).
-    const double alpha = f.liquid.conductivity_W_mK / (f.liquid.density_kg_m3 * f.liquid.specific_heat_J_kgK);
-    const double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
-    const double dt = std::min(f.dt_max_s, f.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
+    const double dt = fluid_diffusion_dt(f);
     out += fmt::format("#   fluid particles: about {:.0f} (fluid only; walls and dummies add a layer of r_e around)\n",
                        particles);
     out += fmt::format("#   fluid time step: at most {:.3e} s from diffusion (the flow's CFL limit comes on top)\n", dt);

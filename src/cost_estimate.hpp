@@ -9,4 +9,7 @@ namespace boilcht {
 
 std::string cost_estimate(const Scene& scene);
 
+// The fluid's explicit diffusion limit on its time step (method.md §7), capped by time_step.max_s.
+double fluid_diffusion_dt(const fluid::FluidConfig& f);
+
 }  // namespace boilcht

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   int threads = 1;
   bool quiet = false;
   double max_memory_GB = machine_memory_bytes() / 1e9;
+  double max_steps = default_max_steps;
+  const std::string steps_help = "refuse a run that would take more time steps than this (fluid steps, or "
+                                 "end_time_s / heater.solver.max_step_s)";
   const std::string memory_help =
       fmt::format("refuse a scene whose estimated peak memory exceeds this (default: this machine's {:.3g} GB)",
                   max_memory_GB);
@@ -56,11 +59,13 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
   run->add_flag("--quiet", quiet, "no progress on the terminal");
   run->add_option("--max-memory-GB", max_memory_GB, memory_help)->check(CLI::PositiveNumber);
+  run->add_option("--max-steps", max_steps, steps_help)->capture_default_str()->check(CLI::PositiveNumber);
 
   CLI::App* check = app.add_subcommand("check", "validate a scene, print it resolved and its cost; run nothing");
   check->add_option("scene", scene_file, "scene file (TOML)")->required();
   check->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
   check->add_option("--max-memory-GB", max_memory_GB, memory_help)->check(CLI::PositiveNumber);
+  check->add_option("--max-steps", max_steps, steps_help)->capture_default_str()->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -74,7 +79,7 @@ int main(int argc, char** argv) {
   try {
     const Scene scene = load_scene(scene_file, overrides);
     const ResourceEstimate resources = estimate_resources(scene);
-    refuse_beyond_limits(scene, resources, max_memory_GB * 1e9);
+    refuse_beyond_limits(scene, resources, max_memory_GB * 1e9, max_steps);
     if (check->parsed()) {
       std::cout << "# boilcht " << BOILCHT_VERSION << ": " << scene_file << " resolved\n"
                 << scene.resolved << "\n\n"
@@ -90,6 +95,7 @@ int main(int argc, char** argv) {
                                       : std::filesystem::path(out_dir);
     options.threads = threads;
     options.quiet = quiet;
+    options.max_steps = max_steps;
     options.command_line = joined_command_line(argc, argv);
     omp_set_num_threads(threads);
     const int signal = run_simulation(scene, options);

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "cost_estimate.hpp"
 #include "errors.hpp"
 
 namespace boilcht {
@@ -60,18 +61,35 @@ ResourceEstimate estimate_resources(const Scene& scene) {
     const double lb = f.bottom.present ? layers : 0.0, lt = f.top.present ? layers : 0.0;
     const double ll = f.left.present ? layers : 0.0, lr = f.right.present ? layers : 0.0;
     e.solid_particles = (nx + ll + lr) * (ny + lb + lt) - nx * ny;
+    e.fluid_steps = scene.run.end_time_s / fluid_diffusion_dt(f);
+  }
+  if (scene.heater && scene.heater->solver.max_step_s > 0.0) {
+    e.heater_steps = scene.run.end_time_s / scene.heater->solver.max_step_s;
   }
   e.peak_memory_bytes = base_bytes + bytes_per_particle * (e.fluid_particles + e.solid_particles) +
                         bytes_per_heater_cell * e.heater_cells + bytes_per_frame * e.frames;
   return e;
 }
 
-void refuse_beyond_limits(const Scene& scene, const ResourceEstimate& e, double max_memory_bytes) {
+void refuse_beyond_limits(const Scene& scene, const ResourceEstimate& e, double max_memory_bytes,
+                          double max_steps) {
   const std::string file = scene.file.string();
   if (e.frames > max_output_frames) {
     throw InputError(fmt::format("{}: run.output_interval_s: {:.3g} output frames (end_time_s / output_interval_s "
                                  "+ 1) exceed the limit of {:.0f}",
                                  file, e.frames, max_output_frames));
+  }
+  if (e.fluid_steps > max_steps) {
+    const bool capped = scene.fluid->dt_max_s <= fluid_diffusion_dt(*scene.fluid);
+    throw InputError(fmt::format("{}: {}: the fluid would take at least {:.3g} steps (end_time_s / {:.3g} s), "
+                                 "above the limit of {:.3g} (--max-steps)",
+                                 file, capped ? "fluid.time_step.max_s" : "fluid.time_step.diffusion_factor",
+                                 e.fluid_steps, scene.run.end_time_s / e.fluid_steps, max_steps));
+  }
+  if (e.heater_steps > max_steps) {
+    throw InputError(fmt::format("{}: heater.solver.max_step_s: CVODE would take at least {:.3g} steps "
+                                 "(end_time_s / max_step_s), above the limit of {:.3g} (--max-steps)",
+                                 file, e.heater_steps, max_steps));
   }
   if (e.peak_memory_bytes <= max_memory_bytes) return;
   // Blame what dominates: the particles (fluid.spacing_m) or the heater cells.
@@ -81,7 +99,9 @@ void refuse_beyond_limits(const Scene& scene, const ResourceEstimate& e, double 
   std::string key, what;
   if (particle_bytes >= cell_bytes && particle_bytes >= frame_bytes) {
     key = "fluid.spacing_m";
-    what = fmt::format("{:.3g} particles ({:.3g} fluid, {:.3g} wall and dummy)", e.fluid_particles + e.solid_particles,
+    what = fmt::format("{:.3g} particles at this spacing over fluid.domain and fluid.blocks ({:.3g} fluid, {:.3g} "
+                       "wall and dummy)",
+                       e.fluid_particles + e.solid_particles,
                        e.fluid_particles, e.solid_particles);
   } else if (cell_bytes >= frame_bytes) {
     key = "heater.layers[].cells, heater.cells_x";

@@ -37,6 +37,11 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
+// The fluid's stable step fell so low that the run would never end (exit 3).
+struct StepCollapse : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Output times: 0, Δ, 2Δ, ... and end_time_s itself when it is not a multiple of Δ. The scene's
 // frame count was bounded before (resource_estimate.hpp), so n fits a long.
 std::vector<double> output_times(const RunConfig& run) {
@@ -104,6 +109,7 @@ class Run {
         config.threads = options.threads;
         fluid_.emplace(config);
         refuse_empty_blocks(config);
+        refuse_too_many_steps();
         fluid_energy0_ = fluid_->thermal_energy_J_m();
         // Bulk liquid: the first liquid block (a bubble is listed before its pool).
         bulk_temperature_K_ = config.blocks.front().temperature_K;
@@ -198,6 +204,11 @@ class Run {
     // makes the pressure scale as 1/Δt², so each short step kicked the column (hydrostatic scene:
     // KE 0.034 J/m at 1.3 s, against 2e-4 J/m at constant Δt).
     const double dt_max = fluid_->max_dt();
+    if (!(dt_max * options_.max_steps >= scene_.run.end_time_s)) {
+      throw StepCollapse(fmt::format("the fluid's stable time step fell to {:.3e} s at t = {:.9g} s: at that step "
+                                     "the run would take more than {:.3g} steps (--max-steps)",
+                                     dt_max, t, options_.max_steps));
+    }
     const double remaining = t_out - t;
     const double windows = std::ceil(remaining / dt_max * (1.0 - 1e-12));
     const double t_end = windows <= 1.0 ? t_out : t + remaining / windows;
@@ -340,6 +351,17 @@ class Run {
     return x > b.region.x_min && x < b.region.x_max && y > b.region.y_min && y < b.region.y_max;
   }
 
+  // The fluid's stable step on its initial state, with every limit (CFL, gravity, capillary,
+  // diffusion): `check` estimates only the diffusion limit.
+  void refuse_too_many_steps() const {
+    const double dt = fluid_->max_dt();
+    if (dt * options_.max_steps >= scene_.run.end_time_s) return;
+    throw InputError(fmt::format("{}: fluid.time_step: the fluid's stable time step at t = 0 is {:.3e} s (CFL, "
+                                 "gravity, capillary and diffusion limits): the run would take {:.3g} steps, above "
+                                 "the limit of {:.3g} (--max-steps)",
+                                 scene_.file.string(), dt, scene_.run.end_time_s / dt, options_.max_steps));
+  }
+
   // A folder (or anything but a file) where an output file goes would fail the run after its
   // set-up: refuse it first (exit 2).
   void refuse_blocked_outputs() const {
@@ -371,6 +393,8 @@ class Run {
       what = fmt::format("heater: {} (at t = {:.9g} s)", h->what(), h->time_s());
     } else if (const auto* f = dynamic_cast<const fluid::FluidFailure*>(&e)) {
       what = f->what();  // FluidFailure's message begins with "fluid: " already
+    } else if (const auto* s = dynamic_cast<const StepCollapse*>(&e)) {
+      what = fmt::format("fluid: {}", s->what());
     } else if (const auto* c = dynamic_cast<const coupling::CouplingFailure*>(&e)) {
       what = fmt::format("coupling: {}", c->what());
     } else {

@@ -14,6 +14,8 @@ struct RunOptions {
   int threads = 1;
   bool quiet = false;
   std::string command_line;
+  double max_steps = 0.0;  // --max-steps: refused (exit 2) or stopped (exit 3) beyond it
+
 };
 
 // Throws InputError (before any computation) or RunFailure (exit 3; outputs so far stay valid).

@@ -43,3 +43,12 @@ target_compile_definitions(test_cli_reliability PRIVATE BOILCHT_EXE="$<TARGET_FI
 boilcht_warnings(test_cli_reliability)
 add_dependencies(test_cli_reliability boilcht)
 gtest_discover_tests(test_cli_reliability TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+
+# Issue 27: 1000 seeded mutations of the shipped scenes (10 shards of 100, so that ctest -j2 spreads them).
+add_executable(test_cli_generative test_generative.cpp)
+target_link_libraries(test_cli_generative PRIVATE GTest::gtest_main fmt::fmt tomlplusplus::tomlplusplus)
+target_compile_definitions(test_cli_generative PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
+                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(test_cli_generative)
+add_dependencies(test_cli_generative boilcht)
+gtest_discover_tests(test_cli_generative TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)

@@ -20,10 +20,13 @@ struct CommandResult {
   std::string output;   // stdout and stderr
 };
 
-inline CommandResult run_boilcht(const std::string& arguments) {
+// timeout_s > 0: killed (SIGKILL, status 137) after that many seconds.
+inline CommandResult run_boilcht(const std::string& arguments, int timeout_s = 0) {
   const std::filesystem::path log =
       std::filesystem::temp_directory_path() / fmt::format("boilcht_cli_{}.log", ::getpid());
-  const std::string command = fmt::format("'{}' {} > '{}' 2>&1 < /dev/null", BOILCHT_EXE, arguments, log.string());
+  const std::string limit = timeout_s > 0 ? fmt::format("timeout -s KILL {} ", timeout_s) : std::string();
+  const std::string command =
+      fmt::format("{}'{}' {} > '{}' 2>&1 < /dev/null", limit, BOILCHT_EXE, arguments, log.string());
   const int raw = std::system(command.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -97,6 +97,30 @@ TEST(Reliability, PeakMemoryEstimateBoundsTheMeasuredPeak) {
   EXPECT_GE(measured_kB, 0.5 * estimate_kB) << "measured " << measured_kB << " kB: the estimate is too loose";
 }
 
+// A scene whose time step is so small that the run would never end: refused by check and run when
+// time_step.max_s says so, by run alone when the capillary limit does (it needs the particles),
+// and stopped with exit 3 when the step collapses during the run.
+TEST(Reliability, RunsThatWouldNeverEndAreRefused) {
+  expect_refused("max_s", scene("dam_break") + " --set fluid.time_step.max_s=1e-300",
+                 {"fluid.time_step.max_s", "steps", "--max-steps"});
+  expect_refused("heater_max_step", scene("heater_step_power") + " --set heater.solver.max_step_s=1e-300",
+                 {"heater.solver.max_step_s", "--max-steps"});
+  const fs::path out = scratch_dir("capillary") / "out";
+  const CommandResult r = run_boilcht("run " + scene("static_bubble") + " --quiet --max-steps 1000 --out '" + out.string() +
+                                      "' --set fluid.surface_tension_N_m=1e12");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("capillary"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  // The falling column's CFL step drops below end_time_s / 100 (1.6 ms) within 0.02 s: exit 3,
+  // the frames before kept.
+  const fs::path fall = scratch_dir("collapse") / "out";
+  const CommandResult c =
+      run_boilcht("run " + scene("dam_break") + " --quiet --max-steps 100 --out '" + fall.string() + "'");
+  EXPECT_EQ(c.status, 3) << c.output;
+  EXPECT_NE(c.output.find("fluid: the fluid's stable time step fell to"), std::string::npos) << c.output;
+  EXPECT_TRUE(fs::exists(fall / "fluid" / "fluid_000001.vtp"));
+}
+
 // Item 3: blocks that hold no particle ran to exit 0 with "0 fluid".
 TEST(Reliability, BlocksHoldingNoParticleAreRefused) {
   // Spacing larger than the block: check and run say so on the block's key.
