@@ -11,6 +11,7 @@ add_library(boilcht_app STATIC
   run_log.cpp
   progress.cpp
   output/atomic_file.cpp
+  output/checkpoint_file.cpp
   output/pvd_collection.cpp
   output/timeseries.cpp
   output/vtk_xml_file.cpp

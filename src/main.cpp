@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   std::string scene_file;
   std::vector<std::string> overrides;
   std::string out_dir;
+  std::string restart_dir;
   int threads = 1;
   bool quiet = false;
   double max_memory_GB = machine_memory_bytes() / 1e9;
@@ -55,6 +56,8 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "simulate a scene and write its outputs");
   run->add_option("scene", scene_file, "scene file (TOML)")->required();
   run->add_option("--out", out_dir, "output folder (default: out/<scene file stem>)");
+  run->add_option("--restart", restart_dir,
+                  "continue the run in this output folder from its last checkpoint, appending to its outputs");
   run->add_option("--set", overrides, "override one scene key: KEY=VALUE (TOML syntax)");
   run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
   run->add_flag("--quiet", quiet, "no progress on the terminal");
@@ -91,8 +94,15 @@ int main(int argc, char** argv) {
       return exit_ok;
     }
     RunOptions options;
+    if (!restart_dir.empty() && !out_dir.empty() &&
+        std::filesystem::weakly_canonical(restart_dir) != std::filesystem::weakly_canonical(out_dir)) {
+      throw InputError(fmt::format("--restart {} --out {}: a restart writes into the folder it continues", restart_dir,
+                                   out_dir));
+    }
+    if (!restart_dir.empty()) out_dir = restart_dir;
     options.out_dir = out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(scene_file).stem()
                                       : std::filesystem::path(out_dir);
+    options.restart = !restart_dir.empty();
     options.threads = threads;
     options.quiet = quiet;
     options.max_steps = max_steps;

@@ -12,6 +12,7 @@ class RunLog {
  public:
   explicit RunLog(std::filesystem::path file) : file_(std::move(file)) {}
   void line(const std::string& text) { text_ += text + "\n"; }
+  void resume(const std::string& previous) { text_ = previous; }
   void statistics(const heater::SolverStatistics& s);
   void flush();
 

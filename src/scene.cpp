@@ -174,6 +174,8 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
     run.fail("output_interval_s", fmt::format("must not exceed end_time_s = {}", scene.run.end_time_s));
   }
 
+  scene.run.checkpoint_interval_s = run.real("checkpoint_interval_s", 0.0, Range::non_negative());
+
   const SceneTable physics = root.table("physics");
   scene.physics.heater = physics.boolean("heater", true);
   scene.physics.fluid = physics.text("fluid", "none", {"none", "mps"});
@@ -182,6 +184,9 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   }
   if (scene.physics.heater) {
     scene.heater = read_heater(root.table("heater"), scene.run, scene.physics.fluid != "none");
+  }
+  if (scene.physics.fluid != "none" && scene.run.checkpoint_interval_s > 0.0) {
+    run.fail("checkpoint_interval_s", "checkpoints and --restart are implemented for heater-only scenes so far");
   }
   if (scene.physics.fluid == "mps") {
     bool bottom_coupled = false;

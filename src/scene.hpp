@@ -17,6 +17,7 @@ namespace boilcht {
 struct RunConfig {
   double end_time_s = 0.0;
   double output_interval_s = 0.0;
+  double checkpoint_interval_s = 0.0;  // 0: none (a stop by signal still writes one)
 };
 
 struct PhysicsConfig {

@@ -17,10 +17,12 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <fstream>
 #include <sstream>
 
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
+#include "output/checkpoint_file.hpp"
 #include "output/fluid_frame.hpp"
 #include "output/heater_frame.hpp"
 #include "output/pvd_collection.hpp"
@@ -90,6 +92,29 @@ double area_mean(const std::vector<double>& values, const std::vector<double>& f
   return s / (faces.back() - faces.front());
 }
 
+// The resolved scene but its end time: a restart may run on further than the run it continues.
+std::uint64_t scene_fingerprint(const Scene& scene) {
+  toml::table resolved = scene.resolved;
+  if (auto* run = resolved["run"].as_table()) run->erase("end_time_s");
+  std::ostringstream out;
+  out << resolved;
+  return output::fnv1a(out.str());
+}
+
+heater::SolverStatistics operator+(heater::SolverStatistics a, const heater::SolverStatistics& b) {
+  a.steps += b.steps;
+  a.rhs_evaluations += b.rhs_evaluations;
+  a.jacobian_evaluations += b.jacobian_evaluations;
+  a.linear_setups += b.linear_setups;
+  a.linear_iterations += b.linear_iterations;
+  a.nonlinear_iterations += b.nonlinear_iterations;
+  a.error_test_failures += b.error_test_failures;
+  a.nonlinear_convergence_failures += b.nonlinear_convergence_failures;
+  a.reinits += b.reinits;
+  a.last_step_s = b.last_step_s;
+  return a;
+}
+
 std::string resolved_text(const Scene& scene) {
   std::ostringstream out;
   out << "# boilcht " << BOILCHT_VERSION << ": " << scene.file.string() << " as run, every default filled in\n"
@@ -122,6 +147,7 @@ class Run {
         exchanger_.emplace(*heater_, *fluid_);
         scheme_ = coupling::make_coupling_scheme(scene.coupling, *heater_, *fluid_, *exchanger_);
       }
+      if (options.restart) resume_from_checkpoint();
     } catch (const heater::ConfigError& e) {
       throw InputError(fmt::format("{}: heater: {}", scene.file.string(), e.what()));
     } catch (const fluid::ConfigError& e) {
@@ -142,6 +168,12 @@ class Run {
       if (ec) throw InputError(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
     }
     output::write_file_atomically(options_.out_dir / "scene.resolved.toml", resolved_text(scene_));
+    if (resume_) {
+      log_.resume(previous_log_);
+      log_.line(fmt::format("restarted from {} at t = {:.9g} s, after {} frames (CVODE statistics below count from "
+                            "here)",
+                            checkpoint_file().string(), resume_->time_s, resume_->frames_written));
+    }
     log_.line(fmt::format("boilcht {}", BOILCHT_VERSION));
     log_.line(fmt::format("command: {}", options_.command_line));
     log_.line(fmt::format("scene: {}", scene_.file.string()));
@@ -161,7 +193,20 @@ class Run {
     const std::vector<double> times = output_times(scene_.run);
     double t = 0.0;
     std::size_t frames_written = 0;
-    for (std::size_t frame = 0; frame < times.size() && !stop_.received(); ++frame) {
+    if (resume_) {
+      t = resume_->time_s;
+      frames_written = resume_->frames_written;
+      try {
+        series.resume(frames_written);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(fmt::format("--restart: {}", e.what()));
+      }
+      std::vector<std::pair<double, std::string>> listed;
+      for (std::size_t k = 0; k < frames_written && k < times.size(); ++k) listed.emplace_back(times[k], heater_frame_name(k));
+      heater_pvd.resume(std::move(listed));
+    }
+    double next_checkpoint_s = next_checkpoint_after(t);
+    for (std::size_t frame = frames_written; frame < times.size() && !stop_.received(); ++frame) {
       try {
         while (t < times[frame] && !stop_.received()) {
           t = advance_window(t, times[frame]);
@@ -174,14 +219,25 @@ class Run {
       if (t < times[frame]) break;  // stopped between two output times: no frame is due
       const auto out_start = std::chrono::steady_clock::now();
       write_frame(frame, times[frame], series, heater_pvd, fluid_pvd);
-      output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
       frames_written = frame + 1;
+      if (scene_.run.checkpoint_interval_s > 0.0 && frames_written < times.size() &&
+          t >= next_checkpoint_s * (1.0 - 1e-12)) {
+        checkpoint(frames_written, t, true);
+        next_checkpoint_s = next_checkpoint_after(t);
+      }
+      output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
     }
     progress.finish();
     const int signal = stop_.received();
     if (signal) {
       log_.line(fmt::format("stopped by signal {} ({}) at t = {:.9g} s, after {} of {} frames", signal,
                             signal == SIGINT ? "SIGINT" : "SIGTERM", t, frames_written, times.size()));
+      // Heater-only: the stop falls on an output time, so the checkpoint can hold the run.
+      if (!fluid_) {
+        checkpoint(frames_written, t, false);
+        log_.line(fmt::format("checkpoint: {} (continue with --restart {})", checkpoint_file().string(),
+                              options_.out_dir.string()));
+      }
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     finish_log(wall_s, frames_written);
@@ -280,7 +336,7 @@ class Run {
              e.stored_J_m,
              e.out_J_m(),
              e.balance_rel(),
-             static_cast<double>(heater_->statistics().steps)};
+             static_cast<double>(heater_steps_before_ + heater_->statistics().steps)};
       summary_.note_heater(heater_->max_temperature());
     } else {
       row = {t, 0.0, nan, nan, nan, nan, nan, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -309,7 +365,7 @@ class Run {
     }
     // Frames first, then their row: after any kill the rows never outnumber the frames.
     if (heater_) {
-      const std::string name = fmt::format("heater/heater_{:06d}.vtr", frame);
+      const std::string name = heater_frame_name(frame);
       output::write_heater_frame(options_.out_dir / name, *heater_);
       heater_pvd.add_frame(t, name);
     }
@@ -320,6 +376,59 @@ class Run {
       fluid_pvd.add_frame(t, name);
     }
     series.append(row);
+  }
+
+  std::filesystem::path checkpoint_file() const { return options_.out_dir / "checkpoint.bin"; }
+
+  static std::string heater_frame_name(std::size_t frame) { return fmt::format("heater/heater_{:06d}.vtr", frame); }
+
+  // The first multiple of checkpoint_interval_s after t: the same in a run and in its restart.
+  double next_checkpoint_after(double t) const {
+    const double interval = scene_.run.checkpoint_interval_s;
+    return interval > 0.0 ? (std::floor(t / interval * (1.0 + 1e-12)) + 1.0) * interval : 0.0;
+  }
+
+  // Saves the heater at an output time. `rebuild`: continue on a new solver restored from that
+  // checkpoint, as a restart does, so that the run and any restart from here are the same run
+  // (CVODE's history and KLU's pivots start afresh in both).
+  void checkpoint(std::size_t frames_written, double t, bool rebuild) {
+    const heater::HeaterCheckpoint h = heater_->checkpoint();
+    const heater::SolverStatistics stats = heater_->statistics();
+    output::RunCheckpoint c;
+    c.scene_fingerprint = scene_fingerprint(scene_);
+    c.frames_written = frames_written;
+    c.time_s = t;
+    c.windows = windows_;
+    c.heater_steps = heater_steps_before_ + stats.steps;
+    c.heater_state = h.state;
+    c.heater_top_flux_W_m2 = h.top_flux_W_m2;
+    output::write_checkpoint(checkpoint_file(), c);
+    if (!rebuild) return;
+    heater_statistics_before_ = heater_statistics_before_ + stats;
+    heater_steps_before_ = c.heater_steps;
+    heater_.reset();
+    heater_.emplace(*scene_.heater);
+    heater_->restore(h);
+  }
+
+  void resume_from_checkpoint() {
+    if (fluid_) {
+      throw InputError(fmt::format("{}: --restart is implemented for heater-only scenes so far", scene_.file.string()));
+    }
+    try {
+      resume_ = output::read_checkpoint(checkpoint_file(), scene_fingerprint(scene_));
+      heater_->restore({resume_->time_s, resume_->heater_state, resume_->heater_top_flux_W_m2});
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), e.what()));
+    } catch (const heater::SolverFailure& e) {
+      throw InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), e.what()));
+    }
+    windows_ = resume_->windows;
+    heater_steps_before_ = resume_->heater_steps;
+    std::ifstream in(options_.out_dir / "run.log");
+    std::stringstream s;
+    s << in.rdbuf();
+    previous_log_ = s.str();
   }
 
   // Every block must hold a particle of its own phase: one smaller than the spacing, or covered
@@ -371,7 +480,7 @@ class Run {
       throw InputError(fmt::format("{}: the output folder exists and is not a folder", out.string()));
     }
     for (const char* name : {"scene.resolved.toml", "run.log", "timeseries.csv", "heater.pvd", "fluid.pvd",
-                             "summary.json"}) {
+                             "summary.json", "checkpoint.bin"}) {
       const auto target = out / name;
       if (std::filesystem::exists(target, ec) && !std::filesystem::is_regular_file(target, ec)) {
         throw InputError(fmt::format("{}: an output file's place is taken by a folder or a device: remove it "
@@ -402,7 +511,7 @@ class Run {
     }
     what += fmt::format("; between output frames {} and {}", frame - 1, frame);
     log_.line("FAILED: " + what);
-    if (heater_) log_.statistics(heater_->statistics());
+    if (heater_) log_.statistics(heater_statistics_before_ + heater_->statistics());
     log_.flush();
     write_summary();
     throw RunFailure(what);
@@ -410,7 +519,7 @@ class Run {
 
   void finish_log(double wall_s, std::size_t frames) {
     if (heater_) {
-      log_.statistics(heater_->statistics());
+      log_.statistics(heater_statistics_before_ + heater_->statistics());
       const heater::EnergyLedger e = heater_->energy();
       log_.line(fmt::format("heater energy: generated {:.9e} J/m, stored {:.9e} J/m, out {:.9e} J/m (top {:.9e}, "
                             "bottom {:.9e}), balance_rel {:.3e}",
@@ -461,6 +570,10 @@ class Run {
   const RunOptions& options_;
   StopSignal stop_;
   RunLog log_;
+  std::optional<output::RunCheckpoint> resume_;  // --restart: the checkpoint continued from
+  std::string previous_log_;                     // --restart: run.log so far
+  long heater_steps_before_ = 0;                 // CVODE steps of the solvers before this one
+  heater::SolverStatistics heater_statistics_before_;
   std::optional<heater::HeaterSolver> heater_;
   std::optional<fluid::FluidSolver> fluid_;
   std::optional<coupling::WallExchanger> exchanger_;

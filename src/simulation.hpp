@@ -15,6 +15,7 @@ struct RunOptions {
   bool quiet = false;
   std::string command_line;
   double max_steps = 0.0;  // --max-steps: refused (exit 2) or stopped (exit 3) beyond it
+  bool restart = false;    // --restart: continue from out_dir/checkpoint.bin
 
 };
 

@@ -14,8 +14,11 @@
 namespace boilcht::output {
 
 namespace {
-vtkNew<vtkDoubleArray> coordinates(const std::vector<double>& values, double shift) {
+// Named: VTK otherwise names an array by its address ("Array 0x55..."), and a frame would differ
+// from run to run in that name alone.
+vtkNew<vtkDoubleArray> coordinates(const char* name, const std::vector<double>& values, double shift) {
   vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
   a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
   for (std::size_t k = 0; k < values.size(); ++k) a->SetValue(static_cast<vtkIdType>(k), values[k] + shift);
   return a;
@@ -35,9 +38,9 @@ void write_heater_frame(const std::filesystem::path& file, const heater::HeaterS
   const double top = mesh.y_faces_m.back();
   vtkNew<vtkRectilinearGrid> grid;
   grid->SetDimensions(mesh.nx + 1, mesh.ny + 1, 1);
-  grid->SetXCoordinates(coordinates(mesh.x_faces_m, 0.0));
-  grid->SetYCoordinates(coordinates(mesh.y_faces_m, -top));
-  grid->SetZCoordinates(coordinates({0.0}, 0.0));
+  grid->SetXCoordinates(coordinates("x_m", mesh.x_faces_m, 0.0));
+  grid->SetYCoordinates(coordinates("y_m", mesh.y_faces_m, -top));
+  grid->SetZCoordinates(coordinates("z_m", {0.0}, 0.0));
   // VTK orders cells x fastest, then y: the heater's cell(i, j) = j * nx + i is the same order.
   add_cell_array(grid, "temperature_K", heater.temperature());
   add_cell_array(grid, "power_density_W_m3", heater.cell_power_density(heater.time()));

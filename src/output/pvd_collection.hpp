@@ -13,6 +13,8 @@ class PvdCollection {
   explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
   // `relative_frame` is the frame's path relative to the .pvd's folder.
   void add_frame(double time_s, const std::string& relative_frame);
+  // Restart: the frames already on disk, listed again at the next add_frame.
+  void resume(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
 
  private:
   std::filesystem::path file_;

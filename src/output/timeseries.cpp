@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "atomic_file.hpp"
@@ -11,6 +13,25 @@ namespace boilcht::output {
 Timeseries::Timeseries(std::filesystem::path file, std::vector<std::string> columns)
     : file_(std::move(file)), columns_(std::move(columns)) {
   text_ = fmt::format("{}\n", fmt::join(columns_, ","));
+}
+
+void Timeseries::resume(std::size_t rows) {
+  std::ifstream in(file_, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string old = s.str();
+  if (old.compare(0, text_.size(), text_) != 0) {
+    throw std::invalid_argument(fmt::format("{}: missing, or its columns are not this scene's", file_.string()));
+  }
+  std::size_t end = text_.size();
+  for (std::size_t k = 0; k < rows; ++k) {
+    const auto newline = old.find('\n', end);
+    if (newline == std::string::npos) {
+      throw std::invalid_argument(fmt::format("{}: holds {} rows, the checkpoint needs {}", file_.string(), k, rows));
+    }
+    end = newline + 1;
+  }
+  text_ = old.substr(0, end);
 }
 
 void Timeseries::append(const std::vector<double>& row) {

@@ -13,6 +13,9 @@ class Timeseries {
  public:
   Timeseries(std::filesystem::path file, std::vector<std::string> columns);
   void append(const std::vector<double>& row);   // throws std::logic_error on a width mismatch
+  // Restart: keeps the header and the first `rows` rows of the file a stopped run wrote (its rows
+  // are the uninterrupted run's, character for character). Throws std::invalid_argument.
+  void resume(std::size_t rows);
 
  private:
   std::filesystem::path file_;

@@ -73,7 +73,7 @@ TEST(Reliability, ParticleCountBeyondMemoryIsRefusedBeforeAllocation) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("peak memory: about"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("particles: at most about"), std::string::npos) << r.output;
-  // 3e6 heater cells: about 3.6 GB (3.3 GB measured at its peak).
+  // 3e6 heater cells: about 3.6 GB (3.36 GB measured at its peak, cases/README.md).
   expect_refused("heater_cells", scene("heater_step_power") + " --set heater.cells_x=100000 --max-memory-GB 2",
                  {"heater.layers[].cells, heater.cells_x", "heater cells", "GB"});
 }
