@@ -52,3 +52,13 @@ target_compile_definitions(test_cli_generative PRIVATE BOILCHT_EXE="$<TARGET_FIL
 boilcht_warnings(test_cli_generative)
 add_dependencies(test_cli_generative boilcht)
 gtest_discover_tests(test_cli_generative TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+
+# Issue 27: checkpoint and --restart (heater-only scenes) equal the uninterrupted run.
+add_executable(test_cli_restart test_restart.cpp)
+target_link_libraries(test_cli_restart PRIVATE GTest::gtest_main fmt::fmt)
+target_include_directories(test_cli_restart PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(test_cli_restart PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
+                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+boilcht_warnings(test_cli_restart)
+add_dependencies(test_cli_restart boilcht)
+gtest_discover_tests(test_cli_restart TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)

@@ -1,0 +1,196 @@
+// Checkpoint and restart (issue 27, heater-only scenes): a run killed at any time and continued
+// with --restart ends with the same timeseries.csv, heater.pvd and frames as the uninterrupted run,
+// byte for byte; a checkpoint of another version, a corrupt one or another scene's is refused.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <functional>
+#include <random>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cli_harness.hpp"
+#include "timeseries_reader.hpp"
+
+namespace {
+
+using boilcht::testing::CommandResult;
+using boilcht::testing::run_boilcht;
+using boilcht::testing::scratch_dir;
+namespace fs = std::filesystem;
+
+std::string read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// 201 frames of a 256-cell heater, a checkpoint every 2 ms (20 frames): about a second.
+const std::vector<std::string> ramp = {std::string(CASES_DIR) + "/heater_exponential_ramp.toml", "--quiet",
+                                       "--set", "run.output_interval_s=1e-4", "--set", "heater.cells_x=32",
+                                       "--set", "run.checkpoint_interval_s=2e-3"};
+
+std::string quoted(const std::vector<std::string>& arguments) {
+  std::string s;
+  for (const auto& a : arguments) s += " '" + a + "'";
+  return s;
+}
+
+pid_t spawn(std::vector<std::string> arguments) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::string exe = BOILCHT_EXE;
+    std::string verb = "run";
+    std::vector<char*> argv = {exe.data(), verb.data()};
+    for (auto& a : arguments) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(BOILCHT_EXE, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+// Every output of `a` equals `b`'s byte for byte (run.log, with its wall times, aside).
+void expect_same_outputs(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(read_bytes(a / "timeseries.csv"), read_bytes(b / "timeseries.csv"));
+  EXPECT_EQ(read_bytes(a / "heater.pvd"), read_bytes(b / "heater.pvd"));
+  std::size_t differing = 0;
+  std::size_t frames = 0;
+  for (const auto& f : fs::directory_iterator(a / "heater")) {
+    ++frames;
+    if (read_bytes(f.path()) != read_bytes(b / "heater" / f.path().filename())) ++differing;
+  }
+  EXPECT_EQ(differing, 0u) << "frames differ";
+  EXPECT_EQ(frames, 201u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(b / "heater"), fs::directory_iterator{}), 201);
+}
+
+TEST(Restart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
+  const fs::path dir = scratch_dir("restart_kill");
+  const CommandResult whole = run_boilcht("run" + quoted(with(ramp, {"--out", (dir / "whole").string()})));
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  // SIGKILL at seeded random times, each run continued from the last checkpoint, until one ends.
+  std::mt19937 rng(27);
+  const fs::path out = dir / "killed";
+  pid_t pid = spawn(with(ramp, {"--out", out.string()}));
+  int kills = 0, status = 0;
+  for (; kills < 20; ++kills) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(40, 160)(rng)));
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) break;  // it ended before the kill
+    const bool checkpointed = fs::exists(out / "checkpoint.bin");
+    pid = spawn(with(ramp, {checkpointed ? "--restart" : "--out", out.string()}));
+  }
+  if (!WIFEXITED(status)) ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  std::cout << kills << " SIGKILLs, each followed by a restart\n";
+  EXPECT_GE(kills, 3) << "the runs ended before enough kills";
+  expect_same_outputs(dir / "whole", out);
+}
+
+TEST(Restart, ARunMayBeContinuedPastItsEndTime) {
+  const fs::path dir = scratch_dir("restart_extend");
+  ASSERT_EQ(run_boilcht("run" + quoted(with(ramp, {"--out", (dir / "whole").string()}))).status, 0);
+  const CommandResult part = run_boilcht("run" + quoted(with(ramp, {"--out", (dir / "part").string(), "--set",
+                                                                    "run.end_time_s=0.0117"})));
+  ASSERT_EQ(part.status, 0) << part.output;
+  const CommandResult rest = run_boilcht("run" + quoted(with(ramp, {"--restart", (dir / "part").string()})));
+  ASSERT_EQ(rest.status, 0) << rest.output;
+  // The partial run's last frame (t = 0.0117) is past its last checkpoint (t = 0.010): redone.
+  expect_same_outputs(dir / "whole", dir / "part");
+  EXPECT_NE(read_bytes(dir / "part" / "run.log").find("restarted from"), std::string::npos);
+}
+
+// SIGTERM writes a checkpoint where it stops; the continued run restarts CVODE there, which the
+// uninterrupted one did not: the same solution within the integrator's tolerance (rtol 1e-6).
+TEST(Restart, StoppedBySigtermAndRestartedReachesTheSameSolution) {
+  const fs::path dir = scratch_dir("restart_term");
+  const std::vector<std::string> plain(ramp.begin(), ramp.end() - 2);  // no periodic checkpoints
+  ASSERT_EQ(run_boilcht("run" + quoted(with(plain, {"--out", (dir / "whole").string()}))).status, 0);
+  const fs::path out = dir / "stopped";
+  const pid_t pid = spawn(with(plain, {"--out", out.string()}));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 143) << "the run ended before the signal";
+  ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
+  const CommandResult rest = run_boilcht("run" + quoted(with(plain, {"--restart", out.string()})));
+  ASSERT_EQ(rest.status, 0) << rest.output;
+  const auto a = boilcht::testing::read_timeseries(dir / "whole" / "timeseries.csv");
+  const auto b = boilcht::testing::read_timeseries(out / "timeseries.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t r = 0; r < a.rows.size(); ++r) {
+    const std::size_t t_max = 2;  // heater_T_max_K
+    EXPECT_NEAR(b.rows[r][t_max], a.rows[r][t_max], 1e-5 * a.rows[r][t_max]) << "row " << r;
+  }
+}
+
+class BadCheckpoint : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadCheckpoint, IsRefusedWithExitTwo) {
+  const std::string kind = GetParam();
+  const fs::path out = scratch_dir("bad_checkpoint_" + kind) / "out";
+  ASSERT_EQ(run_boilcht("run" + quoted(with(ramp, {"--out", out.string()}))).status, 0);
+  std::string bytes = read_bytes(out / "checkpoint.bin");
+  std::vector<std::string> arguments = with(ramp, {"--restart", out.string()});
+  std::string expected;
+  if (kind == "version") {
+    bytes[19] = static_cast<char>(bytes[19] + 1);  // the version follows the 19-byte magic line
+    expected = "format version 2";
+  } else if (kind == "corrupt") {
+    bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+    expected = "corrupt";
+  } else if (kind == "truncated") {
+    bytes.resize(bytes.size() - 9);
+    expected = "corrupt";
+  } else if (kind == "other_scene") {
+    arguments.insert(arguments.end(), {"--set", "heater.power.period_s=6e-3"});
+    expected = "another scene";
+  } else {
+    fs::remove(out / "checkpoint.bin");
+    expected = "no checkpoint";
+  }
+  if (kind != "missing") {
+    std::ofstream f(out / "checkpoint.bin", std::ios::binary | std::ios::trunc);
+    f << bytes;
+  }
+  const std::string before = read_bytes(out / "timeseries.csv");
+  const CommandResult r = run_boilcht("run" + quoted(arguments));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.bin"), std::string::npos) << r.output;
+  EXPECT_EQ(read_bytes(out / "timeseries.csv"), before) << "the refused restart touched the outputs";
+}
+
+INSTANTIATE_TEST_SUITE_P(Restart, BadCheckpoint,
+                         ::testing::Values("version", "corrupt", "truncated", "other_scene", "missing"));
+
+TEST(Restart, FluidScenesSayRestartIsNotThereYet) {
+  const fs::path out = scratch_dir("restart_fluid") / "out";
+  const std::string dam = std::string(CASES_DIR) + "/dam_break.toml";
+  CommandResult r = run_boilcht(fmt::format("check '{}' --set run.checkpoint_interval_s=0.01", dam));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("run.checkpoint_interval_s"), std::string::npos) << r.output;
+  r = run_boilcht(fmt::format("run '{}' --restart '{}'", dam, out.string()));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("heater-only"), std::string::npos) << r.output;
+}
+
+}  // namespace
