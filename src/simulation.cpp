@@ -130,8 +130,9 @@ class Run {
     try {
       if (scene.heater) heater_.emplace(*scene.heater);
       if (scene.fluid) {
-        fluid::FluidConfig config = *scene.fluid;
-        config.threads = options.threads;
+        fluid_config_ = *scene.fluid;
+        fluid_config_.threads = options.threads;
+        const fluid::FluidConfig& config = fluid_config_;
         fluid_.emplace(config);
         refuse_empty_blocks(config);
         refuse_too_many_steps();
@@ -201,9 +202,13 @@ class Run {
       } catch (const std::invalid_argument& e) {
         throw InputError(fmt::format("--restart: {}", e.what()));
       }
-      std::vector<std::pair<double, std::string>> listed;
-      for (std::size_t k = 0; k < frames_written && k < times.size(); ++k) listed.emplace_back(times[k], heater_frame_name(k));
-      heater_pvd.resume(std::move(listed));
+      std::vector<std::pair<double, std::string>> heater_listed, fluid_listed;
+      for (std::size_t k = 0; k < frames_written && k < times.size(); ++k) {
+        heater_listed.emplace_back(times[k], heater_frame_name(k));
+        fluid_listed.emplace_back(times[k], fluid_frame_name(k));
+      }
+      if (heater_) heater_pvd.resume(std::move(heater_listed));
+      if (fluid_) fluid_pvd.resume(std::move(fluid_listed));
     }
     double next_checkpoint_s = next_checkpoint_after(t);
     for (std::size_t frame = frames_written; frame < times.size() && !stop_.received(); ++frame) {
@@ -232,8 +237,7 @@ class Run {
     if (signal) {
       log_.line(fmt::format("stopped by signal {} ({}) at t = {:.9g} s, after {} of {} frames", signal,
                             signal == SIGINT ? "SIGINT" : "SIGTERM", t, frames_written, times.size()));
-      // Heater-only: the stop falls on an output time, so the checkpoint can hold the run.
-      if (!fluid_) {
+      if (!(heater_ && fluid_)) {
         checkpoint(frames_written, t, false);
         log_.line(fmt::format("checkpoint: {} (continue with --restart {})", checkpoint_file().string(),
                               options_.out_dir.string()));
@@ -370,7 +374,7 @@ class Run {
       heater_pvd.add_frame(t, name);
     }
     if (fluid_) {
-      const std::string name = fmt::format("fluid/fluid_{:06d}.vtp", frame);
+      const std::string name = fluid_frame_name(frame);
       output::write_fluid_frame(options_.out_dir / name, fluid_->particles(),
                                 {fluid_->displacement_x_m(), fluid_->displacement_y_m(), fluid_->courant()});
       fluid_pvd.add_frame(t, name);
@@ -381,6 +385,7 @@ class Run {
   std::filesystem::path checkpoint_file() const { return options_.out_dir / "checkpoint.bin"; }
 
   static std::string heater_frame_name(std::size_t frame) { return fmt::format("heater/heater_{:06d}.vtr", frame); }
+  static std::string fluid_frame_name(std::size_t frame) { return fmt::format("fluid/fluid_{:06d}.vtp", frame); }
 
   // The first multiple of checkpoint_interval_s after t: the same in a run and in its restart.
   double next_checkpoint_after(double t) const {
@@ -388,43 +393,72 @@ class Run {
     return interval > 0.0 ? (std::floor(t / interval * (1.0 + 1e-12)) + 1.0) * interval : 0.0;
   }
 
-  // Saves the heater at an output time. `rebuild`: continue on a new solver restored from that
-  // checkpoint, as a restart does, so that the run and any restart from here are the same run
-  // (CVODE's history and KLU's pivots start afresh in both).
+  // Saves the heater or the fluid (not both yet). `rebuild`: continue on a new solver restored
+  // from that checkpoint, as a restart does, so that the run and any restart from here are the
+  // same run (CVODE's history, KLU's pivots and the AMG hierarchy start afresh in both).
   void checkpoint(std::size_t frames_written, double t, bool rebuild) {
-    const heater::HeaterCheckpoint h = heater_->checkpoint();
-    const heater::SolverStatistics stats = heater_->statistics();
     output::RunCheckpoint c;
     c.scene_fingerprint = scene_fingerprint(scene_);
     c.frames_written = frames_written;
     c.time_s = t;
     c.windows = windows_;
-    c.heater_steps = heater_steps_before_ + stats.steps;
-    c.heater_state = h.state;
-    c.heater_top_flux_W_m2 = h.top_flux_W_m2;
+    heater::HeaterCheckpoint h;
+    heater::SolverStatistics stats;
+    if (heater_) {
+      h = heater_->checkpoint();
+      stats = heater_->statistics();
+      c.has_heater = true;
+      c.heater_steps = heater_steps_before_ + stats.steps;
+      c.heater_state = h.state;
+      c.heater_top_flux_W_m2 = h.top_flux_W_m2;
+    }
+    if (fluid_) {
+      c.has_fluid = true;
+      c.fluid = fluid_->checkpoint();
+      c.fluid.pressure_solver_state = nullptr;  // not saved: rebuilt after a restore
+      c.fluid_heat_in_J_m = fluid_heat_in_J_m_;
+    }
     output::write_checkpoint(checkpoint_file(), c);
     if (!rebuild) return;
-    heater_statistics_before_ = heater_statistics_before_ + stats;
-    heater_steps_before_ = c.heater_steps;
-    heater_.reset();
-    heater_.emplace(*scene_.heater);
-    heater_->restore(h);
+    if (heater_) {
+      heater_statistics_before_ = heater_statistics_before_ + stats;
+      heater_steps_before_ = c.heater_steps;
+      heater_.reset();
+      heater_.emplace(*scene_.heater);
+      heater_->restore(h);
+    }
+    if (fluid_) {
+      fluid_.reset();
+      fluid_.emplace(fluid_config_);
+      fluid_->restore(c.fluid);
+    }
   }
 
   void resume_from_checkpoint() {
-    if (fluid_) {
-      throw InputError(fmt::format("{}: --restart is implemented for heater-only scenes so far", scene_.file.string()));
+    if (heater_ && fluid_) {
+      throw InputError(fmt::format("{}: --restart is implemented for heater-only and fluid-only scenes so far, not coupled ones",
+                                   scene_.file.string()));
     }
+    const auto refuse = [this](const std::string& why) {
+      return InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), why));
+    };
     try {
       resume_ = output::read_checkpoint(checkpoint_file(), scene_fingerprint(scene_));
-      heater_->restore({resume_->time_s, resume_->heater_state, resume_->heater_top_flux_W_m2});
+      if (resume_->has_heater != heater_.has_value() || resume_->has_fluid != fluid_.has_value()) {
+        throw std::invalid_argument("written for another scene (its modules differ)");
+      }
+      if (heater_) heater_->restore({resume_->time_s, resume_->heater_state, resume_->heater_top_flux_W_m2});
+      if (fluid_) fluid_->restore(resume_->fluid);
     } catch (const std::invalid_argument& e) {
-      throw InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), e.what()));
+      throw refuse(e.what());
     } catch (const heater::SolverFailure& e) {
-      throw InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), e.what()));
+      throw refuse(e.what());
+    } catch (const fluid::ConfigError& e) {
+      throw refuse(e.what());
     }
     windows_ = resume_->windows;
     heater_steps_before_ = resume_->heater_steps;
+    fluid_heat_in_J_m_ = resume_->fluid_heat_in_J_m;
     std::ifstream in(options_.out_dir / "run.log");
     std::stringstream s;
     s << in.rdbuf();
@@ -575,6 +609,7 @@ class Run {
   long heater_steps_before_ = 0;                 // CVODE steps of the solvers before this one
   heater::SolverStatistics heater_statistics_before_;
   std::optional<heater::HeaterSolver> heater_;
+  fluid::FluidConfig fluid_config_;  // as built (threads set): a rebuilt solver is the same solver
   std::optional<fluid::FluidSolver> fluid_;
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;

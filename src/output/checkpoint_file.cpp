@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstring>
+#include <type_traits>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -21,9 +22,20 @@ void put(std::string& out, const T& value) {
   out.append(reinterpret_cast<const char*>(&value), sizeof(T));
 }
 
-void put_vector(std::string& out, const std::vector<double>& v) {
+// Any vector of a trivially copyable type: its length, its element size and its bytes.
+template <class T>
+void put_vector(std::string& out, const std::vector<T>& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
   put(out, static_cast<std::uint64_t>(v.size()));
-  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+  put(out, static_cast<std::uint32_t>(sizeof(T)));
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+std::uint32_t particle_arrays() {
+  fluid::ParticleSet p;
+  std::uint32_t n = 0;
+  p.for_each_array([&n](auto&) { ++n; });
+  return n;
 }
 
 // Reads forward through the payload; every read is bounds-checked.
@@ -38,13 +50,14 @@ class Reader {
     at_ += sizeof(T);
     return value;
   }
-  std::vector<double> get_vector() {
+  template <class T>
+  void get_vector(std::vector<T>& v) {
     const auto n = get<std::uint64_t>();
-    if (n > (bytes_.size() - at_) / sizeof(double)) throw std::invalid_argument("truncated");
-    std::vector<double> v(n);
-    std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(double));
-    at_ += n * sizeof(double);
-    return v;
+    if (get<std::uint32_t>() != sizeof(T)) throw std::invalid_argument("the particle layout differs");
+    if (n > (bytes_.size() - at_) / sizeof(T)) throw std::invalid_argument("truncated");
+    v.resize(n);
+    std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
   }
   std::size_t position() const { return at_; }
 
@@ -75,8 +88,20 @@ void write_checkpoint(const std::filesystem::path& file, const RunCheckpoint& c)
   put(out, c.time_s);
   put(out, c.windows);
   put(out, c.heater_steps);
+  put(out, static_cast<std::uint8_t>(c.has_heater));
   put_vector(out, c.heater_state);
   put_vector(out, c.heater_top_flux_W_m2);
+  put(out, static_cast<std::uint8_t>(c.has_fluid));
+  if (c.has_fluid) {
+    static_assert(std::is_trivially_copyable_v<fluid::StepStats>);
+    put(out, particle_arrays());
+    fluid::ParticleSet particles = c.fluid.particles;  // for_each_array visits a mutable set
+    particles.for_each_array([&out](auto& array) { put_vector(out, array); });
+    put(out, c.fluid.time_s);
+    put_vector(out, c.fluid.wall_heat_J_m);
+    put(out, c.fluid.last_step);
+    put(out, c.fluid_heat_in_J_m);
+  }
   put(out, fnv1a(out));
   write_file_atomically(file, out);
 }
@@ -111,10 +136,21 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& file, std::uint64_t s
     c.time_s = r.get<double>();
     c.windows = r.get<std::int64_t>();
     c.heater_steps = r.get<std::int64_t>();
-    c.heater_state = r.get_vector();
-    c.heater_top_flux_W_m2 = r.get_vector();
-  } catch (const std::invalid_argument&) {
-    throw std::invalid_argument("corrupt (truncated)");
+    c.has_heater = r.get<std::uint8_t>() != 0;
+    r.get_vector(c.heater_state);
+    r.get_vector(c.heater_top_flux_W_m2);
+    c.has_fluid = r.get<std::uint8_t>() != 0;
+    if (c.has_fluid) {
+      if (r.get<std::uint32_t>() != particle_arrays()) throw std::invalid_argument("the particle layout differs");
+      c.fluid.particles.for_each_array([&r](auto& array) { r.get_vector(array); });
+      c.fluid.time_s = r.get<double>();
+      r.get_vector(c.fluid.wall_heat_J_m);
+      c.fluid.last_step = r.get<fluid::StepStats>();
+      c.fluid_heat_in_J_m = r.get<double>();
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(e.what()) == "truncated" ? "corrupt (truncated)"
+                                                                      : fmt::format("corrupt ({})", e.what()));
   }
   if (r.position() != payload.size()) throw std::invalid_argument("corrupt (trailing bytes)");
   if (c.scene_fingerprint != scene_fingerprint) {

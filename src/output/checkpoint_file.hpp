@@ -3,6 +3,8 @@
 // Written atomically (temporary name, then renamed).
 #pragma once
 
+#include <boilcht/fluid/fluid.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -10,7 +12,7 @@
 
 namespace boilcht::output {
 
-constexpr std::uint32_t checkpoint_version = 1;
+constexpr std::uint32_t checkpoint_version = 2;
 
 struct RunCheckpoint {
   std::uint64_t scene_fingerprint = 0;  // FNV-1a of the resolved scene: a restart runs the same scene
@@ -18,8 +20,15 @@ struct RunCheckpoint {
   double time_s = 0.0;
   std::int64_t windows = 0;
   std::int64_t heater_steps = 0;        // CVODE steps before the checkpoint (the cumulative column)
+  bool has_heater = false;
   std::vector<double> heater_state;     // HeaterCheckpoint::state
   std::vector<double> heater_top_flux_W_m2;
+  // The fluid through its public checkpoint: every ParticleSet array (their count and element
+  // sizes are checked on reading), time, wall heat and last step; no pressure-solver state (a
+  // restored solver builds its AMG hierarchy afresh).
+  bool has_fluid = false;
+  fluid::FluidCheckpoint fluid;
+  double fluid_heat_in_J_m = 0.0;       // the run's cumulative heat in through the fluid's walls
 };
 
 std::uint64_t fnv1a(const std::string& bytes);

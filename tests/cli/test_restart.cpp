@@ -1,6 +1,7 @@
-// Checkpoint and restart (issue 27, heater-only scenes): a run killed at any time and continued
-// with --restart ends with the same timeseries.csv, heater.pvd and frames as the uninterrupted run,
-// byte for byte; a checkpoint of another version, a corrupt one or another scene's is refused.
+// Checkpoint and restart (issue 27, heater-only and fluid-only scenes): a run killed at any time
+// and continued with --restart ends with the same timeseries.csv, .pvd and frames as the
+// uninterrupted run, byte for byte; a checkpoint of another version, a corrupt one or another
+// scene's is refused.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -64,44 +65,76 @@ std::vector<std::string> with(std::vector<std::string> base, const std::vector<s
 }
 
 // Every output of `a` equals `b`'s byte for byte (run.log, with its wall times, aside).
-void expect_same_outputs(const fs::path& a, const fs::path& b) {
+void expect_same_outputs(const fs::path& a, const fs::path& b, const std::string& module = "heater",
+                         long frames_expected = 201) {
   EXPECT_EQ(read_bytes(a / "timeseries.csv"), read_bytes(b / "timeseries.csv"));
-  EXPECT_EQ(read_bytes(a / "heater.pvd"), read_bytes(b / "heater.pvd"));
-  std::size_t differing = 0;
-  std::size_t frames = 0;
-  for (const auto& f : fs::directory_iterator(a / "heater")) {
+  EXPECT_EQ(read_bytes(a / (module + ".pvd")), read_bytes(b / (module + ".pvd")));
+  long frames = 0, differing = 0;
+  for (const auto& f : fs::directory_iterator(a / module)) {
     ++frames;
-    if (read_bytes(f.path()) != read_bytes(b / "heater" / f.path().filename())) ++differing;
+    if (read_bytes(f.path()) != read_bytes(b / module / f.path().filename())) ++differing;
   }
-  EXPECT_EQ(differing, 0u) << "frames differ";
-  EXPECT_EQ(frames, 201u);
-  EXPECT_EQ(std::distance(fs::directory_iterator(b / "heater"), fs::directory_iterator{}), 201);
+  EXPECT_EQ(differing, 0) << "frames differ";
+  EXPECT_EQ(frames, frames_expected);
+  EXPECT_EQ(std::distance(fs::directory_iterator(b / module), fs::directory_iterator{}), frames_expected);
+}
+
+// SIGKILL at seeded random times, each run continued from the last checkpoint, until one ends
+// by itself; returns the number of kills.
+int kill_and_restart(const std::vector<std::string>& scene, const fs::path& out, unsigned seed, int min_ms,
+                     int max_ms) {
+  std::mt19937 rng(seed);
+  pid_t pid = spawn(with(scene, {"--out", out.string()}));
+  int kills = 0, status = 0;
+  for (; kills < 20; ++kills) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(min_ms, max_ms)(rng)));
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) break;  // it ended before the kill
+    const bool checkpointed = fs::exists(out / "checkpoint.bin");
+    pid = spawn(with(scene, {checkpointed ? "--restart" : "--out", out.string()}));
+  }
+  if (!WIFEXITED(status)) ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  std::cout << kills << " SIGKILLs, each followed by a restart\n";
+  return kills;
 }
 
 TEST(Restart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
   const fs::path dir = scratch_dir("restart_kill");
   const CommandResult whole = run_boilcht("run" + quoted(with(ramp, {"--out", (dir / "whole").string()})));
   ASSERT_EQ(whole.status, 0) << whole.output;
-  // SIGKILL at seeded random times, each run continued from the last checkpoint, until one ends.
-  std::mt19937 rng(27);
-  const fs::path out = dir / "killed";
-  pid_t pid = spawn(with(ramp, {"--out", out.string()}));
-  int kills = 0, status = 0;
-  for (; kills < 20; ++kills) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(40, 160)(rng)));
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-    if (WIFEXITED(status)) break;  // it ended before the kill
-    const bool checkpointed = fs::exists(out / "checkpoint.bin");
-    pid = spawn(with(ramp, {checkpointed ? "--restart" : "--out", out.string()}));
-  }
-  if (!WIFEXITED(status)) ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 0);
-  std::cout << kills << " SIGKILLs, each followed by a restart\n";
-  EXPECT_GE(kills, 3) << "the runs ended before enough kills";
-  expect_same_outputs(dir / "whole", out);
+  EXPECT_GE(kill_and_restart(ramp, dir / "killed", 27, 40, 160), 3) << "the runs ended before enough kills";
+  expect_same_outputs(dir / "whole", dir / "killed");
 }
+
+// The dam break (AMG hierarchy kept over 8 solves), the same in ALE motion (points inserted and
+// merged) and a static steam bubble (two phases, surface tension): fluid-only restarts.
+struct FluidScene {
+  std::string name, end_time_s, output_interval_s, checkpoint_interval_s;  // 51 frames, 12 checkpoints
+};
+
+class FluidRestart : public ::testing::TestWithParam<FluidScene> {};
+
+TEST_P(FluidRestart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
+  const FluidScene& p = GetParam();
+  const std::string name = p.name;
+  const fs::path dir = scratch_dir("restart_fluid_" + name);
+  const std::vector<std::string> scene = {std::string(CASES_DIR) + "/" + name + ".toml", "--quiet",
+                                          "--set", "run.end_time_s=" + p.end_time_s,
+                                          "--set", "run.output_interval_s=" + p.output_interval_s,
+                                          "--set", "run.checkpoint_interval_s=" + p.checkpoint_interval_s};
+  const CommandResult whole = run_boilcht("run" + quoted(with(scene, {"--out", (dir / "whole").string()})));
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  EXPECT_GE(kill_and_restart(scene, dir / "killed", 1027, 100, 400), 3) << "the runs ended before enough kills";
+  expect_same_outputs(dir / "whole", dir / "killed", "fluid", 51);
+}
+
+INSTANTIATE_TEST_SUITE_P(Restart, FluidRestart,
+                         ::testing::Values(FluidScene{"dam_break", "0.05", "1e-3", "4e-3"},
+                                           FluidScene{"dam_break_ale", "0.05", "1e-3", "4e-3"},
+                                           FluidScene{"static_bubble", "0.006", "1.2e-4", "4.8e-4"}),
+                         [](const ::testing::TestParamInfo<FluidScene>& p) { return p.param.name; });
 
 TEST(Restart, ARunMayBeContinuedPastItsEndTime) {
   const fs::path dir = scratch_dir("restart_extend");
@@ -153,7 +186,7 @@ TEST_P(BadCheckpoint, IsRefusedWithExitTwo) {
   std::string expected;
   if (kind == "version") {
     bytes[19] = static_cast<char>(bytes[19] + 1);  // the version follows the 19-byte magic line
-    expected = "format version 2";
+    expected = "format version";
   } else if (kind == "corrupt") {
     bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
     expected = "corrupt";
@@ -182,15 +215,15 @@ TEST_P(BadCheckpoint, IsRefusedWithExitTwo) {
 INSTANTIATE_TEST_SUITE_P(Restart, BadCheckpoint,
                          ::testing::Values("version", "corrupt", "truncated", "other_scene", "missing"));
 
-TEST(Restart, FluidScenesSayRestartIsNotThereYet) {
-  const fs::path out = scratch_dir("restart_fluid") / "out";
-  const std::string dam = std::string(CASES_DIR) + "/dam_break.toml";
-  CommandResult r = run_boilcht(fmt::format("check '{}' --set run.checkpoint_interval_s=0.01", dam));
+TEST(Restart, CoupledScenesSayRestartIsNotThereYet) {
+  const fs::path out = scratch_dir("restart_coupled") / "out";
+  const std::string coupled = std::string(CASES_DIR) + "/conjugate_contact.toml";
+  CommandResult r = run_boilcht(fmt::format("check '{}' --set run.checkpoint_interval_s=0.001", coupled));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("run.checkpoint_interval_s"), std::string::npos) << r.output;
-  r = run_boilcht(fmt::format("run '{}' --restart '{}'", dam, out.string()));
+  r = run_boilcht(fmt::format("run '{}' --restart '{}'", coupled, out.string()));
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("heater-only"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not coupled ones"), std::string::npos) << r.output;
 }
 
 }  // namespace
