@@ -185,10 +185,6 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   if (scene.physics.heater) {
     scene.heater = read_heater(root.table("heater"), scene.run, scene.physics.fluid != "none");
   }
-  if (scene.physics.heater && scene.physics.fluid != "none" && scene.run.checkpoint_interval_s > 0.0) {
-    run.fail("checkpoint_interval_s", "checkpoints and --restart are implemented for heater-only and fluid-only "
-                                      "scenes so far, not coupled ones");
-  }
   if (scene.physics.fluid == "mps") {
     bool bottom_coupled = false;
     const SceneTable fluid = root.table("fluid");

@@ -128,12 +128,13 @@ class Run {
   Run(const Scene& scene, const RunOptions& options)
       : scene_(scene), options_(options), log_(options.out_dir / "run.log") {
     try {
-      if (scene.heater) heater_.emplace(*scene.heater);
       if (scene.fluid) {
         fluid_config_ = *scene.fluid;
         fluid_config_.threads = options.threads;
+      }
+      build_modules();
+      if (scene.fluid) {
         const fluid::FluidConfig& config = fluid_config_;
-        fluid_.emplace(config);
         refuse_empty_blocks(config);
         refuse_too_many_steps();
         fluid_energy0_ = fluid_->thermal_energy_J_m();
@@ -143,10 +144,6 @@ class Run {
           if (b->phase == fluid::Phase::liquid) bulk_temperature_K_ = b->temperature_K;
           has_vapour_ = has_vapour_ || b->phase == fluid::Phase::vapour;
         }
-      }
-      if (heater_ && fluid_) {
-        exchanger_.emplace(*heater_, *fluid_);
-        scheme_ = coupling::make_coupling_scheme(scene.coupling, *heater_, *fluid_, *exchanger_);
       }
       if (options.restart) resume_from_checkpoint();
     } catch (const heater::ConfigError& e) {
@@ -237,11 +234,9 @@ class Run {
     if (signal) {
       log_.line(fmt::format("stopped by signal {} ({}) at t = {:.9g} s, after {} of {} frames", signal,
                             signal == SIGINT ? "SIGINT" : "SIGTERM", t, frames_written, times.size()));
-      if (!(heater_ && fluid_)) {
-        checkpoint(frames_written, t, false);
-        log_.line(fmt::format("checkpoint: {} (continue with --restart {})", checkpoint_file().string(),
-                              options_.out_dir.string()));
-      }
+      checkpoint(frames_written, t, false);
+      log_.line(fmt::format("checkpoint: {} (continue with --restart {})", checkpoint_file().string(),
+                            options_.out_dir.string()));
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     finish_log(wall_s, frames_written);
@@ -393,9 +388,59 @@ class Run {
     return interval > 0.0 ? (std::floor(t / interval * (1.0 + 1e-12)) + 1.0) * interval : 0.0;
   }
 
-  // Saves the heater or the fluid (not both yet). `rebuild`: continue on a new solver restored
-  // from that checkpoint, as a restart does, so that the run and any restart from here are the
-  // same run (CVODE's history, KLU's pivots and the AMG hierarchy start afresh in both).
+  // The modules the scene asks for, as the constructor, a rebuild at a checkpoint and a restart
+  // all build them (the exchanger and the scheme before any restore).
+  void build_modules() {
+    if (scene_.heater) heater_.emplace(*scene_.heater);
+    if (scene_.fluid) fluid_.emplace(fluid_config_);
+    if (heater_ && fluid_) {
+      exchanger_.emplace(*heater_, *fluid_);
+      scheme_ = coupling::make_coupling_scheme(scene_.coupling, *heater_, *fluid_, *exchanger_);
+    }
+  }
+
+  void restore_modules(const output::RunCheckpoint& c) {
+    if (heater_) heater_->restore({c.time_s, c.heater_state, c.heater_top_flux_W_m2});
+    if (fluid_) fluid_->restore(c.fluid);
+  }
+
+  // The run's own running audit (heats, coupling counts, summary.json's maxima and times).
+  std::vector<double> run_totals() const {
+    std::vector<double> v = {fluid_heat_in_J_m_,
+                             fluid_wall_heat_J_m_,
+                             heater_wall_heat_J_m_,
+                             static_cast<double>(total_iterations_),
+                             static_cast<double>(max_iterations_),
+                             max_residual_K_,
+                             static_cast<double>(last_window_.iterations),
+                             last_window_.residual_K,
+                             last_window_.fluid_heat_J_m,
+                             last_window_.heater_heat_J_m,
+                             last_dt_};
+    const std::vector<double> s = summary_.state();
+    v.insert(v.end(), s.begin(), s.end());
+    return v;
+  }
+
+  void restore_run_totals(const std::vector<double>& v) {
+    if (v.size() != 16) throw std::invalid_argument("corrupt (run totals)");
+    fluid_heat_in_J_m_ = v[0];
+    fluid_wall_heat_J_m_ = v[1];
+    heater_wall_heat_J_m_ = v[2];
+    total_iterations_ = static_cast<long>(v[3]);
+    max_iterations_ = static_cast<int>(v[4]);
+    max_residual_K_ = v[5];
+    last_window_.iterations = static_cast<int>(v[6]);
+    last_window_.residual_K = v[7];
+    last_window_.fluid_heat_J_m = v[8];
+    last_window_.heater_heat_J_m = v[9];
+    last_dt_ = v[10];
+    summary_.restore({v.begin() + 11, v.end()});
+  }
+
+  // Saves the heater and the fluid. `rebuild`: continue on new solvers restored from that
+  // checkpoint, as a restart does, so that the run and any restart from here are the same run
+  // (CVODE's history, KLU's pivots and the AMG hierarchy start afresh in both).
   void checkpoint(std::size_t frames_written, double t, bool rebuild) {
     output::RunCheckpoint c;
     c.scene_fingerprint = scene_fingerprint(scene_);
@@ -416,29 +461,21 @@ class Run {
       c.has_fluid = true;
       c.fluid = fluid_->checkpoint();
       c.fluid.pressure_solver_state = nullptr;  // not saved: rebuilt after a restore
-      c.fluid_heat_in_J_m = fluid_heat_in_J_m_;
     }
+    c.run_totals = run_totals();
     output::write_checkpoint(checkpoint_file(), c);
     if (!rebuild) return;
-    if (heater_) {
-      heater_statistics_before_ = heater_statistics_before_ + stats;
-      heater_steps_before_ = c.heater_steps;
-      heater_.reset();
-      heater_.emplace(*scene_.heater);
-      heater_->restore(h);
-    }
-    if (fluid_) {
-      fluid_.reset();
-      fluid_.emplace(fluid_config_);
-      fluid_->restore(c.fluid);
-    }
+    heater_statistics_before_ = heater_statistics_before_ + stats;
+    heater_steps_before_ = c.heater_steps;
+    scheme_.reset();
+    exchanger_.reset();
+    heater_.reset();
+    fluid_.reset();
+    build_modules();
+    restore_modules(c);
   }
 
   void resume_from_checkpoint() {
-    if (heater_ && fluid_) {
-      throw InputError(fmt::format("{}: --restart is implemented for heater-only and fluid-only scenes so far, not coupled ones",
-                                   scene_.file.string()));
-    }
     const auto refuse = [this](const std::string& why) {
       return InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), why));
     };
@@ -447,8 +484,8 @@ class Run {
       if (resume_->has_heater != heater_.has_value() || resume_->has_fluid != fluid_.has_value()) {
         throw std::invalid_argument("written for another scene (its modules differ)");
       }
-      if (heater_) heater_->restore({resume_->time_s, resume_->heater_state, resume_->heater_top_flux_W_m2});
-      if (fluid_) fluid_->restore(resume_->fluid);
+      restore_modules(*resume_);
+      restore_run_totals(resume_->run_totals);
     } catch (const std::invalid_argument& e) {
       throw refuse(e.what());
     } catch (const heater::SolverFailure& e) {
@@ -458,7 +495,6 @@ class Run {
     }
     windows_ = resume_->windows;
     heater_steps_before_ = resume_->heater_steps;
-    fluid_heat_in_J_m_ = resume_->fluid_heat_in_J_m;
     std::ifstream in(options_.out_dir / "run.log");
     std::stringstream s;
     s << in.rdbuf();

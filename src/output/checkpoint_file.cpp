@@ -100,8 +100,8 @@ void write_checkpoint(const std::filesystem::path& file, const RunCheckpoint& c)
     put(out, c.fluid.time_s);
     put_vector(out, c.fluid.wall_heat_J_m);
     put(out, c.fluid.last_step);
-    put(out, c.fluid_heat_in_J_m);
   }
+  put_vector(out, c.run_totals);
   put(out, fnv1a(out));
   write_file_atomically(file, out);
 }
@@ -146,8 +146,8 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& file, std::uint64_t s
       c.fluid.time_s = r.get<double>();
       r.get_vector(c.fluid.wall_heat_J_m);
       c.fluid.last_step = r.get<fluid::StepStats>();
-      c.fluid_heat_in_J_m = r.get<double>();
     }
+    r.get_vector(c.run_totals);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string(e.what()) == "truncated" ? "corrupt (truncated)"
                                                                       : fmt::format("corrupt ({})", e.what()));

@@ -28,7 +28,7 @@ struct RunCheckpoint {
   // restored solver builds its AMG hierarchy afresh).
   bool has_fluid = false;
   fluid::FluidCheckpoint fluid;
-  double fluid_heat_in_J_m = 0.0;       // the run's cumulative heat in through the fluid's walls
+  std::vector<double> run_totals;       // the run's own audit: heats, coupling counts, summary.json's maxima
 };
 
 std::uint64_t fnv1a(const std::string& bytes);

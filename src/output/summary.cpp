@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace boilcht::output {
 
@@ -21,6 +23,22 @@ void Summary::note_wall(double t_s, double wall_T_mean_K, double heater_T_max_K,
   if (!saturation_time_s_ && wall_T_mean_K >= saturation_K) saturation_time_s_ = t_s;
   if (!hsu_time_s_ && hsu_met) hsu_time_s_ = t_s;
   if (!davis_anderson_time_s_ && davis_anderson_met) davis_anderson_time_s_ = t_s;
+}
+
+std::vector<double> Summary::state() const {
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  return {heater_T_max_K_, wall_T_max_K_, saturation_time_s_.value_or(none), hsu_time_s_.value_or(none),
+          davis_anderson_time_s_.value_or(none)};
+}
+
+void Summary::restore(const std::vector<double>& s) {
+  if (s.size() != 5) throw std::invalid_argument("summary state of the wrong size");
+  const auto maybe_time = [](double v) { return std::isnan(v) ? std::optional<double>() : std::optional<double>(v); };
+  heater_T_max_K_ = s[0];
+  wall_T_max_K_ = s[1];
+  saturation_time_s_ = maybe_time(s[2]);
+  hsu_time_s_ = maybe_time(s[3]);
+  davis_anderson_time_s_ = maybe_time(s[4]);
 }
 
 std::string Summary::json() const {

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace boilcht::output {
 
@@ -17,6 +18,9 @@ class Summary {
                  bool davis_anderson_met);
   void set(const std::string& key, double value) { values_[key] = value; }
   std::string json() const;
+  // For a checkpoint: the running maxima and first times (NaN: not yet), and back.
+  std::vector<double> state() const;
+  void restore(const std::vector<double>& state);
 
  private:
   std::map<std::string, double> values_;

@@ -1,4 +1,4 @@
-// Checkpoint and restart (issue 27, heater-only and fluid-only scenes): a run killed at any time
+// Checkpoint and restart (issue 27: heater-only, fluid-only and coupled scenes): a run killed at any time
 // and continued with --restart ends with the same timeseries.csv, .pvd and frames as the
 // uninterrupted run, byte for byte; a checkpoint of another version, a corrupt one or another
 // scene's is refused.
@@ -104,14 +104,16 @@ TEST(Restart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
   const fs::path dir = scratch_dir("restart_kill");
   const CommandResult whole = run_boilcht("run" + quoted(with(ramp, {"--out", (dir / "whole").string()})));
   ASSERT_EQ(whole.status, 0) << whole.output;
-  EXPECT_GE(kill_and_restart(ramp, dir / "killed", 27, 40, 160), 3) << "the runs ended before enough kills";
+  EXPECT_GE(kill_and_restart(ramp, dir / "killed", 27, 20, 100), 3) << "the runs ended before enough kills";
   expect_same_outputs(dir / "whole", dir / "killed");
 }
 
 // The dam break (AMG hierarchy kept over 8 solves), the same in ALE motion (points inserted and
-// merged) and a static steam bubble (two phases, surface tension): fluid-only restarts.
+// merged), a static steam bubble (two phases, surface tension), and the conjugate contact
+// (heater + fluid through the exchanger, explicit and implicit coupling, summary.json).
 struct FluidScene {
-  std::string name, end_time_s, output_interval_s, checkpoint_interval_s;  // 51 frames, 12 checkpoints
+  std::string label, name, end_time_s, output_interval_s, checkpoint_interval_s;  // 51 frames, 12 checkpoints
+  std::vector<std::string> more = {};
 };
 
 class FluidRestart : public ::testing::TestWithParam<FluidScene> {};
@@ -119,22 +121,32 @@ class FluidRestart : public ::testing::TestWithParam<FluidScene> {};
 TEST_P(FluidRestart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
   const FluidScene& p = GetParam();
   const std::string name = p.name;
-  const fs::path dir = scratch_dir("restart_fluid_" + name);
-  const std::vector<std::string> scene = {std::string(CASES_DIR) + "/" + name + ".toml", "--quiet",
-                                          "--set", "run.end_time_s=" + p.end_time_s,
-                                          "--set", "run.output_interval_s=" + p.output_interval_s,
-                                          "--set", "run.checkpoint_interval_s=" + p.checkpoint_interval_s};
+  const fs::path dir = scratch_dir("restart_fluid_" + p.label);
+  const std::vector<std::string> scene = with({std::string(CASES_DIR) + "/" + name + ".toml", "--quiet",
+                                               "--set", "run.end_time_s=" + p.end_time_s,
+                                               "--set", "run.output_interval_s=" + p.output_interval_s,
+                                               "--set", "run.checkpoint_interval_s=" + p.checkpoint_interval_s},
+                                              p.more);
   const CommandResult whole = run_boilcht("run" + quoted(with(scene, {"--out", (dir / "whole").string()})));
   ASSERT_EQ(whole.status, 0) << whole.output;
   EXPECT_GE(kill_and_restart(scene, dir / "killed", 1027, 100, 400), 3) << "the runs ended before enough kills";
-  expect_same_outputs(dir / "whole", dir / "killed", "fluid", 51);
+  for (const std::string module : {"heater", "fluid"}) {
+    if (fs::exists(dir / "whole" / module)) expect_same_outputs(dir / "whole", dir / "killed", module, 51);
+  }
+  EXPECT_EQ(fs::exists(dir / "whole" / "summary.json"), fs::exists(dir / "killed" / "summary.json"));
+  if (fs::exists(dir / "whole" / "summary.json")) {
+    EXPECT_EQ(read_bytes(dir / "whole" / "summary.json"), read_bytes(dir / "killed" / "summary.json"));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Restart, FluidRestart,
-                         ::testing::Values(FluidScene{"dam_break", "0.05", "1e-3", "4e-3"},
-                                           FluidScene{"dam_break_ale", "0.05", "1e-3", "4e-3"},
-                                           FluidScene{"static_bubble", "0.006", "1.2e-4", "4.8e-4"}),
-                         [](const ::testing::TestParamInfo<FluidScene>& p) { return p.param.name; });
+                         ::testing::Values(FluidScene{"dam_break", "dam_break", "0.05", "1e-3", "4e-3"},
+                                           FluidScene{"dam_break_ale", "dam_break_ale", "0.05", "1e-3", "4e-3"},
+                                           FluidScene{"static_bubble", "static_bubble", "0.006", "1.2e-4", "4.8e-4"},
+                                           FluidScene{"conjugate_explicit", "conjugate_contact", "0.01", "2e-4", "8e-4"},
+                                           FluidScene{"conjugate_implicit", "conjugate_contact", "0.01", "2e-4", "8e-4",
+                                                      {"--set", "coupling.scheme=serial-implicit"}}),
+                         [](const ::testing::TestParamInfo<FluidScene>& p) { return p.param.label; });
 
 TEST(Restart, ARunMayBeContinuedPastItsEndTime) {
   const fs::path dir = scratch_dir("restart_extend");
@@ -215,15 +227,18 @@ TEST_P(BadCheckpoint, IsRefusedWithExitTwo) {
 INSTANTIATE_TEST_SUITE_P(Restart, BadCheckpoint,
                          ::testing::Values("version", "corrupt", "truncated", "other_scene", "missing"));
 
-TEST(Restart, CoupledScenesSayRestartIsNotThereYet) {
-  const fs::path out = scratch_dir("restart_coupled") / "out";
-  const std::string coupled = std::string(CASES_DIR) + "/conjugate_contact.toml";
-  CommandResult r = run_boilcht(fmt::format("check '{}' --set run.checkpoint_interval_s=0.001", coupled));
+// A heater-only checkpoint is no checkpoint of a coupled scene, nor a restart folder of another.
+TEST(Restart, CheckpointOfAnotherSceneIsRefused) {
+  const fs::path out = scratch_dir("restart_other") / "out";
+  ASSERT_EQ(run_boilcht("run" + quoted(with(ramp, {"--out", out.string()}))).status, 0);
+  const CommandResult r = run_boilcht(
+      fmt::format("run '{}/conjugate_contact.toml' --quiet --restart '{}'", CASES_DIR, out.string()));
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("run.checkpoint_interval_s"), std::string::npos) << r.output;
-  r = run_boilcht(fmt::format("run '{}' --restart '{}'", coupled, out.string()));
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("not coupled ones"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("another scene"), std::string::npos) << r.output;
+  const CommandResult both = run_boilcht(
+      fmt::format("run '{}/conjugate_contact.toml' --quiet --restart '{}' --out /tmp", CASES_DIR, out.string()));
+  EXPECT_EQ(both.status, 2) << both.output;
+  EXPECT_NE(both.output.find("a restart writes into the folder it continues"), std::string::npos) << both.output;
 }
 
 }  // namespace
