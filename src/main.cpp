@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cstdlib>
+#include <optional>
 #include <malloc.h>
 #include <iostream>
 
@@ -13,6 +14,7 @@
 #include "resource_estimate.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -79,6 +81,9 @@ int main(int argc, char** argv) {
     return exit_input;
   }
 
+  // `run`: from here on SIGINT / SIGTERM ask for a clean stop (exit 130 / 143).
+  std::optional<StopSignal> stop;
+  if (run->parsed()) stop.emplace();
   try {
     const Scene scene = load_scene(scene_file, overrides);
     const ResourceEstimate resources = estimate_resources(scene);
@@ -107,7 +112,9 @@ int main(int argc, char** argv) {
     options.quiet = quiet;
     options.max_steps = max_steps;
     options.command_line = joined_command_line(argc, argv);
+    options.stop = &*stop;
     omp_set_num_threads(threads);
+    if (const int early = stop->received()) return 128 + early;  // stopped before the run began
     const int signal = run_simulation(scene, options);
     return signal ? 128 + signal : exit_ok;
   } catch (const InputError& e) {

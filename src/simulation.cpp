@@ -31,7 +31,6 @@
 #include "progress.hpp"
 #include "resource_estimate.hpp"
 #include "run_log.hpp"
-#include "stop_signal.hpp"
 
 namespace boilcht {
 
@@ -208,9 +207,9 @@ class Run {
       if (fluid_) fluid_pvd.resume(std::move(fluid_listed));
     }
     double next_checkpoint_s = next_checkpoint_after(t);
-    for (std::size_t frame = frames_written; frame < times.size() && !stop_.received(); ++frame) {
+    for (std::size_t frame = frames_written; frame < times.size() && !options_.stop->received(); ++frame) {
       try {
-        while (t < times[frame] && !stop_.received()) {
+        while (t < times[frame] && !options_.stop->received()) {
           t = advance_window(t, times[frame]);
           progress.update(t, windows_, last_dt_);
         }
@@ -230,13 +229,20 @@ class Run {
       output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
     }
     progress.finish();
-    const int signal = stop_.received();
+    const int signal = options_.stop->received();
     if (signal) {
       log_.line(fmt::format("stopped by signal {} ({}) at t = {:.9g} s, after {} of {} frames", signal,
                             signal == SIGINT ? "SIGINT" : "SIGTERM", t, frames_written, times.size()));
-      checkpoint(frames_written, t, false);
-      log_.line(fmt::format("checkpoint: {} (continue with --restart {})", checkpoint_file().string(),
-                            options_.out_dir.string()));
+      // With periodic checkpoints the last one is kept: a restart from it repeats the uninterrupted
+      // run exactly (one at t would restart the solvers where that run did not).
+      if (scene_.run.checkpoint_interval_s > 0.0) {
+        log_.line(fmt::format("checkpoint: the last periodic one is kept ({}; continue with --restart {})",
+                              checkpoint_file().string(), options_.out_dir.string()));
+      } else {
+        checkpoint(frames_written, t, false);
+        log_.line(fmt::format("checkpoint: {} at t = {:.9g} s (continue with --restart {})", checkpoint_file().string(),
+                              t, options_.out_dir.string()));
+      }
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     finish_log(wall_s, frames_written);
@@ -638,7 +644,6 @@ class Run {
 
   const Scene& scene_;
   const RunOptions& options_;
-  StopSignal stop_;
   RunLog log_;
   std::optional<output::RunCheckpoint> resume_;  // --restart: the checkpoint continued from
   std::string previous_log_;                     // --restart: run.log so far

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scene.hpp"
+#include "stop_signal.hpp"
 
 namespace boilcht {
 
@@ -16,6 +17,7 @@ struct RunOptions {
   std::string command_line;
   double max_steps = 0.0;  // --max-steps: refused (exit 2) or stopped (exit 3) beyond it
   bool restart = false;    // --restart: continue from out_dir/checkpoint.bin
+  const StopSignal* stop = nullptr;  // SIGINT / SIGTERM received: stop after the current step
 
 };
 

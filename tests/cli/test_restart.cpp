@@ -79,25 +79,31 @@ void expect_same_outputs(const fs::path& a, const fs::path& b, const std::string
   EXPECT_EQ(std::distance(fs::directory_iterator(b / module), fs::directory_iterator{}), frames_expected);
 }
 
-// SIGKILL at seeded random times, each run continued from the last checkpoint, until one ends
-// by itself; returns the number of kills.
+// SIGKILL (every fifth a SIGTERM) at seeded random times, each run continued from the last
+// checkpoint, until one ends by itself; returns the number of signals sent.
 int kill_and_restart(const std::vector<std::string>& scene, const fs::path& out, unsigned seed, int min_ms,
                      int max_ms) {
   std::mt19937 rng(seed);
   pid_t pid = spawn(with(scene, {"--out", out.string()}));
-  int kills = 0, status = 0;
-  for (; kills < 20; ++kills) {
+  int kills = 0, terms = 0, status = 0;
+  for (; kills + terms < 25; ) {
     std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(min_ms, max_ms)(rng)));
-    ::kill(pid, SIGKILL);
+    const bool term = (kills + terms) % 5 == 4;
+    ::kill(pid, term ? SIGTERM : SIGKILL);
     ::waitpid(pid, &status, 0);
-    if (WIFEXITED(status)) break;  // it ended before the kill
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;  // it ended before the signal
+    // A SIGTERM before main() has installed its handler ends the process by the default action.
+    EXPECT_TRUE(term ? (WIFEXITED(status) && WEXITSTATUS(status) == 143) ||
+                           (WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
+                     : WIFSIGNALED(status));
+    ++(term ? terms : kills);
     const bool checkpointed = fs::exists(out / "checkpoint.bin");
     pid = spawn(with(scene, {checkpointed ? "--restart" : "--out", out.string()}));
   }
-  if (!WIFEXITED(status)) ::waitpid(pid, &status, 0);
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  std::cout << kills << " SIGKILLs, each followed by a restart\n";
-  return kills;
+  std::cout << kills << " SIGKILLs and " << terms << " SIGTERMs, each followed by a restart\n";
+  return kills + terms;
 }
 
 TEST(Restart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
