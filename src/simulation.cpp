@@ -448,6 +448,7 @@ class Run {
   // checkpoint, as a restart does, so that the run and any restart from here are the same run
   // (CVODE's history, KLU's pivots and the AMG hierarchy start afresh in both).
   void checkpoint(std::size_t frames_written, double t, bool rebuild) {
+    const auto start = std::chrono::steady_clock::now();
     output::RunCheckpoint c;
     c.scene_fingerprint = scene_fingerprint(scene_);
     c.frames_written = frames_written;
@@ -470,7 +471,11 @@ class Run {
     }
     c.run_totals = run_totals();
     output::write_checkpoint(checkpoint_file(), c);
-    if (!rebuild) return;
+    ++checkpoints_;
+    if (!rebuild) {
+      checkpoint_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return;
+    }
     heater_statistics_before_ = heater_statistics_before_ + stats;
     heater_steps_before_ = c.heater_steps;
     scheme_.reset();
@@ -479,6 +484,7 @@ class Run {
     fluid_.reset();
     build_modules();
     restore_modules(c);
+    checkpoint_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   void resume_from_checkpoint() {
@@ -621,6 +627,10 @@ class Run {
                             max_iterations_, max_residual_K_, fluid_wall_heat_J_m_,
                             heater_wall_heat_J_m_ - fluid_wall_heat_J_m_));
     }
+    if (checkpoints_ > 0) {
+      log_.line(fmt::format("checkpoints: {} written, {:.3f} s (with the solvers' rebuild)", checkpoints_,
+                            checkpoint_s_));
+    }
     log_.line(fmt::format("frames: {}", frames));
     log_.line(fmt::format("wall time: {:.3f} s", wall_s));
     log_.flush();
@@ -687,6 +697,8 @@ class Run {
   };
   FluidCost fluid_cost_;
   double output_s_ = 0.0;
+  long checkpoints_ = 0;
+  double checkpoint_s_ = 0.0;  // writing them and rebuilding the solvers from them
   // A scene with a block of vapour: the timeseries carries the vapour columns.
   bool has_vapour_ = false;
 };
