@@ -122,6 +122,8 @@ struct FluidScene {
   std::vector<std::string> more = {};
 };
 
+void PrintTo(const FluidScene& s, std::ostream* os) { *os << s.label; }
+
 class FluidRestart : public ::testing::TestWithParam<FluidScene> {};
 
 TEST_P(FluidRestart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
