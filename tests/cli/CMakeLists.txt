@@ -1,11 +1,16 @@
 # Command-line behaviour: bad input exits 2 naming the key; outputs read back as documented.
-add_executable(test_cli_input test_bad_input.cpp)
-target_link_libraries(test_cli_input PRIVATE GTest::gtest_main fmt::fmt)
-target_compile_definitions(test_cli_input PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
-                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-boilcht_warnings(test_cli_input)
-add_dependencies(test_cli_input boilcht)
-gtest_discover_tests(test_cli_input TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+# A test that runs the boilcht executable (BOILCHT_EXE) on the shipped scenes (CASES_DIR).
+function(boilcht_cli_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main fmt::fmt ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>" CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+  boilcht_warnings(${name})
+  add_dependencies(${name} boilcht)
+  gtest_discover_tests(${name} TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+endfunction()
+
+boilcht_cli_test(test_cli_input test_bad_input.cpp)
 
 add_executable(test_cli_outputs test_outputs.cpp)
 target_link_libraries(test_cli_outputs PRIVATE boilcht_app GTest::gtest_main fmt::fmt
@@ -36,29 +41,10 @@ boilcht_warnings(test_scene_mapping)
 gtest_discover_tests(test_scene_mapping TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)
 
 # Issue 27: inputs that crashed, hung or failed late, and the stop on SIGINT / SIGTERM.
-add_executable(test_cli_reliability test_reliability.cpp)
-target_link_libraries(test_cli_reliability PRIVATE GTest::gtest_main fmt::fmt)
-target_compile_definitions(test_cli_reliability PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
-                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-boilcht_warnings(test_cli_reliability)
-add_dependencies(test_cli_reliability boilcht)
-gtest_discover_tests(test_cli_reliability TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+boilcht_cli_test(test_cli_reliability test_reliability.cpp)
 
 # Issue 27: 1000 seeded mutations of the shipped scenes (10 shards of 100, so that ctest -j2 spreads them).
-add_executable(test_cli_generative test_generative.cpp)
-target_link_libraries(test_cli_generative PRIVATE GTest::gtest_main fmt::fmt tomlplusplus::tomlplusplus)
-target_compile_definitions(test_cli_generative PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
-                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-boilcht_warnings(test_cli_generative)
-add_dependencies(test_cli_generative boilcht)
-gtest_discover_tests(test_cli_generative TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+boilcht_cli_test(test_cli_generative test_generative.cpp tomlplusplus::tomlplusplus)
 
-# Issue 27: checkpoint and --restart (heater-only scenes) equal the uninterrupted run.
-add_executable(test_cli_restart test_restart.cpp)
-target_link_libraries(test_cli_restart PRIVATE GTest::gtest_main fmt::fmt)
-target_include_directories(test_cli_restart PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(test_cli_restart PRIVATE BOILCHT_EXE="$<TARGET_FILE:boilcht>"
-                           CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-boilcht_warnings(test_cli_restart)
-add_dependencies(test_cli_restart boilcht)
-gtest_discover_tests(test_cli_restart TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS cli)
+# Issue 27: checkpoint and --restart equal the uninterrupted run.
+boilcht_cli_test(test_cli_restart test_restart.cpp)

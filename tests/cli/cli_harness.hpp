@@ -10,8 +10,11 @@
 #include <sstream>
 #include <string>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <vector>
 
 namespace boilcht::testing {
 
@@ -36,6 +39,30 @@ inline CommandResult run_boilcht(const std::string& arguments, int timeout_s = 0
   r.output = s.str();
   std::filesystem::remove(log);
   return r;
+}
+
+// boilcht started as a child that the test can signal (output to /dev/null); returns its pid.
+inline pid_t spawn_boilcht(std::vector<std::string> arguments) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::string exe = BOILCHT_EXE;
+    std::vector<char*> argv = {exe.data()};
+    for (auto& a : arguments) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(BOILCHT_EXE, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // A fresh empty folder for one test.

@@ -18,19 +18,13 @@
 namespace {
 
 using boilcht::testing::CommandResult;
+using boilcht::testing::read_text;
 using boilcht::testing::run_boilcht;
 using boilcht::testing::scratch_dir;
 using boilcht::testing::write_text;
 namespace fs = std::filesystem;
 
 std::string scene(const std::string& name) { return fmt::format("'{}/{}.toml'", CASES_DIR, name); }
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -239,24 +233,7 @@ struct Child {
   int wait_status = 0;
 };
 
-Child spawn_boilcht(const std::vector<std::string>& arguments) {
-  Child c;
-  c.pid = ::fork();
-  if (c.pid == 0) {
-    std::vector<char*> argv;
-    std::string exe = BOILCHT_EXE;
-    argv.push_back(exe.data());
-    std::vector<std::string> copy = arguments;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execv(BOILCHT_EXE, argv.data());
-    ::_exit(127);
-  }
-  return c;
-}
+Child spawn(const std::vector<std::string>& arguments) { return Child{boilcht::testing::spawn_boilcht(arguments), 0}; }
 
 bool wait_for(const std::function<bool()>& ready, double seconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -294,7 +271,7 @@ class StopSignals : public ::testing::TestWithParam<int> {};
 TEST_P(StopSignals, FinishTheStepWriteLogAndSummaryAndExit128PlusSignal) {
   const int signal = GetParam();
   const fs::path out = scratch_dir(fmt::format("signal{}", signal)) / "out";
-  Child c = spawn_boilcht(long_coupled_run(out));
+  Child c = spawn(long_coupled_run(out));
   ASSERT_TRUE(wait_for([&] { return rows_of(out / "timeseries.csv") >= 2; }, 60.0)) << "no second row";
   ::kill(c.pid, signal);
   const auto sent = std::chrono::steady_clock::now();
@@ -329,7 +306,7 @@ bool signal_pending(pid_t pid, int signal) {
 TEST(Reliability, SecondSignalStopsAtOnceLeavingOutputsValid) {
   // 57k particles: a step takes long enough for the second signal to land inside it.
   const fs::path out = scratch_dir("second_signal") / "out";
-  Child c = spawn_boilcht({"run", std::string(CASES_DIR) + "/dam_break.toml", "--quiet", "--out", out.string(),
+  Child c = spawn({"run", std::string(CASES_DIR) + "/dam_break.toml", "--quiet", "--out", out.string(),
                            "--set", "fluid.spacing_m=3.571875e-4"});
   ASSERT_TRUE(wait_for([&] { return rows_of(out / "timeseries.csv") >= 1; }, 60.0));
   ::kill(c.pid, SIGTERM);
@@ -349,7 +326,7 @@ TEST(Reliability, SecondSignalStopsAtOnceLeavingOutputsValid) {
 TEST(Reliability, AfterAKillRowsNeverOutnumberFrames) {
   for (int k = 0; k < 6; ++k) {
     const fs::path out = scratch_dir(fmt::format("kill{}", k)) / "out";
-    Child c = spawn_boilcht(long_coupled_run(out));
+    Child c = spawn(long_coupled_run(out));
     ASSERT_TRUE(wait_for([&] { return rows_of(out / "timeseries.csv") >= 1; }, 60.0));
     std::this_thread::sleep_for(std::chrono::milliseconds(37 * k));
     ::kill(c.pid, SIGKILL);

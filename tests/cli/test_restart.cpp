@@ -24,12 +24,7 @@ using boilcht::testing::run_boilcht;
 using boilcht::testing::scratch_dir;
 namespace fs = std::filesystem;
 
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_bytes(const fs::path& file) { return boilcht::testing::read_text(file); }
 
 // 201 frames of a 256-cell heater, a checkpoint every 2 ms (20 frames): about a second.
 const std::vector<std::string> ramp = {std::string(CASES_DIR) + "/heater_exponential_ramp.toml", "--quiet",
@@ -43,20 +38,8 @@ std::string quoted(const std::vector<std::string>& arguments) {
 }
 
 pid_t spawn(std::vector<std::string> arguments) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::string exe = BOILCHT_EXE;
-    std::string verb = "run";
-    std::vector<char*> argv = {exe.data(), verb.data()};
-    for (auto& a : arguments) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execv(BOILCHT_EXE, argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  arguments.insert(arguments.begin(), "run");
+  return boilcht::testing::spawn_boilcht(arguments);
 }
 
 std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& more) {
