@@ -209,10 +209,12 @@ TEST(Reliability, HugeValuesAreShortenedInMessages) {
   }
 }
 
+// 0.057 / 0.000285 is 200 in decimal but 200 + 1 ulp in binary (it was refused as "200 > 200").
 TEST(Reliability, TwoHundredPeriodsExactlyIsTheLimitItself) {
-  const std::string ramp = scene("heater_exponential_ramp") + " --set run.end_time_s=1.0";
-  EXPECT_EQ(run_boilcht("check " + ramp + " --set heater.power.period_s=5e-3").status, 0);
-  expect_refused("periods", ramp + " --set heater.power.period_s=4.99e-3", {"heater.power.period_s", "200.400802 > 200"});
+  const std::string ramp = scene("heater_exponential_ramp") + " --set run.end_time_s=0.057";
+  const CommandResult r = run_boilcht("check " + ramp + " --set heater.power.period_s=0.000285");
+  EXPECT_EQ(r.status, 0) << r.output;
+  expect_refused("periods", ramp + " --set heater.power.period_s=0.000284", {"heater.power.period_s", "200.704225 > 200"});
 }
 
 TEST(Reliability, FluidFailureNamesTheFluidOnce) {

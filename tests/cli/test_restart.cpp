@@ -160,7 +160,11 @@ TEST(Restart, StoppedBySigtermAndRestartedReachesTheSameSolution) {
   ASSERT_EQ(run_boilcht("run" + quoted(with(plain, {"--out", (dir / "whole").string()}))).status, 0);
   const fs::path out = dir / "stopped";
   const pid_t pid = spawn(with(plain, {"--out", out.string()}));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Once a few rows are out (the handlers are in place long before).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (read_bytes(out / "timeseries.csv").size() < 2000 && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   ::kill(pid, SIGTERM);
   int status = 0;
   ::waitpid(pid, &status, 0);
