@@ -34,7 +34,7 @@ double fluid_diffusion_dt(const fluid::FluidConfig& f) {
   // Explicit diffusion limit of method.md §7 with the seed kernel's lattice λ = 2.38 Δr² (r_e = 3.1 Δr).
   const double alpha = f.liquid.conductivity_W_mK / (f.liquid.density_kg_m3 * f.liquid.specific_heat_J_kgK);
   const double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
-  return std::min(f.dt_max_s, f.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
+  return std::min(f.time_step.max_s, f.time_step.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
 }
 
 std::string cost_estimate(const Scene& scene) {
@@ -73,6 +73,8 @@ std::string cost_estimate(const Scene& scene) {
       out += fmt::format("#   coupling windows: about {:.0f}; heater CVODE steps about {:.0f}{}\n", steps,
                          9.0 * steps * passes, implicit ? " (at ~2.5 coupling iterations per window)" : "");
     }
+  } else if (scene.boiling_curve) {
+    out += "#   fluid particles: 0 (physics.fluid = \"boiling_curve\": a wall law on the heater's face)\n";
   } else {
     out += "#   fluid particles: 0 (physics.fluid = \"none\")\n";
   }

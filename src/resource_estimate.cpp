@@ -80,7 +80,7 @@ void refuse_beyond_limits(const Scene& scene, const ResourceEstimate& e, double 
                                  file, e.frames, max_output_frames));
   }
   if (e.fluid_steps > max_steps) {
-    const bool capped = scene.fluid->dt_max_s <= fluid_diffusion_dt(*scene.fluid);
+    const bool capped = scene.fluid->time_step.max_s <= fluid_diffusion_dt(*scene.fluid);
     throw InputError(fmt::format("{}: {}: the fluid would take at least {:.3g} steps (end_time_s / {:.3g} s), "
                                  "above the limit of {:.3g} (--max-steps)",
                                  file, capped ? "fluid.time_step.max_s" : "fluid.time_step.diffusion_factor",

@@ -96,16 +96,15 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   f.spacing_m = t.real("spacing_m", Range::positive());
   // Graded initial spacing (method.md §2 variable particle size): spacing_m is then the finest row.
   const SceneTable spacing = t.table("spacing");
-  f.spacing_field.kind = spacing.text("kind", defaults.spacing_field.kind, {"uniform", "graded"});
-  if (f.spacing_field.kind == "graded") {
-    f.spacing_field.wall = spacing.text("wall", defaults.spacing_field.wall, {"bottom", "top"});
+  f.spacing_field.kind = spacing.choice("kind", defaults.spacing_field.kind);
+  if (f.spacing_field.kind == fluid::SpacingLayout::graded) {
+    f.spacing_field.wall = spacing.choice("wall", defaults.spacing_field.wall);
     f.spacing_field.spacing_max_m = spacing.real("spacing_max_m", Range::positive());
     if (f.spacing_field.spacing_max_m < f.spacing_m)
       spacing.fail("spacing_max_m", fmt::format("must be at least fluid.spacing_m = {}", f.spacing_m));
     f.spacing_field.growth_ratio =
         spacing.real("growth_ratio", defaults.spacing_field.growth_ratio, Range{1.0, 1.5, true, false});
   }
-  f.kernel = t.text("kernel", defaults.kernel, {"seed", "standard"});
   f.re_number_density = t.real("re_number_density_ratio", defaults.re_number_density, Range::between(1.5, 5.0));
   f.re_laplacian = t.real("re_laplacian_ratio", defaults.re_laplacian, Range::between(1.5, 5.0));
   f.re_source_density =
@@ -113,9 +112,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   if (*f.re_source_density > f.re_number_density)
     t.fail("re_source_density_ratio",
            fmt::format("must not exceed re_number_density_ratio = {}", f.re_number_density));
-  f.source_kernel = t.text("source_kernel", defaults.source_kernel, {"seed", "wendland"});
-  f.laplacian_normalisation =
-      t.text("laplacian_normalisation", defaults.laplacian_normalisation, {"reference", "local"});
+  f.source_kernel = t.choice("source_kernel", defaults.source_kernel);
+  f.laplacian_normalisation = t.choice("laplacian_normalisation", defaults.laplacian_normalisation);
   // Velocity condition of every wall unless its side table says otherwise ([fluid.left] kind).
   const std::string walls = t.text("walls", "no_slip", {"no_slip", "free_slip"});
   f.periodic_x = t.boolean("periodic_x", false);
@@ -171,7 +169,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
       outside("y_min_m", r.y_min < d.y_min, "domain y_min_m", d.y_min);
       outside("y_max_m", r.y_max > d.y_max, "domain y_max_m", d.y_max);
     }
-    if (f.spacing_field.kind == "uniform") {
+    if (f.spacing_field.kind == fluid::SpacingLayout::uniform) {
       const double dr = f.spacing_m;
       const char* hint = "the block holds no particle: no site of the spacing_m lattice lies inside it";
       if (block.shape == fluid::FluidBlock::Shape::circle) {
@@ -196,77 +194,62 @@ fluid::FluidConfig read_fluid(const SceneTable& t, bool heater_present, bool& bo
   // Absent: no wall-adhesion condition (0 in the resolved scene). Given: θ through the liquid,
   // strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).
   f.contact_angle_deg = t.real("contact_angle_deg", defaults.contact_angle_deg, Range{0.0, 180.0, true, true});
-  f.viscous_stress = t.text("viscous_stress", defaults.viscous_stress, {"laplacian", "full"});
+  f.viscous_stress = t.choice("viscous_stress", defaults.viscous_stress);
 
   const SceneTable pressure = t.table("pressure");
-  f.pressure_solver =
-      pressure.text("solver", defaults.pressure_solver, {"cg_jacobi", "cg_ic", "bicgstab", "cholmod", "amg_cg"});
-  f.pressure_tolerance = pressure.real("tolerance", defaults.pressure_tolerance, Range{1e-14, 1e-2, false, false});
-  f.pressure_max_iterations =
-      static_cast<int>(pressure.integer("max_iterations", defaults.pressure_max_iterations, Range::between(1, 1e7)));
-  if (f.pressure_solver == "amg_cg")  // the only solver that keeps anything between solves
-    f.amg_setup_interval =
-        static_cast<int>(pressure.integer("amg_setup_interval", defaults.amg_setup_interval, Range::between(1, 1e6)));
-  f.source_relaxation = pressure.real("source_relaxation", defaults.source_relaxation, Range::between(0.0, 1.0));
+  f.pressure.solver = pressure.choice("solver", defaults.pressure.solver);
+  f.pressure.tolerance = pressure.real("tolerance", defaults.pressure.tolerance, Range{1e-14, 1e-2, false, false});
+  f.pressure.max_iterations =
+      static_cast<int>(pressure.integer("max_iterations", defaults.pressure.max_iterations, Range::between(1, 1e7)));
+  if (f.pressure.solver == fluid::PressureSolver::amg_cg)  // the only solver that keeps anything between solves
+    f.pressure.amg_setup_interval =
+        static_cast<int>(pressure.integer("amg_setup_interval", defaults.pressure.amg_setup_interval, Range::between(1, 1e6)));
+  f.pressure.source_relaxation = pressure.real("source_relaxation", defaults.pressure.source_relaxation, Range::between(0.0, 1.0));
 
-  f.wall_pressure = pressure.text("wall_pressure", defaults.wall_pressure, {"truncated", "neumann"});
-  f.pressure_source = pressure.text("source", defaults.pressure_source, {"mixed", "number_density"});
-  f.density_error = pressure.text("density_error", defaults.density_error, {"reference", "equation_of_state"});
-  f.clamp_negative_pressure = pressure.boolean("clamp_negative", defaults.clamp_negative_pressure);
-  f.pressure_gradient = pressure.text("gradient", defaults.pressure_gradient, {"stabilised", "corrected"});
-  f.pressure_laplacian = pressure.text("laplacian", defaults.pressure_laplacian, {"pair_average", "conservative"});
-  f.pressure_first_moment =
-      pressure.text("first_moment", defaults.pressure_first_moment, {"none", "hydrostatic"});
-  f.source_reference = pressure.text("source_reference", defaults.source_reference, {"lattice", "initial"});
-  f.pressure_compatibility = pressure.text("compatibility", defaults.pressure_compatibility, {"none", "mean_free"});
+  f.pressure.wall_pressure = pressure.choice("wall_pressure", defaults.pressure.wall_pressure);
+  f.pressure.density_error = pressure.choice("density_error", defaults.pressure.density_error);
+  f.pressure.laplacian = pressure.choice("laplacian", defaults.pressure.laplacian);
+  f.pressure.first_moment = pressure.choice("first_moment", defaults.pressure.first_moment);
+  f.pressure.compatibility = pressure.choice("compatibility", defaults.pressure.compatibility);
 
   const SceneTable surface = t.table("free_surface");
-  f.free_surface_detection = surface.boolean("detect", defaults.free_surface_detection);
-  f.surface_beta = surface.real("beta", defaults.surface_beta, Range{0.5, 1.0, false, true});
-  f.surface_asymmetry = surface.real("asymmetry", defaults.surface_asymmetry, Range::non_negative());
-  f.surface_rule = surface.text("rule", defaults.surface_rule, {"either", "both"});
-  if (f.surface_rule == "both") {
-    f.surface_asymmetry_min = surface.real("asymmetry_min", defaults.surface_asymmetry_min, Range::non_negative());
-    f.surface_beta_isolated = surface.real("beta_isolated", defaults.surface_beta_isolated, Range{0.0, 1.0, true, true});
-  }
+  f.free_surface.detect = surface.boolean("detect", defaults.free_surface.detect);
+  f.free_surface.beta = surface.real("beta", defaults.free_surface.beta, Range{0.5, 1.0, false, true});
+  f.free_surface.asymmetry = surface.real("asymmetry", defaults.free_surface.asymmetry, Range::non_negative());
+  f.free_surface.asymmetry_min = surface.real("asymmetry_min", defaults.free_surface.asymmetry_min, Range::non_negative());
+  f.free_surface.beta_isolated = surface.real("beta_isolated", defaults.free_surface.beta_isolated, Range{0.0, 1.0, true, true});
 
   const SceneTable collision = t.table("collision");
-  f.collision_distance_ratio =
-      collision.real("distance_ratio", defaults.collision_distance_ratio, Range{0.0, 1.0, false, true});
-  f.collision_restitution = collision.real("restitution", defaults.collision_restitution, Range::between(0.0, 1.0));
+  f.collision.distance_ratio =
+      collision.real("distance_ratio", defaults.collision.distance_ratio, Range{0.0, 1.0, false, true});
+  f.collision.restitution = collision.real("restitution", defaults.collision.restitution, Range::between(0.0, 1.0));
 
   const SceneTable step = t.table("time_step");
-  f.courant = step.real("courant", defaults.courant, Range{0.0, 1.0, true, false});
-  f.diffusion_factor = step.real("diffusion_factor", defaults.diffusion_factor, Range{0.0, 1.0, true, false});
-  f.dt_max_s = step.real("max_s", defaults.dt_max_s, Range::positive());
+  f.time_step.courant = step.real("courant", defaults.time_step.courant, Range{0.0, 1.0, true, false});
+  f.time_step.diffusion_factor = step.real("diffusion_factor", defaults.time_step.diffusion_factor, Range{0.0, 1.0, true, false});
+  f.time_step.max_s = step.real("max_s", defaults.time_step.max_s, Range::positive());
 
   // Computing-point motion (method.md §3 steps R and C); the [fluid.ale] keys only where they act.
-  f.motion = t.text("motion", defaults.motion, {"lagrangian", "eulerian", "ale"});
-  if (f.motion != "lagrangian") {
+  f.motion = t.choice("motion", defaults.motion);
+  if (f.motion != fluid::Motion::lagrangian) {
     const SceneTable ale = t.table("ale");
-    f.mafl_max_courant = ale.real("max_courant", defaults.mafl_max_courant, Range{0.0, 1.0, true, false});
-    f.wall_extension = ale.text("wall_extension", defaults.wall_extension, {"mirror", "slip"});
-    if (f.motion == "ale") {
-      f.shift_coefficient = ale.real("shift_coefficient", defaults.shift_coefficient, Range::between(0.0, 1.0));
-      f.max_shift_ratio = ale.real("max_shift_ratio", defaults.max_shift_ratio, Range::between(0.0, 1.0));
-      if (f.max_shift_ratio > f.mafl_max_courant)
+    f.ale.max_courant = ale.real("max_courant", defaults.ale.max_courant, Range{0.0, 1.0, true, false});
+    f.ale.wall_extension = ale.choice("wall_extension", defaults.ale.wall_extension);
+    if (f.motion == fluid::Motion::ale) {
+      f.ale.shift_coefficient = ale.real("shift_coefficient", defaults.ale.shift_coefficient, Range::between(0.0, 1.0));
+      f.ale.max_shift_ratio = ale.real("max_shift_ratio", defaults.ale.max_shift_ratio, Range::between(0.0, 1.0));
+      if (f.ale.max_shift_ratio > f.ale.max_courant)
         ale.fail("max_shift_ratio", fmt::format("must not exceed max_courant = {} (q of a shifted point is "
-                                                "|δr|/Δr)", f.mafl_max_courant));
-      f.near_wall = ale.text("near_wall", defaults.near_wall, {"fixed", "tangential", "shifted"});
-      f.surface_shift = ale.text("surface_shift", defaults.surface_shift, {"full", "tangential", "none"});
-      f.shift_gradient = ale.text("shift_gradient", defaults.shift_gradient, {"concentration", "number_density"});
-      f.shift_scaling = ale.text("shift_scaling", defaults.shift_scaling, {"step", "flow"});
+                                                "|δr|/Δr)", f.ale.max_courant));
+      f.ale.shift_scaling = ale.choice("shift_scaling", defaults.ale.shift_scaling);
       // Point insertion and merging (fluid/src/point_population.hpp): a square lattice of the
       // target spacing has diagonal gaps of √2 Δr_t, and the halves of a split point are Δr_t/√2
       // apart, so insertion needs a ratio above √2 and merging one below 1/√2.
-      f.insert_spacing_ratio = ale.real("insert_spacing_ratio", defaults.insert_spacing_ratio, Range::between(0.0, 4.0));
-      if (f.insert_spacing_ratio != 0.0 && f.insert_spacing_ratio <= std::numbers::sqrt2)
+      f.ale.insert_spacing_ratio = ale.real("insert_spacing_ratio", defaults.ale.insert_spacing_ratio, Range::between(0.0, 4.0));
+      if (f.ale.insert_spacing_ratio != 0.0 && f.ale.insert_spacing_ratio <= std::numbers::sqrt2)
         ale.fail("insert_spacing_ratio", "must be 0 (off) or above √2 = 1.414 (the diagonal gap of a square lattice)");
-      f.merge_spacing_ratio =
-          ale.real("merge_spacing_ratio", defaults.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
-      if (f.source_reference == "initial" && (f.insert_spacing_ratio != 0.0 || f.merge_spacing_ratio != 0.0))
-        t.table("pressure").fail("source_reference", "\"initial\" needs [fluid.ale] insert_spacing_ratio = "
-                                 "merge_spacing_ratio = 0 (an inserted or merged point has no initial number density)");
+      f.ale.merge_spacing_ratio =
+          ale.real("merge_spacing_ratio", defaults.ale.merge_spacing_ratio, Range{0.0, 1.0 / std::numbers::sqrt2, false, true});
     }
   }
   return f;

@@ -20,7 +20,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "boiling_curve_run.hpp"
 #include "errors.hpp"
+#include "face_average.hpp"
+#include "first_crossing_time.hpp"
 #include "output/atomic_file.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/fluid_frame.hpp"
@@ -85,11 +88,6 @@ std::vector<std::string> columns(bool heater, bool fluid, bool vapour) {
   return c;
 }
 
-double area_mean(const std::vector<double>& values, const std::vector<double>& faces) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < values.size(); ++i) s += values[i] * (faces[i + 1] - faces[i]);
-  return s / (faces.back() - faces.front());
-}
 
 // The resolved scene but its end time: a restart may run on further than the run it continues.
 std::uint64_t scene_fingerprint(const Scene& scene) {
@@ -151,6 +149,8 @@ class Run {
       throw InputError(fmt::format("{}: {}", scene.file.string(), e.what()));
     } catch (const coupling::MappingError& e) {
       throw InputError(fmt::format("{}: coupling: {}", scene.file.string(), e.what()));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("{}: boiling_curve: {}", scene.file.string(), e.what()));
     }
   }
 
@@ -182,7 +182,13 @@ class Run {
     // After any kill, run.log says at least what was run.
     log_.flush();
 
-    output::Timeseries series(options_.out_dir / "timeseries.csv", columns(heater_.has_value(), fluid_.has_value(), has_vapour_));
+    std::vector<std::string> names = columns(heater_.has_value(), fluid_.has_value(), has_vapour_);
+    if (wall_model_) {
+      const std::vector<std::string> more = BoilingCurveRun::columns();
+      names.insert(names.end(), more.begin(), more.end());
+    }
+    output::Timeseries series(options_.out_dir / "timeseries.csv", names,
+                              wall_model_ ? BoilingCurveRun::text_columns() : std::vector<std::string>{});
     output::PvdCollection heater_pvd(options_.out_dir / "heater.pvd");
     output::PvdCollection fluid_pvd(options_.out_dir / "fluid.pvd");
     Progress progress(scene_.run.end_time_s, options_.quiet);
@@ -207,9 +213,9 @@ class Run {
       if (fluid_) fluid_pvd.resume(std::move(fluid_listed));
     }
     double next_checkpoint_s = next_checkpoint_after(t);
-    for (std::size_t frame = frames_written; frame < times.size() && !options_.stop->received(); ++frame) {
+    for (std::size_t frame = frames_written; frame < times.size() && !stop_signal(); ++frame) {
       try {
-        while (t < times[frame] && !options_.stop->received()) {
+        while (t < times[frame] && !stop_signal()) {
           t = advance_window(t, times[frame]);
           progress.update(t, windows_, last_dt_);
         }
@@ -229,13 +235,15 @@ class Run {
       output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
     }
     progress.finish();
-    const int signal = options_.stop->received();
+    const int signal = stop_signal();
     if (signal) {
       log_.line(fmt::format("stopped by signal {} ({}) at t = {:.9g} s, after {} of {} frames", signal,
                             signal == SIGINT ? "SIGINT" : "SIGTERM", t, frames_written, times.size()));
       // With periodic checkpoints the last one is kept: a restart from it repeats the uninterrupted
       // run exactly (one at t would restart the solvers where that run did not).
-      if (scene_.run.checkpoint_interval_s > 0.0) {
+      if (wall_model_) {
+        log_.line("checkpoint: none (physics.fluid = \"boiling_curve\" writes no checkpoint yet)");
+      } else if (scene_.run.checkpoint_interval_s > 0.0) {
         log_.line(fmt::format("checkpoint: the last periodic one is kept ({}; continue with --restart {})",
                               checkpoint_file().string(), options_.out_dir.string()));
       } else {
@@ -254,7 +262,14 @@ class Run {
   // One window ending at min(t + max dt, t_out); returns the new time (exactly t_out at the end).
   double advance_window(double t, double t_out) {
     if (!fluid_) {
-      heater_->advance_to(t_out);
+      if (wall_model_) {
+        wall_model_->advance_to(t_out);
+        track_wall_model_onset(t_out);
+      } else {
+        const heater::HeaterCheckpoint start = heater_->checkpoint();
+        heater_->advance_to(t_out);
+        check_melting(start, t_out);
+      }
       last_dt_ = t_out - t;
       ++windows_;
       return t_out;
@@ -292,7 +307,29 @@ class Run {
     fluid_cost_.add(fluid_->last_step(), fluid_->particles().size());
     ++windows_;
     if (scheme_) track_onset(t_end);
+    if (heater_ && heater_->max_temperature() >= scene_.heater_melting_K) {
+      throw RunFailure(fmt::format("the heater reached its melting temperature {} K (heater.melting_temperature_K) "
+                                   "in the coupling window ending at t = {:.9g} s",
+                                   scene_.heater_melting_K, t_end));
+    }
     return t_end;
+  }
+
+  // A heater alone: the melting time found inside the advance that passed it.
+  void check_melting(const heater::HeaterCheckpoint& start, double t_end) {
+    const double melting = scene_.heater_melting_K;
+    if (heater_->max_temperature() < melting) return;
+    const double t = first_crossing_time(*heater_, start, t_end, [&] { return heater_->max_temperature() >= melting; });
+    throw RunFailure(fmt::format("the heater reached its melting temperature {} K (heater.melting_temperature_K) "
+                                 "at t = {:.9g} s",
+                                 melting, t));
+  }
+
+  // The boiling curve's wall: the summary's onset indicators (verification.md §6) as for the fluid.
+  void track_wall_model_onset(double t) {
+    const coupling::OnsetIndicators o = wall_model_->onset_indicators();
+    summary_.note_wall(t, o.wall_superheat_K + saturation_.temperature_K, heater_->max_temperature(),
+                       saturation_.temperature_K, o.hsu_met, o.davis_anderson_met);
   }
 
   coupling::OnsetIndicators onset() const {
@@ -320,8 +357,8 @@ class Run {
 
   void track_onset(double t) {
     const coupling::OnsetIndicators o = onset();
-    summary_.note_wall(t, o.wall_superheat_K + saturation_.saturation_temperature_K, heater_->max_temperature(),
-                       saturation_.saturation_temperature_K, o.hsu_met, o.davis_anderson_met);
+    summary_.note_wall(t, o.wall_superheat_K + saturation_.temperature_K, heater_->max_temperature(),
+                       saturation_.temperature_K, o.hsu_met, o.davis_anderson_met);
   }
 
   void write_frame(std::size_t frame, double t, output::Timeseries& series, output::PvdCollection& heater_pvd,
@@ -368,6 +405,10 @@ class Run {
                              o.thermal_layer_m,
                              o.hsu_superheat_K, o.davis_anderson_superheat_K});
     }
+    if (wall_model_) {
+      const std::vector<double> more = wall_model_->row();
+      row.insert(row.end(), more.begin(), more.end());
+    }
     // Frames first, then their row: after any kill the rows never outnumber the frames.
     if (heater_) {
       const std::string name = heater_frame_name(frame);
@@ -380,8 +421,10 @@ class Run {
                                 {fluid_->displacement_x_m(), fluid_->displacement_y_m(), fluid_->courant()});
       fluid_pvd.add_frame(t, name);
     }
-    series.append(row);
+    series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
   }
+
+  int stop_signal() const { return options_.stop ? options_.stop->received() : 0; }
 
   std::filesystem::path checkpoint_file() const { return options_.out_dir / "checkpoint.bin"; }
 
@@ -398,6 +441,7 @@ class Run {
   // all build them (the exchanger and the scheme before any restore).
   void build_modules() {
     if (scene_.heater) heater_.emplace(*scene_.heater);
+    if (scene_.boiling_curve) wall_model_.emplace(*scene_.boiling_curve, *heater_, scene_.heater_melting_K);
     if (scene_.fluid) fluid_.emplace(fluid_config_);
     if (heater_ && fluid_) {
       exchanger_.emplace(*heater_, *fluid_);
@@ -488,6 +532,10 @@ class Run {
   }
 
   void resume_from_checkpoint() {
+    if (wall_model_) {
+      throw InputError(fmt::format("{}: --restart: physics.fluid = \"boiling_curve\" writes no checkpoint yet",
+                                   scene_.file.string()));
+    }
     const auto refuse = [this](const std::string& why) {
       return InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), why));
     };
@@ -588,11 +636,14 @@ class Run {
       what = fmt::format("fluid: {}", s->what());
     } else if (const auto* c = dynamic_cast<const coupling::CouplingFailure*>(&e)) {
       what = fmt::format("coupling: {}", c->what());
+    } else if (const auto* r = dynamic_cast<const RunFailure*>(&e)) {
+      what = r->what();
     } else {
       throw;
     }
     what += fmt::format("; between output frames {} and {}", frame - 1, frame);
     log_.line("FAILED: " + what);
+    if (heater_) summary_.note_heater(heater_->max_temperature());  // the state where it stopped
     if (heater_) log_.statistics(heater_statistics_before_ + heater_->statistics());
     log_.flush();
     write_summary();
@@ -637,18 +688,27 @@ class Run {
   }
 
   void write_summary() {
-    if (!scheme_) return;
+    if (!scheme_ && !wall_model_) return;
     const heater::EnergyLedger e = heater_->energy();
     summary_.set("energy_generated_J_m", e.generated_J_m);
     summary_.set("energy_stored_J_m", e.stored_J_m);
     summary_.set("energy_out_J_m", e.out_J_m());
     summary_.set("energy_balance_rel", e.balance_rel());
+    summary_.set("end_time_s", heater_->time());
+    if (wall_model_) {
+      wall_model_->summarise(summary_);
+      const heater::SolverStatistics st = heater_->statistics();
+      summary_.set("heater_cvode_steps", static_cast<double>(st.steps));
+      summary_.set("heater_cvode_error_test_failures", static_cast<double>(st.error_test_failures));
+      summary_.set("heater_cvode_convergence_failures", static_cast<double>(st.nonlinear_convergence_failures));
+      output::write_file_atomically(options_.out_dir / "summary.json", summary_.json());
+      return;
+    }
     summary_.set("system_energy_balance_rel", system_balance());
     summary_.set("interface_heat_J_m", fluid_wall_heat_J_m_);
     summary_.set("interface_energy_mismatch_J_m", heater_wall_heat_J_m_ - fluid_wall_heat_J_m_);
     summary_.set("coupling_windows", static_cast<double>(windows_));
     summary_.set("coupling_iterations_max", static_cast<double>(max_iterations_));
-    summary_.set("end_time_s", heater_->time());
     output::write_file_atomically(options_.out_dir / "summary.json", summary_.json());
   }
 
@@ -660,11 +720,12 @@ class Run {
   long heater_steps_before_ = 0;                 // CVODE steps of the solvers before this one
   heater::SolverStatistics heater_statistics_before_;
   std::optional<heater::HeaterSolver> heater_;
+  std::optional<BoilingCurveRun> wall_model_;   // physics.fluid = "boiling_curve" (refers to heater_)
   fluid::FluidConfig fluid_config_;  // as built (threads set): a rebuilt solver is the same solver
   std::optional<fluid::FluidSolver> fluid_;
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;
-  coupling::SaturationProperties saturation_;
+  const fluid::water::Saturation& saturation_ = fluid::water::kSaturation1atm;
   coupling::WindowReport last_window_;
   output::Summary summary_;
   double fluid_energy0_ = 0.0;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "resource_estimate.hpp"
 #include "scene.hpp"
 #include "stop_signal.hpp"
 
@@ -15,9 +16,9 @@ struct RunOptions {
   int threads = 1;
   bool quiet = false;
   std::string command_line;
-  double max_steps = 0.0;  // --max-steps: refused (exit 2) or stopped (exit 3) beyond it
+  double max_steps = default_max_steps;  // --max-steps: refused (exit 2) or stopped (exit 3) beyond it
   bool restart = false;    // --restart: continue from out_dir/checkpoint.bin
-  const StopSignal* stop = nullptr;  // SIGINT / SIGTERM received: stop after the current step
+  const StopSignal* stop = nullptr;  // SIGINT / SIGTERM received: stop after the current step (none: never)
 
 };
 

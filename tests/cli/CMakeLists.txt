@@ -11,6 +11,7 @@ function(boilcht_cli_test name source)
 endfunction()
 
 boilcht_cli_test(test_cli_input test_bad_input.cpp)
+target_sources(test_cli_input PRIVATE test_boiling_curve_cli.cpp)
 
 add_executable(test_cli_outputs test_outputs.cpp)
 target_link_libraries(test_cli_outputs PRIVATE boilcht_app GTest::gtest_main fmt::fmt
@@ -25,7 +26,7 @@ gtest_discover_tests(test_cli_outputs TEST_PREFIX "cli." PROPERTIES ENVIRONMENT 
 # Every scene in cases/ runs as shipped (here cut short): architecture.md, example 11.
 foreach(_scene heater_exponential_ramp heater_step_power heater_pulse_table conjugate_contact subcooled_ramp dam_break
                dam_break_ale
-               hydrostatic cavity_re100 static_bubble sessile_bubble)
+               hydrostatic cavity_re100 static_bubble sessile_bubble power_excursion_boiling_curve)
   add_test(NAME cli.scene_smoke.${_scene}
            COMMAND boilcht run ${PROJECT_SOURCE_DIR}/cases/${_scene}.toml --quiet
                    --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${_scene}

@@ -163,26 +163,12 @@ TEST(CommandLine, CheckPrintsResolvedSceneAndCost) {
 
 namespace {
 
-struct BadSet {
-  std::string name;
-  std::string set;
-  std::vector<std::string> expected;
-};
+using boilcht::testing::BadSet;
 
 class BadFluidOrCoupling : public ::testing::TestWithParam<BadSet> {};
 
 TEST_P(BadFluidOrCoupling, ExitsTwoNamingTheKey) {
-  const BadSet& c = GetParam();
-  const auto out = scratch_dir("badset_" + c.name) / "out";
-  for (const std::string verb : {"check", "run"}) {
-    const auto r = run_boilcht(fmt::format("{} '{}/conjugate_contact.toml' --set '{}'{}", verb, CASES_DIR, c.set,
-                                           verb == std::string("run") ? " --out '" + out.string() + "'" : ""));
-    EXPECT_EQ(r.status, 2) << verb << ": " << r.output;
-    for (const auto& fragment : c.expected) {
-      EXPECT_NE(r.output.find(fragment), std::string::npos) << verb << ": lacks '" << fragment << "':\n" << r.output;
-    }
-  }
-  EXPECT_FALSE(std::filesystem::exists(out)) << "the run started";
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/conjugate_contact.toml", GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -191,7 +177,43 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSet{"source_radius_above_number_density", "fluid.re_source_density_ratio=2.5",
                              {"fluid.re_source_density_ratio", "must not exceed re_number_density_ratio"}},
                       BadSet{"unknown_source_kernel", "fluid.source_kernel=\"gaussian\"", {"fluid.source_kernel", "wendland"}},
-                      BadSet{"misspelt_kernel", "fluid.kernal=\"seed\"", {"fluid.kernal", "did you mean kernel"}},
+                      BadSet{"misspelt_source_kernel", "fluid.source_kernal=\"seed\"",
+                             {"fluid.source_kernal", "did you mean source_kernel"}},
+                      // Every scheme choice refuses a name it does not know, and lists the ones it does.
+                      BadSet{"unknown_spacing_kind", "fluid.spacing.kind=\"stretched\"", {"fluid.spacing.kind", "graded"}},
+                      BadSet{"unknown_graded_wall",
+                             "fluid.spacing.kind=\"graded\"' --set 'fluid.spacing.spacing_max_m=2e-5' --set "
+                             "'fluid.spacing.wall=\"left\"",
+                             {"fluid.spacing.wall", "\"bottom\", \"top\""}},
+                      BadSet{"unknown_laplacian_normalisation", "fluid.laplacian_normalisation=\"lattice\"",
+                             {"fluid.laplacian_normalisation", "\"reference\", \"local\""}},
+                      BadSet{"unknown_density_error", "fluid.pressure.density_error=\"eos\"",
+                             {"fluid.pressure.density_error", "equation_of_state"}},
+                      BadSet{"unknown_wall_pressure", "fluid.pressure.wall_pressure=\"mirror\"",
+                             {"fluid.pressure.wall_pressure", "\"truncated\", \"neumann\""}},
+                      BadSet{"unknown_pressure_laplacian", "fluid.pressure.laplacian=\"volume\"",
+                             {"fluid.pressure.laplacian", "conservative"}},
+                      BadSet{"unknown_first_moment", "fluid.pressure.first_moment=\"linear\"",
+                             {"fluid.pressure.first_moment", "hydrostatic"}},
+                      BadSet{"unknown_compatibility", "fluid.pressure.compatibility=\"zero_mean\"",
+                             {"fluid.pressure.compatibility", "mean_free"}},
+                      BadSet{"unknown_shift_scaling", "fluid.motion=\"ale\"' --set 'fluid.ale.shift_scaling=\"speed\"",
+                             {"fluid.ale.shift_scaling", "\"step\", \"flow\""}},
+                      // Removed options (documented worse than the default): the keys are unknown now, and
+                      // the pressure solvers that only a benchmark used are no choice.
+                      BadSet{"removed_kernel", "fluid.kernel=\"seed\"", {"fluid.kernel", "unknown key"}},
+                      BadSet{"removed_pressure_source", "fluid.pressure.source=\"mixed\"", {"fluid.pressure.source", "unknown key"}},
+                      BadSet{"removed_clamp_negative", "fluid.pressure.clamp_negative=false",
+                             {"fluid.pressure.clamp_negative", "unknown key"}},
+                      BadSet{"removed_pressure_gradient", "fluid.pressure.gradient=\"corrected\"",
+                             {"fluid.pressure.gradient", "unknown key"}},
+                      BadSet{"removed_source_reference", "fluid.pressure.source_reference=\"lattice\"",
+                             {"fluid.pressure.source_reference", "unknown key"}},
+                      BadSet{"removed_surface_rule", "fluid.free_surface.rule=\"both\"", {"fluid.free_surface.rule", "unknown key"}},
+                      BadSet{"removed_shift_gradient", "fluid.motion=\"ale\"' --set 'fluid.ale.shift_gradient=\"concentration\"",
+                             {"fluid.ale.shift_gradient", "unknown key"}},
+                      BadSet{"removed_pressure_solver", "fluid.pressure.solver=\"cg_jacobi\"",
+                             {"fluid.pressure.solver", "\"amg_cg\", \"cholmod\""}},
                       BadSet{"domain_off_heater", "fluid.domain.x_max_m=1e-3", {"fluid.domain.x_max_m", "span"}},
                       BadSet{"wetted_face_not_coupled", "heater.top.bc=\"adiabatic\"", {"heater.top.bc", "coupled"}},
                       BadSet{"unknown_scheme", "coupling.scheme=\"implicit\"",
@@ -215,12 +237,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSet{"shift_above_courant",
                              "fluid.motion=\"ale\"' --set 'fluid.ale.max_courant=0.3' --set 'fluid.ale.max_shift_ratio=0.4",
                              {"fluid.ale.max_shift_ratio", "max_courant"}},
-                      BadSet{"unknown_near_wall", "fluid.motion=\"ale\"' --set 'fluid.ale.near_wall=\"held\"",
-                             {"fluid.ale.near_wall"}},
+                      BadSet{"removed_near_wall", "fluid.motion=\"ale\"' --set 'fluid.ale.near_wall=\"shifted\"",
+                             {"fluid.ale.near_wall", "unknown key"}},
                       BadSet{"unknown_wall_extension", "fluid.motion=\"eulerian\"' --set 'fluid.ale.wall_extension=\"no_slip\"",
                              {"fluid.ale.wall_extension"}},
-                      BadSet{"unknown_surface_shift", "fluid.motion=\"ale\"' --set 'fluid.ale.surface_shift=\"normal\"",
-                             {"fluid.ale.surface_shift"}},
+                      BadSet{"removed_surface_shift", "fluid.motion=\"ale\"' --set 'fluid.ale.surface_shift=\"none\"",
+                             {"fluid.ale.surface_shift", "unknown key"}},
                       BadSet{"insert_ratio_below_diagonal", "fluid.motion=\"ale\"' --set 'fluid.ale.insert_spacing_ratio=1.4",
                              {"fluid.ale.insert_spacing_ratio", "√2"}},
                       BadSet{"merge_ratio_above_split_halves", "fluid.motion=\"ale\"' --set 'fluid.ale.merge_spacing_ratio=0.8",

@@ -16,7 +16,7 @@ inline FluidConfig hysing_bubble(int test_case, int per_unit) {
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.left.kind = c.right.kind = WallKind::free_slip;  // Hysing: free-slip vertical walls
   c.gravity_y_m_s2 = -0.98;
-  c.free_surface_detection = false;  // the box is full: no P = 0 particle
+  c.free_surface.detect = false;  // the box is full: no P = 0 particle
   c.threads = 1;
   c.liquid.density_kg_m3 = 1000.0;
   c.liquid.viscosity_Pa_s = 10.0;
@@ -27,7 +27,7 @@ inline FluidConfig hysing_bubble(int test_case, int per_unit) {
   c.surface_tension_N_m = test_case == 1 ? 24.5 : 1.96;
   // Case 1: (∇u)ᵀ·∇μ at the interface (without it: circularity 0.847 of 0.9013); at ratio 1000
   // the explicit term blew up at t = 0.02.
-  if (test_case == 1) c.viscous_stress = "full";
+  if (test_case == 1) c.viscous_stress = ViscousStress::full;
   c.blocks = disc_in_box(Phase::vapour, 0.5, 0.5, 0.25, c.domain, 293.15);
   c.spacing_m = 1.0 / per_unit;
   return c;

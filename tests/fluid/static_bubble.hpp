@@ -26,25 +26,25 @@ struct BubbleResult {
 // The set-up: a steam disc of radius kStaticBubbleRadius_m in the middle of a closed box of four
 // radii of saturated water, 1 thread.
 inline constexpr double kStaticBubbleRadius_m = 0.5e-3;
-inline FluidConfig static_bubble_config(double density_ratio, int per_radius, const std::string& compatibility) {
+inline FluidConfig static_bubble_config(double density_ratio, int per_radius, Compatibility compatibility) {
   const double radius = kStaticBubbleRadius_m, side = 4.0 * radius;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
   // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv).
-  c.liquid = saturated_water_1atm();
+  c.liquid = water::kSaturation1atm.liquid;
   c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
-  c.free_surface_detection = false;  // the box is full: no P = 0 particle anywhere
+  c.free_surface.detect = false;  // the box is full: no P = 0 particle anywhere
   c.spacing_m = radius / per_radius;
   c.threads = 1;
-  c.pressure_compatibility = compatibility;
+  c.pressure.compatibility = compatibility;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * side, 0.5 * side, radius, c.domain,
-                                                  kSaturationTemperature1atm_K);
+                                                  water::kSaturation1atm.temperature_K);
   return c;
 }
 
-inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, const std::string& compatibility = "none",
+inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, Compatibility compatibility = Compatibility::none,
                                   int steps = 1000) {
   const FluidConfig c = static_bubble_config(density_ratio, per_radius, compatibility);
   const double radius = kStaticBubbleRadius_m, dr = c.spacing_m, side = c.domain.x_max - c.domain.x_min;

@@ -29,8 +29,8 @@ namespace {
 // concentration gradient (in Lagrangian MPS the sheared lattice clusters; see the scene).
 FluidConfig hysing_case1(int per_unit) {
   FluidConfig c = boilcht::fluid::testing::hysing_bubble(1, per_unit);
-  c.motion = "ale";
-  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.motion = Motion::ale;
+  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
   return c;
 }
 
@@ -122,20 +122,20 @@ struct SteamRise {
 // Steam bubble of R = 1 mm rising from rest in saturated water at 1 atm (ρ_l/ρ_v = 1604), closed
 // 4 × 8 mm box, Δr = R/10, 50 ms: the configuration of cases/rising_steam_bubble.toml.
 SteamRise steam_rise() {
-  const double radius = 1.0e-3, t_sat = kSaturationTemperature1atm_K;
+  const double radius = 1.0e-3, t_sat = water::kSaturation1atm.temperature_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.free_surface_detection = false;  // the box is full
+  c.free_surface.detect = false;  // the box is full
   c.threads = 1;
-  c.pressure_compatibility = "mean_free";  // the box is closed (the scene sets it too)
+  c.pressure.compatibility = Compatibility::mean_free;  // the box is closed (the scene sets it too)
   // Saturated water and steam at 1 atm (IAPWS-95); σ: the default.
-  c.liquid = saturated_water_1atm();
+  c.liquid = water::kSaturation1atm.liquid;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);
   c.spacing_m = radius / 10.0;
   // ALE, population off, as the scene: the bulk points shifted along the concentration gradient.
-  c.motion = "ale";
-  c.insert_spacing_ratio = c.merge_spacing_ratio = 0.0;
+  c.motion = Motion::ale;
+  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
   FluidSolver s(c);
   SteamRise r;
   r.v0 = s.vapour_summary();

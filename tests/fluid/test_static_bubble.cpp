@@ -1,7 +1,7 @@
 // Static steam bubble in saturated water (issue [two-phase], first verification; method.md §4,
 // §8 validation ladder step 3, Laplace law). R = 0.5 mm, Δr = R/10, closed 2 mm box, no
 // gravity, σ = 0.0589 N/m (IAPWS-95 at 1 atm), so σ/R = 117.8 Pa, pressure_compatibility
-// "mean_free" (the box is closed: FluidConfig::pressure_compatibility). After 1000 steps:
+// "mean_free" (the box is closed: FluidConfig::pressure.compatibility). After 1000 steps:
 //  - Laplace jump: the mean over steps 501–1000 of P̄_vapour(r < R/2 from the centroid) −
 //    P̄_liquid(1.5 R < r < 1.9 R) within 2 % of σ/R. The per-step value is not: the pressure
 //    that holds the liquid incompressible against the parasitic velocities, ~ρ_l |u| Δr/Δt,
@@ -43,7 +43,7 @@ using namespace boilcht::fluid;
 class StaticBubble : public ::testing::TestWithParam<double> {};
 
 TEST_P(StaticBubble, LaplaceJumpParasiticCurrentsAreaAndNoDrift) {
-  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(GetParam(), 10, "mean_free");
+  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(GetParam(), 10, Compatibility::mean_free);
   std::printf("rho_l/rho_v = %g: mean dp/(sigma/R) - 1 = %+.4f, Ca = %.3e, drift = %.4f dr, Voronoi area change %+.4f\n",
               GetParam(), r.mean_dp_rel, r.ca, r.drift_dr, r.voronoi_area_change);
   EXPECT_LT(std::abs(r.mean_dp_rel), 0.02);
@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(DensityRatio, StaticBubble, ::testing::Values(10.0, 100
 // Before the κ check a power iteration about the ratio-10 state at t = 0.01 s found a period-2
 // mode in the vapour, −1.319 per step (at t = 0.002 s: 1.0227, the γ mode of the lattice).
 TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
-  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(10.0, 10, "mean_free", 4000);
+  const boilcht::fluid::testing::BubbleResult r = boilcht::fluid::testing::static_bubble(10.0, 10, Compatibility::mean_free, 4000);
   std::printf("rho_l/rho_v = 10, 4000 steps: mean dp/(sigma/R) - 1 = %+.4f, Ca = %.3e, drift = %.4f dr, Voronoi area "
               "change %+.4f\n", r.mean_dp_rel, r.ca, r.drift_dr, r.voronoi_area_change);
   EXPECT_LT(std::abs(r.mean_dp_rel), 0.02);

@@ -1,0 +1,137 @@
+// FluidSolver, pressure-gradient correction: u^{n+1} = u* − (Δt/ρ)⟨∇P⟩, r^{n+1}.
+#include <algorithm>
+#include <cmath>
+
+#include "fluid_solver_impl.hpp"
+
+namespace boilcht::fluid {
+
+// Pair weight of a pressure or capillary difference seen by particle i: 2ρ_i/(ρ_i + ρ_j), so
+// that ⟨(1/ρ)∇P⟩_i uses the pair density (ρ_i + ρ_j)/2 of the pressure equation's coefficient
+// 2/(ρ_i + ρ_j); exactly 1 within one phase and for solids.
+inline double FluidSolver::Impl::pair_density_weight(std::size_t i, std::size_t j) const {
+  if (ps.kind[j] != Kind::fluid || ps.density[j] == ps.density[i]) return 1.0;
+  return 2.0 * ps.density[i] / (ps.density[i] + ps.density[j]);
+}
+
+// Pressure that particle i sees on neighbour j in the gradient: a dummy carries i's pressure
+// extrapolated hydrostatically, P_d = P_i + ρ_i g·(r_d − r_i) (the Neumann condition
+// ∂P/∂n = ρ g·n of a fixed wall); so does a P = 0 wall particle above the liquid when i belongs
+// to a liquid body ("neumann" walls): its stored 0 next to the dummies' extrapolation bent the
+// linear fit of the contact-line particle and pushed it off the wall, the start of the tank's
+// surface motion (hydrostatic tank, Δr = 5 mm: KE 2e-4 → 2e-6 J/m with the surface-particle
+// rule of corrected_pressure_gradient, measured). A splash particle keeps the stored 0: with
+// only ghosts around it, it floated on their hydrostatic field and slid into the wall (dam
+// break a/Δr = 40, t = 0.06 s). A particle of the other phase: its pressure less the capillary
+// jump (ghost fluid, capillary_jump). Inline: called per pair, used in this file only.
+inline double FluidSolver::Impl::pressure_seen_by(std::size_t i, std::size_t j) const {
+  const bool ghost = ps.kind[j] == Kind::dummy ||
+                     (ps.kind[j] == Kind::wall && cfg.pressure.wall_pressure == WallPressure::neumann && ps.free_surface[j] && attached[i]);
+  if (!ghost) return ps.pressure[j] - capillary_jump(i, j);
+  const double dx = periodicity.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+  return ps.pressure[i] + ps.density[i] * (gx() * dx + gy() * dy);
+}
+
+// "corrected" pressure gradient at fluid particle i (neighbours as in the stabilised form,
+// dummies carrying the hydrostatic extrapolation of pressure_seen_by):
+//   ⟨∇P⟩_i = C_i Σ (P_j − P_i) r_ij/r_ij² w_ij + (d/n⁰)(P_i − P̌_i) Σ r_ij/r_ij² w_ij,
+//   C_i = [Σ r_ij⊗r_ij/r_ij² w_ij]⁻¹ (Khayyer & Gotoh 2011),  P̌_i = min(P_i, min_j [P_j − ρ_i g·(r_j − r_i)]).
+// The first term is exact for a linear field on any arrangement, so a hydrostatic pressure
+// balances gravity exactly; the second is the repulsion of the stabilised form built from the
+// deviation from hydrostatic only: it vanishes at hydrostatic rest, where the full P_i − min_j P_j
+// (≈ 2ρ|g|Δr) gives the square lattice a negative shear stiffness (adjacent columns slide
+// vertically against each other, growth rate ≈ 0.7 sqrt(|g|/Δr), measured), and keeps particles
+// apart in flow.
+// On a free-surface particle of a liquid body the repulsion acts only through the neighbours
+// closer than kSurfaceRepulsionRange ½(Δr_i + Δr_j) (0.9: below the lattice distance, which at
+// exactly 1 switched pairs in and out with round-off): its P_i = 0 is imposed, so Σ r_ij/r_ij² w_ij over
+// the one-sided neighbourhood measures that one-sidedness, not a compression; at the contact
+// line it pushed the particle off the wall and lifted the surface row (hydrostatic tank). With
+// no repulsion at all, surface points closing up in a straining flow blew up (ALE stretching
+// block, t = 0.053 s). A splash particle keeps the full form: it is what keeps it off the walls.
+// Two phases: the repulsion is scaled by ρ_i ⟨2/(ρ_i + ρ_j)⟩_w = Σ w_ij wr_ij / Σ w_ij (wr the
+// pair-density weight below, over the pairs that repel), so that the inertia it acts on is the
+// one the particle's pressure-equation row gives it: 1 inside a phase and for one phase alone (bit
+// for bit), ~½ for a vapour particle on the interface, ~1/800 for a vapour particle caught in
+// water. Unscaled, such a particle (steam bubble at 1604, 12 liquid neighbours and 1 vapour one)
+// took a vapour-level deviation (8.4 Pa) over its liquid neighbours' lopsided Σ r/r² w at 1/ρ_v:
+// 3.6 m/s in one step, alternating in sign and growing, then the liquid around it, and the run
+// stopped (t = 22.7 ms, measured). Weighting each pair of Σ r/r² w by wr instead (the direction
+// changes) made it stable but pushed the liquid off the vapour on every interface: the static
+// bubble's Laplace jump fell 7–13 % (27 % without "mean_free"); dropping only the light side's
+// cross-phase repulsion let the vapour into the liquid (a particle out of the box at 16 ms); no
+// cross-phase repulsion at all, within 2 ms (all measured).
+// Returns false where C_i is singular: the caller falls back to the stabilised form (whose
+// min_j P_j only it needs, so it is found only then).
+bool FluidSolver::Impl::corrected_pressure_gradient(const Cloud& c, std::size_t i, double& gpx,
+                                                    double& gpy) const {
+  const double pi = ps.pressure[i];
+  CorrectedGradientSums sums;
+  double sx = 0.0, sy = 0.0, pdev = pi, w_sum = 0.0, wr_sum = 0.0;
+  const bool close_only = ps.free_surface[i] && attached[i];
+  for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+    const double pj = pressure_seen_by(i, p.j);
+    const double hydro = pj - ps.density[i] * (gx() * p.dx + gy() * p.dy);
+    // Across the interface pj is the ghost pressure (capillary jump removed), and the
+    // deviation carries the pair-density weight of the gradient term, so that a vapour
+    // particle is pushed by ~(P_i − P_j)/ρ̄_ij, not /ρ_v. Without cross-phase repulsion the two
+    // phases interpenetrated at ρ_l/ρ_v = 10 (Ca 1.25e-3, drift 0.62 Δr after 1000 steps);
+    // unweighted, a vapour particle left the domain within 3 steps at 1604 (static bubble,
+    // R = 10 Δr, measured).
+    const double wr = pair_density_weight(i, p.j);
+    pdev = std::min(pdev, wr == 1.0 ? hydro : pi - wr * (pi - hydro));
+    sums.add(p, wr * (pj - pi));
+    const double f = p.w / p.r2;
+    const double sij = kSurfaceRepulsionRange * 0.5 * (ps.spacing[i] + ps.spacing[p.j]);
+    if (!close_only || p.r2 < sij * sij) {
+      sx += f * p.dx;
+      sy += f * p.dy;
+      w_sum += p.w;
+      wr_sum += wr * p.w;
+    }
+  });
+  double lin_x = 0.0, lin_y = 0.0;
+  if (!sums.solve(lin_x, lin_y)) return false;
+  const double inertia = w_sum > 0.0 ? wr_sum / w_sum : 1.0;  // exactly 1 for one phase
+  const double rep = kDim / lat_nd.n0 * (pi - pdev) * inertia;
+  gpx = lin_x + rep * sx;
+  gpy = lin_y + rep * sy;
+  return true;
+}
+
+// ---- Phase: correction u = u* − (Δt/ρ_i)⟨∇P⟩_i (eq. 6, stabilised: P_j − min_j P_j),
+//      r^{n+1} = r^n + Δt u^{n+1} -----------------------------------------------------------
+void FluidSolver::Impl::correct(double dt) {
+  const double t0 = now();
+  const Cloud c = nd_cloud();  // r*, as the number density
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    auto value = [&](std::size_t j) { return pressure_seen_by(i, j); };
+    auto pmin = [&] {
+      double m = ps.pressure[i];
+      for_each_pair(c, k_nd, i, all_neighbours, [&](const Pair& p) {
+        if (cfg.pressure.wall_pressure == WallPressure::neumann && ps.kind[p.j] == Kind::dummy) return;
+        m = std::min(m, pressure_seen_by(i, p.j));
+      });
+      return m;
+    };
+    double gpx = 0.0, gpy = 0.0;
+    if (!corrected_pressure_gradient(c, i, gpx, gpy))  // the stabilised eq. 6 where the moment matrix is singular
+      gradient_at(c, k_nd, i, pmin(), ps.number_density[i], all_neighbours, value, gpx, gpy);
+    du[i] = u_star[i] - dt / ps.density[i] * gpx;
+    dv[i] = v_star[i] - dt / ps.density[i] * gpy;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    ps.u[i] = du[i];
+    ps.v[i] = dv[i];
+    ps.x[i] = periodicity.wrap(x0[i] + dt * du[i]);
+    ps.y[i] = y0[i] + dt * dv[i];
+  }
+  stats.t_operators += now() - t0;
+}
+
+}  // namespace boilcht::fluid
