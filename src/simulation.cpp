@@ -13,9 +13,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <fstream>
 #include <sstream>
 
 #include "boiling_curve_run.hpp"
@@ -23,12 +25,14 @@
 #include "face_average.hpp"
 #include "first_crossing_time.hpp"
 #include "output/atomic_file.hpp"
+#include "output/checkpoint_file.hpp"
 #include "output/fluid_frame.hpp"
 #include "output/heater_frame.hpp"
 #include "output/pvd_collection.hpp"
 #include "output/summary.hpp"
 #include "output/timeseries.hpp"
 #include "progress.hpp"
+#include "resource_estimate.hpp"
 #include "run_log.hpp"
 
 namespace boilcht {
@@ -37,10 +41,20 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// Output times: 0, Δ, 2Δ, ... and end_time_s itself when it is not a multiple of Δ.
+// The fluid's stable step fell so low that the run would never end (exit 3).
+struct StepCollapse : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Output times: 0, Δ, 2Δ, ... and end_time_s itself when it is not a multiple of Δ. The scene's
+// frame count was bounded before (resource_estimate.hpp), so n fits a long.
 std::vector<double> output_times(const RunConfig& run) {
   std::vector<double> times;
-  const long n = static_cast<long>(std::floor(run.end_time_s / run.output_interval_s + 1e-9));
+  const double frames = std::floor(run.end_time_s / run.output_interval_s + 1e-9);
+  if (!(frames >= 0.0 && frames <= max_output_frames)) {
+    throw std::logic_error(fmt::format("output_times: {} frames", frames));
+  }
+  const long n = static_cast<long>(frames);
   for (long k = 0; k <= n; ++k) times.push_back(std::min(run.end_time_s, k * run.output_interval_s));
   if (run.end_time_s - times.back() > 1e-9 * run.end_time_s) times.push_back(run.end_time_s);
   return times;
@@ -75,6 +89,29 @@ std::vector<std::string> columns(bool heater, bool fluid, bool vapour) {
 }
 
 
+// The resolved scene but its end time: a restart may run on further than the run it continues.
+std::uint64_t scene_fingerprint(const Scene& scene) {
+  toml::table resolved = scene.resolved;
+  if (auto* run = resolved["run"].as_table()) run->erase("end_time_s");
+  std::ostringstream out;
+  out << resolved;
+  return output::fnv1a(out.str());
+}
+
+heater::SolverStatistics operator+(heater::SolverStatistics a, const heater::SolverStatistics& b) {
+  a.steps += b.steps;
+  a.rhs_evaluations += b.rhs_evaluations;
+  a.jacobian_evaluations += b.jacobian_evaluations;
+  a.linear_setups += b.linear_setups;
+  a.linear_iterations += b.linear_iterations;
+  a.nonlinear_iterations += b.nonlinear_iterations;
+  a.error_test_failures += b.error_test_failures;
+  a.nonlinear_convergence_failures += b.nonlinear_convergence_failures;
+  a.reinits += b.reinits;
+  a.last_step_s = b.last_step_s;
+  return a;
+}
+
 std::string resolved_text(const Scene& scene) {
   std::ostringstream out;
   out << "# boilcht " << BOILCHT_VERSION << ": " << scene.file.string() << " as run, every default filled in\n"
@@ -88,12 +125,15 @@ class Run {
   Run(const Scene& scene, const RunOptions& options)
       : scene_(scene), options_(options), log_(options.out_dir / "run.log") {
     try {
-      if (scene.heater) heater_.emplace(*scene.heater);
-      if (scene.boiling_curve) wall_model_.emplace(*scene.boiling_curve, *heater_, scene.heater_melting_K);
       if (scene.fluid) {
-        fluid::FluidConfig config = *scene.fluid;
-        config.threads = options.threads;
-        fluid_.emplace(config);
+        fluid_config_ = *scene.fluid;
+        fluid_config_.threads = options.threads;
+      }
+      build_modules();
+      if (scene.fluid) {
+        const fluid::FluidConfig& config = fluid_config_;
+        refuse_empty_blocks(config);
+        refuse_too_many_steps();
         fluid_energy0_ = fluid_->thermal_energy_J_m();
         // Bulk liquid: the first liquid block (a bubble is listed before its pool).
         bulk_temperature_K_ = config.blocks.front().temperature_K;
@@ -102,10 +142,7 @@ class Run {
           has_vapour_ = has_vapour_ || b->phase == fluid::Phase::vapour;
         }
       }
-      if (heater_ && fluid_) {
-        exchanger_.emplace(*heater_, *fluid_);
-        scheme_ = coupling::make_coupling_scheme(scene.coupling, *heater_, *fluid_, *exchanger_);
-      }
+      if (options.restart) resume_from_checkpoint();
     } catch (const heater::ConfigError& e) {
       throw InputError(fmt::format("{}: heater: {}", scene.file.string(), e.what()));
     } catch (const fluid::ConfigError& e) {
@@ -117,8 +154,10 @@ class Run {
     }
   }
 
-  void execute() {
+  // Returns 0, or the signal that stopped the run.
+  int execute() {
     const auto wall_start = std::chrono::steady_clock::now();
+    refuse_blocked_outputs();
     for (const auto& dir : {options_.out_dir, options_.out_dir / "heater", options_.out_dir / "fluid"}) {
       if ((dir.filename() == "heater" && !heater_) || (dir.filename() == "fluid" && !fluid_)) continue;
       std::error_code ec;
@@ -126,6 +165,12 @@ class Run {
       if (ec) throw InputError(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
     }
     output::write_file_atomically(options_.out_dir / "scene.resolved.toml", resolved_text(scene_));
+    if (resume_) {
+      log_.resume(previous_log_);
+      log_.line(fmt::format("restarted from {} at t = {:.9g} s, after {} frames (CVODE statistics below count from "
+                            "here)",
+                            checkpoint_file().string(), resume_->time_s, resume_->frames_written));
+    }
     log_.line(fmt::format("boilcht {}", BOILCHT_VERSION));
     log_.line(fmt::format("command: {}", options_.command_line));
     log_.line(fmt::format("scene: {}", scene_.file.string()));
@@ -134,6 +179,8 @@ class Run {
                           scheme_ ? ", coupling = \"" + scene_.coupling.scheme + "\"" : ""));
     if (fluid_) log_.line(fmt::format("fluid particles: {} (all kinds), {} fluid", fluid_->particles().size(),
                                       fluid_->fluid_particle_count()));
+    // After any kill, run.log says at least what was run.
+    log_.flush();
 
     std::vector<std::string> names = columns(heater_.has_value(), fluid_.has_value(), has_vapour_);
     if (wall_model_) {
@@ -148,9 +195,27 @@ class Run {
 
     const std::vector<double> times = output_times(scene_.run);
     double t = 0.0;
-    for (std::size_t frame = 0; frame < times.size(); ++frame) {
+    std::size_t frames_written = 0;
+    if (resume_) {
+      t = resume_->time_s;
+      frames_written = resume_->frames_written;
       try {
-        while (t < times[frame]) {
+        series.resume(frames_written);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(fmt::format("--restart: {}", e.what()));
+      }
+      std::vector<std::pair<double, std::string>> heater_listed, fluid_listed;
+      for (std::size_t k = 0; k < frames_written && k < times.size(); ++k) {
+        heater_listed.emplace_back(times[k], heater_frame_name(k));
+        fluid_listed.emplace_back(times[k], fluid_frame_name(k));
+      }
+      if (heater_) heater_pvd.resume(std::move(heater_listed));
+      if (fluid_) fluid_pvd.resume(std::move(fluid_listed));
+    }
+    double next_checkpoint_s = next_checkpoint_after(t);
+    for (std::size_t frame = frames_written; frame < times.size() && !stop_signal(); ++frame) {
+      try {
+        while (t < times[frame] && !stop_signal()) {
           t = advance_window(t, times[frame]);
           progress.update(t, windows_, last_dt_);
         }
@@ -158,14 +223,39 @@ class Run {
         progress.finish();
         fail(e, frame);
       }
+      if (t < times[frame]) break;  // stopped between two output times: no frame is due
       const auto out_start = std::chrono::steady_clock::now();
       write_frame(frame, times[frame], series, heater_pvd, fluid_pvd);
+      frames_written = frame + 1;
+      if (scene_.run.checkpoint_interval_s > 0.0 && frames_written < times.size() &&
+          t >= next_checkpoint_s * (1.0 - 1e-12)) {
+        checkpoint(frames_written, t, true);
+        next_checkpoint_s = next_checkpoint_after(t);
+      }
       output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
     }
     progress.finish();
+    const int signal = stop_signal();
+    if (signal) {
+      log_.line(fmt::format("stopped by signal {} ({}) at t = {:.9g} s, after {} of {} frames", signal,
+                            signal == SIGINT ? "SIGINT" : "SIGTERM", t, frames_written, times.size()));
+      // With periodic checkpoints the last one is kept: a restart from it repeats the uninterrupted
+      // run exactly (one at t would restart the solvers where that run did not).
+      if (wall_model_) {
+        log_.line("checkpoint: none (physics.fluid = \"boiling_curve\" writes no checkpoint yet)");
+      } else if (scene_.run.checkpoint_interval_s > 0.0) {
+        log_.line(fmt::format("checkpoint: the last periodic one is kept ({}; continue with --restart {})",
+                              checkpoint_file().string(), options_.out_dir.string()));
+      } else {
+        checkpoint(frames_written, t, false);
+        log_.line(fmt::format("checkpoint: {} at t = {:.9g} s (continue with --restart {})", checkpoint_file().string(),
+                              t, options_.out_dir.string()));
+      }
+    }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    finish_log(wall_s, times.size());
+    finish_log(wall_s, frames_written);
     write_summary();
+    return signal;
   }
 
  private:
@@ -190,6 +280,11 @@ class Run {
     // makes the pressure scale as 1/Δt², so each short step kicked the column (hydrostatic scene:
     // KE 0.034 J/m at 1.3 s, against 2e-4 J/m at constant Δt).
     const double dt_max = fluid_->max_dt();
+    if (!(dt_max * options_.max_steps >= scene_.run.end_time_s)) {
+      throw StepCollapse(fmt::format("the fluid's stable time step fell to {:.3e} s at t = {:.9g} s: at that step "
+                                     "the run would take more than {:.3g} steps (--max-steps)",
+                                     dt_max, t, options_.max_steps));
+    }
     const double remaining = t_out - t;
     const double windows = std::ceil(remaining / dt_max * (1.0 - 1e-12));
     const double t_end = windows <= 1.0 ? t_out : t + remaining / windows;
@@ -283,7 +378,7 @@ class Run {
              e.stored_J_m,
              e.out_J_m(),
              e.balance_rel(),
-             static_cast<double>(heater_->statistics().steps)};
+             static_cast<double>(heater_steps_before_ + heater_->statistics().steps)};
       summary_.note_heater(heater_->max_temperature());
     } else {
       row = {t, 0.0, nan, nan, nan, nan, nan, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -314,17 +409,220 @@ class Run {
       const std::vector<double> more = wall_model_->row();
       row.insert(row.end(), more.begin(), more.end());
     }
-    series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
+    // Frames first, then their row: after any kill the rows never outnumber the frames.
     if (heater_) {
-      const std::string name = fmt::format("heater/heater_{:06d}.vtr", frame);
+      const std::string name = heater_frame_name(frame);
       output::write_heater_frame(options_.out_dir / name, *heater_);
       heater_pvd.add_frame(t, name);
     }
     if (fluid_) {
-      const std::string name = fmt::format("fluid/fluid_{:06d}.vtp", frame);
+      const std::string name = fluid_frame_name(frame);
       output::write_fluid_frame(options_.out_dir / name, fluid_->particles(),
                                 {fluid_->displacement_x_m(), fluid_->displacement_y_m(), fluid_->courant()});
       fluid_pvd.add_frame(t, name);
+    }
+    series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
+  }
+
+  int stop_signal() const { return options_.stop ? options_.stop->received() : 0; }
+
+  std::filesystem::path checkpoint_file() const { return options_.out_dir / "checkpoint.bin"; }
+
+  static std::string heater_frame_name(std::size_t frame) { return fmt::format("heater/heater_{:06d}.vtr", frame); }
+  static std::string fluid_frame_name(std::size_t frame) { return fmt::format("fluid/fluid_{:06d}.vtp", frame); }
+
+  // The first multiple of checkpoint_interval_s after t: the same in a run and in its restart.
+  double next_checkpoint_after(double t) const {
+    const double interval = scene_.run.checkpoint_interval_s;
+    return interval > 0.0 ? (std::floor(t / interval * (1.0 + 1e-12)) + 1.0) * interval : 0.0;
+  }
+
+  // The modules the scene asks for, as the constructor, a rebuild at a checkpoint and a restart
+  // all build them (the exchanger and the scheme before any restore).
+  void build_modules() {
+    if (scene_.heater) heater_.emplace(*scene_.heater);
+    if (scene_.boiling_curve) wall_model_.emplace(*scene_.boiling_curve, *heater_, scene_.heater_melting_K);
+    if (scene_.fluid) fluid_.emplace(fluid_config_);
+    if (heater_ && fluid_) {
+      exchanger_.emplace(*heater_, *fluid_);
+      scheme_ = coupling::make_coupling_scheme(scene_.coupling, *heater_, *fluid_, *exchanger_);
+    }
+  }
+
+  void restore_modules(const output::RunCheckpoint& c) {
+    if (heater_) heater_->restore({c.time_s, c.heater_state, c.heater_top_flux_W_m2});
+    if (fluid_) fluid_->restore(c.fluid);
+  }
+
+  // The run's own running audit (heats, coupling counts, summary.json's maxima and times).
+  std::vector<double> run_totals() const {
+    std::vector<double> v = {fluid_heat_in_J_m_,
+                             fluid_wall_heat_J_m_,
+                             heater_wall_heat_J_m_,
+                             static_cast<double>(total_iterations_),
+                             static_cast<double>(max_iterations_),
+                             max_residual_K_,
+                             static_cast<double>(last_window_.iterations),
+                             last_window_.residual_K,
+                             last_window_.fluid_heat_J_m,
+                             last_window_.heater_heat_J_m,
+                             last_dt_};
+    const std::vector<double> s = summary_.state();
+    v.insert(v.end(), s.begin(), s.end());
+    return v;
+  }
+
+  void restore_run_totals(const std::vector<double>& v) {
+    if (v.size() != 16) throw std::invalid_argument("corrupt (run totals)");
+    fluid_heat_in_J_m_ = v[0];
+    fluid_wall_heat_J_m_ = v[1];
+    heater_wall_heat_J_m_ = v[2];
+    total_iterations_ = static_cast<long>(v[3]);
+    max_iterations_ = static_cast<int>(v[4]);
+    max_residual_K_ = v[5];
+    last_window_.iterations = static_cast<int>(v[6]);
+    last_window_.residual_K = v[7];
+    last_window_.fluid_heat_J_m = v[8];
+    last_window_.heater_heat_J_m = v[9];
+    last_dt_ = v[10];
+    summary_.restore({v.begin() + 11, v.end()});
+  }
+
+  // Saves the heater and the fluid. `rebuild`: continue on new solvers restored from that
+  // checkpoint, as a restart does, so that the run and any restart from here are the same run
+  // (CVODE's history, KLU's pivots and the AMG hierarchy start afresh in both).
+  void checkpoint(std::size_t frames_written, double t, bool rebuild) {
+    const auto start = std::chrono::steady_clock::now();
+    output::RunCheckpoint c;
+    c.scene_fingerprint = scene_fingerprint(scene_);
+    c.frames_written = frames_written;
+    c.time_s = t;
+    c.windows = windows_;
+    heater::HeaterCheckpoint h;
+    heater::SolverStatistics stats;
+    if (heater_) {
+      h = heater_->checkpoint();
+      stats = heater_->statistics();
+      c.has_heater = true;
+      c.heater_steps = heater_steps_before_ + stats.steps;
+      c.heater_state = h.state;
+      c.heater_top_flux_W_m2 = h.top_flux_W_m2;
+    }
+    if (fluid_) {
+      c.has_fluid = true;
+      c.fluid = fluid_->checkpoint();
+      c.fluid.pressure_solver_state = nullptr;  // not saved: rebuilt after a restore
+    }
+    c.run_totals = run_totals();
+    output::write_checkpoint(checkpoint_file(), c);
+    ++checkpoints_;
+    if (!rebuild) {
+      checkpoint_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return;
+    }
+    heater_statistics_before_ = heater_statistics_before_ + stats;
+    heater_steps_before_ = c.heater_steps;
+    scheme_.reset();
+    exchanger_.reset();
+    heater_.reset();
+    fluid_.reset();
+    build_modules();
+    restore_modules(c);
+    checkpoint_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  void resume_from_checkpoint() {
+    if (wall_model_) {
+      throw InputError(fmt::format("{}: --restart: physics.fluid = \"boiling_curve\" writes no checkpoint yet",
+                                   scene_.file.string()));
+    }
+    const auto refuse = [this](const std::string& why) {
+      return InputError(fmt::format("{}: cannot restart: {}", checkpoint_file().string(), why));
+    };
+    try {
+      resume_ = output::read_checkpoint(checkpoint_file(), scene_fingerprint(scene_));
+      if (resume_->has_heater != heater_.has_value() || resume_->has_fluid != fluid_.has_value()) {
+        throw std::invalid_argument("written for another scene (its modules differ)");
+      }
+      restore_modules(*resume_);
+      restore_run_totals(resume_->run_totals);
+    } catch (const std::invalid_argument& e) {
+      throw refuse(e.what());
+    } catch (const heater::SolverFailure& e) {
+      throw refuse(e.what());
+    } catch (const fluid::ConfigError& e) {
+      throw refuse(e.what());
+    }
+    windows_ = resume_->windows;
+    heater_steps_before_ = resume_->heater_steps;
+    std::ifstream in(options_.out_dir / "run.log");
+    std::stringstream s;
+    s << in.rdbuf();
+    previous_log_ = s.str();
+  }
+
+  // Every block must hold a particle of its own phase: one smaller than the spacing, or covered
+  // by a block listed before it (the first block that contains a lattice site takes it), would
+  // leave the scene without what it describes.
+  void refuse_empty_blocks(const fluid::FluidConfig& config) const {
+    const fluid::ParticleSet& p = fluid_->particles();
+    std::vector<std::size_t> held(config.blocks.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != fluid::Kind::fluid) continue;
+      for (std::size_t b = 0; b < config.blocks.size(); ++b) {
+        if (config.blocks[b].phase == p.phase[i] && contains(config.blocks[b], p.x[i], p.y[i])) {
+          ++held[b];
+          break;
+        }
+      }
+    }
+    for (std::size_t b = 0; b < held.size(); ++b) {
+      if (held[b] == 0) {
+        throw InputError(fmt::format("{}: fluid.blocks[{}]: the block holds no particle (smaller than fluid.spacing_m "
+                                     "= {} m, or covered by a block listed before it)",
+                                     scene_.file.string(), b, config.spacing_m));
+      }
+    }
+  }
+
+  static bool contains(const fluid::FluidBlock& b, double x, double y) {
+    if (b.shape == fluid::FluidBlock::Shape::circle) return std::hypot(x - b.centre_x_m, y - b.centre_y_m) < b.radius_m;
+    return x > b.region.x_min && x < b.region.x_max && y > b.region.y_min && y < b.region.y_max;
+  }
+
+  // The fluid's stable step on its initial state, with every limit (CFL, gravity, capillary,
+  // diffusion): `check` estimates only the diffusion limit.
+  void refuse_too_many_steps() const {
+    const double dt = fluid_->max_dt();
+    if (dt * options_.max_steps >= scene_.run.end_time_s) return;
+    throw InputError(fmt::format("{}: fluid.time_step: the fluid's stable time step at t = 0 is {:.3e} s (CFL, "
+                                 "gravity, capillary and diffusion limits): the run would take {:.3g} steps, above "
+                                 "the limit of {:.3g} (--max-steps)",
+                                 scene_.file.string(), dt, scene_.run.end_time_s / dt, options_.max_steps));
+  }
+
+  // A folder (or anything but a file) where an output file goes would fail the run after its
+  // set-up: refuse it first (exit 2).
+  void refuse_blocked_outputs() const {
+    const std::filesystem::path& out = options_.out_dir;
+    std::error_code ec;
+    if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
+      throw InputError(fmt::format("{}: the output folder exists and is not a folder", out.string()));
+    }
+    for (const char* name : {"scene.resolved.toml", "run.log", "timeseries.csv", "heater.pvd", "fluid.pvd",
+                             "summary.json", "checkpoint.bin"}) {
+      const auto target = out / name;
+      if (std::filesystem::exists(target, ec) && !std::filesystem::is_regular_file(target, ec)) {
+        throw InputError(fmt::format("{}: an output file's place is taken by a folder or a device: remove it "
+                                     "or choose another --out",
+                                     target.string()));
+      }
+    }
+    for (const char* name : {"heater", "fluid"}) {
+      const auto target = out / name;
+      if (std::filesystem::exists(target, ec) && !std::filesystem::is_directory(target, ec)) {
+        throw InputError(fmt::format("{}: the frames' folder exists and is not a folder", target.string()));
+      }
     }
   }
 
@@ -333,7 +631,9 @@ class Run {
     if (const auto* h = dynamic_cast<const heater::SolverFailure*>(&e)) {
       what = fmt::format("heater: {} (at t = {:.9g} s)", h->what(), h->time_s());
     } else if (const auto* f = dynamic_cast<const fluid::FluidFailure*>(&e)) {
-      what = fmt::format("fluid: {}", f->what());
+      what = f->what();  // FluidFailure's message begins with "fluid: " already
+    } else if (const auto* s = dynamic_cast<const StepCollapse*>(&e)) {
+      what = fmt::format("fluid: {}", s->what());
     } else if (const auto* c = dynamic_cast<const coupling::CouplingFailure*>(&e)) {
       what = fmt::format("coupling: {}", c->what());
     } else if (const auto* r = dynamic_cast<const RunFailure*>(&e)) {
@@ -344,7 +644,7 @@ class Run {
     what += fmt::format("; between output frames {} and {}", frame - 1, frame);
     log_.line("FAILED: " + what);
     if (heater_) summary_.note_heater(heater_->max_temperature());  // the state where it stopped
-    if (heater_) log_.statistics(heater_->statistics());
+    if (heater_) log_.statistics(heater_statistics_before_ + heater_->statistics());
     log_.flush();
     write_summary();
     throw RunFailure(what);
@@ -352,7 +652,7 @@ class Run {
 
   void finish_log(double wall_s, std::size_t frames) {
     if (heater_) {
-      log_.statistics(heater_->statistics());
+      log_.statistics(heater_statistics_before_ + heater_->statistics());
       const heater::EnergyLedger e = heater_->energy();
       log_.line(fmt::format("heater energy: generated {:.9e} J/m, stored {:.9e} J/m, out {:.9e} J/m (top {:.9e}, "
                             "bottom {:.9e}), balance_rel {:.3e}",
@@ -377,6 +677,10 @@ class Run {
                             windows_, static_cast<double>(total_iterations_) / std::max<long>(1, windows_),
                             max_iterations_, max_residual_K_, fluid_wall_heat_J_m_,
                             heater_wall_heat_J_m_ - fluid_wall_heat_J_m_));
+    }
+    if (checkpoints_ > 0) {
+      log_.line(fmt::format("checkpoints: {} written, {:.3f} s (with the solvers' rebuild)", checkpoints_,
+                            checkpoint_s_));
     }
     log_.line(fmt::format("frames: {}", frames));
     log_.line(fmt::format("wall time: {:.3f} s", wall_s));
@@ -411,8 +715,13 @@ class Run {
   const Scene& scene_;
   const RunOptions& options_;
   RunLog log_;
+  std::optional<output::RunCheckpoint> resume_;  // --restart: the checkpoint continued from
+  std::string previous_log_;                     // --restart: run.log so far
+  long heater_steps_before_ = 0;                 // CVODE steps of the solvers before this one
+  heater::SolverStatistics heater_statistics_before_;
   std::optional<heater::HeaterSolver> heater_;
   std::optional<BoilingCurveRun> wall_model_;   // physics.fluid = "boiling_curve" (refers to heater_)
+  fluid::FluidConfig fluid_config_;  // as built (threads set): a rebuilt solver is the same solver
   std::optional<fluid::FluidSolver> fluid_;
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;
@@ -449,15 +758,17 @@ class Run {
   };
   FluidCost fluid_cost_;
   double output_s_ = 0.0;
+  long checkpoints_ = 0;
+  double checkpoint_s_ = 0.0;  // writing them and rebuilding the solvers from them
   // A scene with a block of vapour: the timeseries carries the vapour columns.
   bool has_vapour_ = false;
 };
 
 }  // namespace
 
-void run_simulation(const Scene& scene, const RunOptions& options) {
+int run_simulation(const Scene& scene, const RunOptions& options) {
   Run run(scene, options);
-  run.execute();
+  return run.execute();
 }
 
 }  // namespace boilcht

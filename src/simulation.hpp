@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <string>
 
+#include "resource_estimate.hpp"
 #include "scene.hpp"
+#include "stop_signal.hpp"
 
 namespace boilcht {
 
@@ -14,9 +16,14 @@ struct RunOptions {
   int threads = 1;
   bool quiet = false;
   std::string command_line;
+  double max_steps = default_max_steps;  // --max-steps: refused (exit 2) or stopped (exit 3) beyond it
+  bool restart = false;    // --restart: continue from out_dir/checkpoint.bin
+  const StopSignal* stop = nullptr;  // SIGINT / SIGTERM received: stop after the current step (none: never)
+
 };
 
 // Throws InputError (before any computation) or RunFailure (exit 3; outputs so far stay valid).
-void run_simulation(const Scene& scene, const RunOptions& options);
+// Returns 0, or the signal (SIGINT, SIGTERM) that stopped the run after its current step.
+int run_simulation(const Scene& scene, const RunOptions& options);
 
 }  // namespace boilcht
