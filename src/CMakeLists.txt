@@ -11,6 +11,8 @@ add_library(boilcht_app STATIC
   scene_boiling_curve.cpp
   power_table_csv.cpp
   cost_estimate.cpp
+  resource_estimate.cpp
+  stop_signal.cpp
   simulation.cpp
   boiling_curve_run.cpp
   first_crossing_time.cpp
@@ -19,6 +21,7 @@ add_library(boilcht_app STATIC
   run_log.cpp
   progress.cpp
   output/atomic_file.cpp
+  output/checkpoint_file.cpp
   output/pvd_collection.cpp
   output/timeseries.cpp
   output/vtk_xml_file.cpp

@@ -71,6 +71,13 @@ constexpr double bytes_warning = 10e9;
 
 }  // namespace
 
+double fluid_diffusion_dt(const fluid::FluidConfig& f) {
+  // Explicit diffusion limit of method.md §7 with the seed kernel's lattice λ = 2.38 Δr² (r_e = 3.1 Δr).
+  const double alpha = f.liquid.conductivity_W_mK / (f.liquid.density_kg_m3 * f.liquid.specific_heat_J_kgK);
+  const double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
+  return std::min(f.time_step.max_s, f.time_step.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
+}
+
 std::string cost_estimate(const Scene& scene, const ModuleFacts& facts) {
   std::string out = "# cost estimate\n";
   // As the run writes them: t = 0, every interval, and end_time_s when it is not a multiple.

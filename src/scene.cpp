@@ -95,8 +95,9 @@ heater::PowerConfig read_power(const SceneTable& t, const RunConfig& run) {
   } else {
     p.shape = PowerShape::exponential;
     p.period_s = t.real("period_s", Range::positive());
-    if (run.end_time_s / p.period_s > max_exponential_growth) {
-      t.fail("period_s", fmt::format("end_time_s / period_s = {:.3g} > {}: the power would grow by e^{:.0f}",
+    // Relative slack: end_time_s = 200 periods exactly, written in decimal, divides to 200 + 1 ulp.
+    if (run.end_time_s / p.period_s > max_exponential_growth * (1.0 + 1e-12)) {
+      t.fail("period_s", fmt::format("end_time_s / period_s = {:.9g} > {}: the power would grow by e^{:.0f}",
                                      run.end_time_s / p.period_s, max_exponential_growth,
                                      run.end_time_s / p.period_s));
     }
@@ -180,6 +181,8 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
     run.fail("output_interval_s", fmt::format("must not exceed end_time_s = {}", scene.run.end_time_s));
   }
 
+  scene.run.checkpoint_interval_s = run.real("checkpoint_interval_s", 0.0, Range::non_negative());
+
   const SceneTable physics = root.table("physics");
   scene.physics.heater = physics.boolean("heater", true);
   scene.physics.fluid = physics.text("fluid", "none", {"none", "mps", "boiling_curve"});
@@ -214,6 +217,10 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
     }
     scene.heater->top.bc = FaceBc::law;  // coupled to the wall model: a face law q(T_w, t)
     scene.boiling_curve = read_boiling_curve(root.table("boiling_curve"), *scene.heater);
+    if (scene.run.checkpoint_interval_s > 0.0) {
+      run.fail("checkpoint_interval_s", "checkpoints are not written for physics.fluid = \"boiling_curve\" yet "
+                                        "(the wall model's state is not saved)");
+    }
   }
   if (scene.physics.model == FluidModel::mps) {
     bool bottom_coupled = false;

@@ -19,6 +19,7 @@ namespace boilcht {
 struct RunConfig {
   double end_time_s = 0.0;
   double output_interval_s = 0.0;
+  double checkpoint_interval_s = 0.0;  // 0: none (a stop by signal still writes one)
 };
 
 // What stands on the heater's wetted face: nothing (its own face conditions), the MPS-MAFL

@@ -28,16 +28,22 @@ Range range(const fluid::Interval& i) {
 }
 
 // A rectangle; an edge left out takes its value in `fallback` (NaN there: the edge is required).
-// A block without edges is the whole domain; a coupled domain without x edges spans the heater.
-fluid::Rect read_rect(const SceneTable& t, const fluid::Rect& fallback) {
-  const auto edge = [&](const char* key, double v) {
-    return std::isnan(v) ? t.real(key, Range{}) : t.real(key, v, Range{});
+// A coupled domain without x edges spans the heater. all_or_none (a block): its edges come all or
+// none, and none is the whole domain (the fallback); a partial set names the missing edge.
+fluid::Rect read_rect(const SceneTable& t, const fluid::Rect& fallback, bool all_or_none) {
+  t.expect({"x_min_m", "x_max_m", "y_min_m", "y_max_m"});
+  const std::optional<double> given[] = {t.optional_real("x_min_m", Range{}), t.optional_real("x_max_m", Range{}),
+                                         t.optional_real("y_min_m", Range{}), t.optional_real("y_max_m", Range{})};
+  const bool none = !given[0] && !given[1] && !given[2] && !given[3];
+  const auto edge = [&](int k, const char* key, double v) {
+    if (given[k]) return *given[k];
+    return std::isnan(v) || (all_or_none && !none) ? t.real(key, Range{}) : t.real(key, v, Range{});
   };
   fluid::Rect r;
-  r.x_min = edge("x_min_m", fallback.x_min);
-  r.x_max = edge("x_max_m", fallback.x_max);
-  r.y_min = edge("y_min_m", fallback.y_min);
-  r.y_max = edge("y_max_m", fallback.y_max);
+  r.x_min = edge(0, "x_min_m", fallback.x_min);
+  r.x_max = edge(1, "x_max_m", fallback.x_max);
+  r.y_min = edge(2, "y_min_m", fallback.y_min);
+  r.y_max = edge(3, "y_max_m", fallback.y_max);
   if (!(r.x_max > r.x_min)) t.fail("x_max_m", fmt::format("must exceed x_min_m = {}", r.x_min));
   if (!(r.y_max > r.y_min)) t.fail("y_max_m", fmt::format("must exceed y_min_m = {}", r.y_min));
   return r;
@@ -82,6 +88,28 @@ bool read_side(const SceneTable& t, fluid::WallSide& side, const std::string& fa
   return bc == "coupled";
 }
 
+// The uniform lattice's sites along one side: lo + (i + 1/2) Δr for i in [0, n) up to hi. Does
+// one lie strictly inside (a, b)? (The fluid places a block's particles on these sites.)
+bool site_between(double lo, double hi, double dr, double a, double b) {
+  const double n = std::ceil((hi - lo) / dr - 1e-9);
+  const double first = std::max(0.0, std::floor((a - lo) / dr - 0.5));
+  for (double i = first; i < std::min(n, first + 3.0); i += 1.0) {
+    const double x = lo + (i + 0.5) * dr;
+    if (x > a && x < b && x <= hi) return true;
+  }
+  return false;
+}
+
+// The site nearest to (cx, cy) is the nearest in x and the nearest in y: inside the circle or none is.
+bool site_in_circle(const fluid::Rect& d, double dr, double cx, double cy, double r) {
+  const auto nearest = [dr](double lo, double hi, double c) {
+    const double n = std::ceil((hi - lo) / dr - 1e-9);
+    const double i = std::clamp(std::round((c - lo) / dr - 0.5), 0.0, std::max(0.0, n - 1.0));
+    return lo + (i + 0.5) * dr;
+  };
+  return std::hypot(nearest(d.x_min, d.x_max, cx) - cx, nearest(d.y_min, d.y_max, cy) - cy) < r;
+}
+
 }  // namespace
 
 fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_width_m, bool& bottom_coupled) {
@@ -120,7 +148,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
   // scene says otherwise (and then it must agree: check_heater_meets_fluid). Its heights are the
   // scene's own.
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  f.domain = read_rect(domain, heater_width_m ? fluid::Rect{0.0, 0.0, *heater_width_m, nan} : fluid::Rect{nan, nan, nan, nan});
+  f.domain = read_rect(domain, heater_width_m ? fluid::Rect{0.0, 0.0, *heater_width_m, nan} : fluid::Rect{nan, nan, nan, nan}, false);
   if (f.periodic_x) {
     const double cells = (f.domain.x_max - f.domain.x_min) / f.spacing_m;
     if (std::abs(cells - std::round(cells)) > 1e-9 * cells) {
@@ -160,6 +188,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
                                                                                : fluid::Phase::liquid;
     if (b.text("shape", "rectangle", {"rectangle", "circle"}) == "circle") {
       block.shape = fluid::FluidBlock::Shape::circle;
+      b.expect({"centre_x_m", "centre_y_m", "radius_m"});
       block.centre_x_m = b.real("centre_x_m", Range{});
       block.centre_y_m = b.real("centre_y_m", Range{});
       block.radius_m = b.real("radius_m", Range::positive());
@@ -169,7 +198,7 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
       if (block.centre_y_m < d.y_min || block.centre_y_m > d.y_max)
         b.fail("centre_y_m", "the circle's centre must lie inside [fluid.domain]");
     } else {
-      block.region = read_rect(b, d);  // an edge left out is the domain's
+      block.region = read_rect(b, d, true);  // no edge at all: the whole domain
       // Blame the edge that leaves the domain, with both numbers.
       const fluid::Rect& r = block.region;
       const auto outside = [&](const char* key, double v, double edge, const char* side) {
@@ -180,6 +209,17 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
       if (r.x_max > d.x_max) outside("x_max_m", r.x_max, d.x_max, "right of");
       if (r.y_min < d.y_min) outside("y_min_m", r.y_min, d.y_min, "below");
       if (r.y_max > d.y_max) outside("y_max_m", r.y_max, d.y_max, "above");
+    }
+    if (f.spacing_field.kind == fluid::SpacingLayout::uniform) {
+      const double dr = f.spacing_m;
+      const char* hint = "the block holds no particle: no site of the spacing_m lattice lies inside it";
+      if (block.shape == fluid::FluidBlock::Shape::circle) {
+        if (!site_in_circle(d, dr, block.centre_x_m, block.centre_y_m, block.radius_m)) b.fail("radius_m", hint);
+      } else if (!site_between(d.x_min, d.x_max, dr, block.region.x_min, block.region.x_max)) {
+        b.fail("x_max_m", hint);
+      } else if (!site_between(d.y_min, d.y_max, dr, block.region.y_min, block.region.y_max)) {
+        b.fail("y_max_m", hint);
+      }
     }
     block.temperature_K = b.real("temperature_K", fluid::FluidBlock{}.temperature_K,
                                  Range::positive());

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace boilcht::output {
 
@@ -23,6 +24,9 @@ class Summary {
   std::string values_text() const;
   // The headline results for the end-of-run line: peak temperatures and the times reached.
   std::string headline() const;
+  // For a checkpoint: the running maxima and first times (NaN: not yet), and back.
+  std::vector<double> state() const;
+  void restore(const std::vector<double>& state);
 
  private:
   std::map<std::string, double> values_;

@@ -15,6 +15,9 @@ class Timeseries {
              std::vector<std::string> text_columns = {});
   // throws std::logic_error on a width mismatch
   void append(const std::vector<double>& row, const std::vector<std::string>& text = {});
+  // Restart: keeps the header and the first `rows` rows of the file a stopped run wrote (its rows
+  // are the uninterrupted run's, character for character). Throws std::invalid_argument.
+  void resume(std::size_t rows);
 
  private:
   std::filesystem::path file_;

@@ -13,8 +13,11 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <vector>
 
 namespace boilcht::testing {
 
@@ -23,10 +26,13 @@ struct CommandResult {
   std::string output;   // stdout and stderr
 };
 
-inline CommandResult run_boilcht(const std::string& arguments) {
+// timeout_s > 0: killed (SIGKILL, status 137) after that many seconds.
+inline CommandResult run_boilcht(const std::string& arguments, int timeout_s = 0) {
   const std::filesystem::path log =
       std::filesystem::temp_directory_path() / fmt::format("boilcht_cli_{}.log", ::getpid());
-  const std::string command = fmt::format("'{}' {} > '{}' 2>&1 < /dev/null", BOILCHT_EXE, arguments, log.string());
+  const std::string limit = timeout_s > 0 ? fmt::format("timeout -s KILL {} ", timeout_s) : std::string();
+  const std::string command =
+      fmt::format("{}'{}' {} > '{}' 2>&1 < /dev/null", limit, BOILCHT_EXE, arguments, log.string());
   const int raw = std::system(command.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -36,6 +42,30 @@ inline CommandResult run_boilcht(const std::string& arguments) {
   r.output = s.str();
   std::filesystem::remove(log);
   return r;
+}
+
+// boilcht started as a child that the test can signal (output to /dev/null); returns its pid.
+inline pid_t spawn_boilcht(std::vector<std::string> arguments) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::string exe = BOILCHT_EXE;
+    std::vector<char*> argv = {exe.data()};
+    for (auto& a : arguments) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(BOILCHT_EXE, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // A fresh empty folder for one test.
@@ -49,13 +79,6 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 inline void write_text(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
-}
-
-inline std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // The stems of every scene in cases/, sorted.

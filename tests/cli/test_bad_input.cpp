@@ -263,10 +263,6 @@ INSTANTIATE_TEST_SUITE_P(
                       // What the solver would refuse, refused by check too, with key and numbers.
                       BadSet{"periodic_domain_too_narrow", "fluid.spacing_m=1e-5",
                              {"fluid.spacing_m", "periodic_x", "5e-05 m", "6.7e-05 m", "7.46269e-06"}},
-                      BadSet{"block_right_of_domain", "fluid.blocks[0].x_max_m=6e-5",
-                             {"fluid.blocks[0].x_max_m", "6e-05 m is right of the domain's 5e-05 m"}},
-                      BadSet{"block_below_domain", "fluid.blocks[0].y_min_m=-1e-5",
-                             {"fluid.blocks[0].y_min_m", "-1e-05 m is below the domain's 0 m"}},
                       // Caught only by the solver's own validation: `check` builds the solver as `run` does.
                       BadSet{"graded_periodic_too_narrow",
                              "fluid.spacing.kind=\"graded\"' --set 'fluid.spacing.spacing_max_m=2e-5",
@@ -277,7 +273,27 @@ INSTANTIATE_TEST_SUITE_P(
                              "fluid.blocks[0].shape=\"circle\"' --set 'fluid.blocks[0].centre_x_m=2e-5' --set "
                              "'fluid.blocks[0].centre_y_m=-1e-4' --set 'fluid.blocks[0].radius_m=2e-5",
                              {"fluid.blocks[0].centre_y_m", "centre must lie inside"}},
-                      BadSet{"block_outside_domain", "fluid.blocks[0].y_max_m=1.0", {"fluid.blocks[0].y_max_m", "above"}}),
+                      // conjugate_contact's block gives no edge (the whole domain): edges come all or none.
+                      BadSet{"block_with_one_edge", "fluid.blocks[0].y_max_m=2e-4",
+                             {"fluid.blocks[0].x_min_m", "required key is missing"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
+// A block outside the domain is blamed on the edge that is out, with both numbers (dam_break.toml:
+// domain 0.2286 m square, column 0.05715 x 0.1143 m).
+class BadBlock : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadBlock, ExitsTwoNamingTheEdge) {
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/dam_break.toml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadBlock,
+    ::testing::Values(BadSet{"right_of_domain", "fluid.blocks[0].x_max_m=0.3",
+                             {"fluid.blocks[0].x_max_m", "0.3 m is right of the domain's 0.2286 m"}},
+                      BadSet{"below_domain", "fluid.blocks[0].y_min_m=-0.01",
+                             {"fluid.blocks[0].y_min_m", "-0.01 m is below the domain's 0 m"}},
+                      BadSet{"above_domain", "fluid.blocks[0].y_max_m=1.0",
+                             {"fluid.blocks[0].y_max_m", "1 m is above the domain's 0.2286 m"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
 
 // The second phase's keys, on a scene that has a vapour block.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "lid_driven_cavity.hpp"
+#include "errors.hpp"
 #include "scene.hpp"
 
 using namespace boilcht::fluid;
@@ -263,12 +264,16 @@ TEST(SceneMapping, CoupledFluidWidthFollowsTheHeater) {
   EXPECT_EQ(s.resolved["fluid"]["blocks"][0]["x_max_m"].value<double>(), 1e-4);
 }
 
-// A block's edge that is given still wins over the domain's.
-TEST(SceneMapping, BlockEdgeGivenOverridesTheDomain) {
-  const boilcht::Scene s =
-      boilcht::load_scene(std::string(CASES_DIR) + "/conjugate_contact.toml", {"fluid.blocks[0].y_max_m=2e-4"});
+// A block's edges, given, win over the domain's; they come all four or none.
+TEST(SceneMapping, BlockEdgesGivenOverrideTheDomain) {
+  const boilcht::Scene s = boilcht::load_scene(
+      std::string(CASES_DIR) + "/conjugate_contact.toml",
+      {"fluid.blocks[0].x_min_m=0.0", "fluid.blocks[0].x_max_m=5e-5", "fluid.blocks[0].y_min_m=0.0",
+       "fluid.blocks[0].y_max_m=2e-4"});
   EXPECT_EQ(s.fluid->blocks.at(0).region.y_max, 2e-4);
   EXPECT_EQ(s.fluid->blocks.at(0).region.x_max, 5e-5);
+  EXPECT_THROW(boilcht::load_scene(std::string(CASES_DIR) + "/conjugate_contact.toml", {"fluid.blocks[0].y_max_m=2e-4"}),
+               boilcht::InputError);
 }
 
 }  // namespace

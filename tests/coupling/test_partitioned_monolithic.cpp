@@ -26,7 +26,7 @@ class PartitionedMonolithic : public ::testing::TestWithParam<std::string> {};
 TEST_P(PartitionedMonolithic, ProfilesAgreeWithinHalfAPercentOfTheRise) {
   const boilcht::Scene scene = boilcht::load_scene(
       std::filesystem::path(CASES_DIR) / "conjugate_contact.toml",
-      {fmt::format("fluid.domain.y_max_m={}", layer_m), fmt::format("fluid.blocks[0].y_max_m={}", layer_m),
+      {fmt::format("fluid.domain.y_max_m={}", layer_m),  // the block is the whole domain
        "coupling.scheme=\"" + GetParam() + "\""});
   namespace bh = boilcht::heater;
   bh::HeaterSolver heater(*scene.heater);

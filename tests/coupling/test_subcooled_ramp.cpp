@@ -25,9 +25,7 @@ double worst_error(double spacing, const std::string& tag) {
   const double width = 7 * spacing;
   const auto ts = run_scene("subcooled_ramp.toml",
                             {fmt::format("fluid.spacing_m={}", spacing), fmt::format("heater.width_m={}", width),
-                             fmt::format("fluid.domain.x_max_m={}", width),
-                             fmt::format("fluid.blocks[0].x_max_m={}", width), "fluid.domain.y_max_m=4e-4",
-                             "fluid.blocks[0].y_max_m=4e-4"},
+                             fmt::format("fluid.domain.x_max_m={}", width), "fluid.domain.y_max_m=4e-4"},
                             tag);
   const auto time = ts.column("time_s");
   const auto wall = ts.column("wall_T_mean_K");
@@ -52,8 +50,7 @@ TEST(SubcooledRamp, WallFollowsTheConductionSolutionAndConverges) {
 
 TEST(SubcooledRamp, SummaryReportsSaturationBeforeOnsetAndNullsWhenNever) {
   run_scene("subcooled_ramp.toml",
-            {"fluid.spacing_m=8e-6", "heater.width_m=5.6e-5", "fluid.domain.x_max_m=5.6e-5",
-             "fluid.blocks[0].x_max_m=5.6e-5", "fluid.domain.y_max_m=4e-4", "fluid.blocks[0].y_max_m=4e-4"},
+            {"fluid.spacing_m=8e-6", "heater.width_m=5.6e-5", "fluid.domain.x_max_m=5.6e-5", "fluid.domain.y_max_m=4e-4"},
             "subcooled_summary");
   std::ifstream in(std::filesystem::temp_directory_path() / fmt::format("boilcht_subcooled_summary_{}", ::getpid()) /
                    "summary.json");
@@ -76,8 +73,7 @@ TEST(SubcooledRamp, SummaryReportsSaturationBeforeOnsetAndNullsWhenNever) {
 
   // Ended before saturation: every onset time is null.
   run_scene("subcooled_ramp.toml",
-            {"fluid.spacing_m=8e-6", "heater.width_m=5.6e-5", "fluid.domain.x_max_m=5.6e-5",
-             "fluid.blocks[0].x_max_m=5.6e-5", "fluid.domain.y_max_m=4e-4", "fluid.blocks[0].y_max_m=4e-4",
+            {"fluid.spacing_m=8e-6", "heater.width_m=5.6e-5", "fluid.domain.x_max_m=5.6e-5", "fluid.domain.y_max_m=4e-4",
              "run.end_time_s=0.01"},
             "subcooled_summary");
   std::ifstream again(std::filesystem::temp_directory_path() /
