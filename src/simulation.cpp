@@ -154,6 +154,23 @@ class Run {
     }
   }
 
+  // A run killed while writing leaves its temporary (`NAME.tmpPID`, output/atomic_file.cpp) beside
+  // the finished files; the run that continues it removes them, so that its folders hold what an
+  // uninterrupted run's hold (a kill test found one left in heater/).
+  void remove_stale_temporaries() const {
+    for (const auto& dir : {options_.out_dir, options_.out_dir / "heater", options_.out_dir / "fluid"}) {
+      std::error_code ec;
+      for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const auto at = name.rfind(".tmp");
+        if (at == std::string::npos || at + 4 == name.size()) continue;
+        if (name.find_first_not_of("0123456789", at + 4) != std::string::npos) continue;
+        std::error_code rm;
+        std::filesystem::remove(entry.path(), rm);
+      }
+    }
+  }
+
   // Returns 0, or the signal that stopped the run.
   int execute() {
     const auto wall_start = std::chrono::steady_clock::now();
@@ -164,6 +181,7 @@ class Run {
       std::filesystem::create_directories(dir, ec);
       if (ec) throw InputError(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
     }
+    if (resume_) remove_stale_temporaries();
     output::write_file_atomically(options_.out_dir / "scene.resolved.toml", resolved_text(scene_));
     if (resume_) {
       log_.resume(previous_log_);
