@@ -125,6 +125,12 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   stats.t_solve += s.t_solve;
 }
 
+void FluidSolver::Impl::detect_free_surface() {
+  const Cloud c = nd_cloud();  // at the positions of the number density
+  const FreeSurfaceInputs in{c, k_nd, lat_nd.n0, asym, cfg.pressure.wall_pressure, cfg.free_surface};
+  stats.free_surface_particles = boilcht::fluid::detect_free_surface(ps, in, attached);
+}
+
 void FluidSolver::Impl::detect_interface() {
   if (two_phase) boilcht::fluid::detect_interface(ps, cloud(nd_pairs), k_nd);  // at the number density's positions
 }

@@ -21,6 +21,7 @@
 #include "interface/interface_particles.hpp"
 #include "lagrangian/collisions.hpp"
 #include "lagrangian/conduction.hpp"
+#include "lagrangian/free_surface.hpp"
 #include "lagrangian/pressure_correction.hpp"
 #include "lagrangian/pressure_equation.hpp"
 #include "lagrangian/pressure_poisson.hpp"
@@ -114,7 +115,7 @@ struct FluidSolver::Impl {
   void refresh_neighbours_if_needed(double dt);
   // number_density.cpp
   void compute_number_density(bool nd_read = true);
-  // free_surface.cpp
+  // lagrangian/free_surface.hpp, a phase of its own (the call in fluid_solver.cpp)
   void detect_free_surface();
   // interface/interface_particles.hpp, a phase of its own (the call in fluid_solver.cpp)
   void detect_interface();

@@ -1,23 +1,24 @@
-// FluidSolver, free-surface detection: the particles at P = 0, and the attachment of the fluid
-// particles.
-#include "fluid_solver_impl.hpp"
+// The free-surface phase (lagrangian/free_surface.hpp).
+#include "lagrangian/free_surface.hpp"
 
 namespace boilcht::fluid {
 
-// ---- Phase: free surface (number density + neighbour distribution), P = 0 there ------------
-void FluidSolver::Impl::detect_free_surface() {
+std::size_t detect_free_surface(ParticleSet& ps, const FreeSurfaceInputs& in, std::span<std::uint8_t> attached) {
   const std::size_t n = ps.size();
   std::size_t count = 0;
-  const Cloud c = nd_cloud();  // at the positions of the number density
-  const double n0 = lat_nd.n0;
+  const Cloud& c = in.nd;
+  const double n0 = in.n0;
+  const double k_nd = in.k_nd;
+  const auto& asym = in.asymmetry;
+  const FluidConfig::FreeSurface& fs = in.options;
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
     bool s = false;
-    if (cfg.free_surface.detect && ps.kind[i] == Kind::fluid) {
+    if (fs.detect && ps.kind[i] == Kind::fluid) {
       const double nd = ps.number_density[i];
       // Deficient AND one-sided, or nearly isolated, or strongly one-sided.
-      s = (nd < cfg.free_surface.beta * n0 && asym[i] > cfg.free_surface.asymmetry_min) ||
-          nd < cfg.free_surface.beta_isolated * n0 || asym[i] > cfg.free_surface.asymmetry;
+      s = (nd < fs.beta * n0 && asym[i] > fs.asymmetry_min) ||
+          nd < fs.beta_isolated * n0 || asym[i] > fs.asymmetry;
     }
     ps.free_surface[i] = s ? 1 : 0;
     count += s ? 1 : 0;
@@ -33,9 +34,9 @@ void FluidSolver::Impl::detect_free_surface() {
       });
       attached[i] = a ? 1 : 0;
     }
-    if (!cfg.free_surface.detect || ps.kind[i] != Kind::wall) continue;
-    bool s = ps.number_density[i] < cfg.free_surface.beta * n0;
-    if (cfg.pressure.wall_pressure == WallPressure::neumann) {
+    if (!fs.detect || ps.kind[i] != Kind::wall) continue;
+    bool s = ps.number_density[i] < fs.beta * n0;
+    if (in.walls == WallPressure::neumann) {
       // P = 0 also on a wall particle that no liquid below the surface touches: dry, or touched
       // only by free-surface particles (a splash particle sliding along a dry wall made it
       // "wet", and its solve with hydrostatic ghosts gave P ≈ −400 Pa that sucked the particle
@@ -49,7 +50,7 @@ void FluidSolver::Impl::detect_free_surface() {
     ps.free_surface[i] = s ? 1 : 0;
     count += s ? 1 : 0;
   }
-  stats.free_surface_particles = count;
+  return count;
 }
 
 }  // namespace boilcht::fluid
