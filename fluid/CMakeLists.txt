@@ -20,13 +20,13 @@ add_library(boilcht_fluid
   src/interface/interface_particles.cpp
   src/interface/capillary_jump.cpp
   src/interface/surface_tension.cpp
-  src/ale/ale_phases.cpp
   src/ale/reconfiguration.cpp
   src/ale/convection_phase.cpp
   src/ale/mafl_convection.cpp
   src/ale/point_population.cpp
   src/config_limits.cpp
   src/fluid_solver.cpp
+  src/ale_phases.cpp
   src/neighbour_update.cpp
   src/state_check.cpp
   src/time_step_limits.cpp)

@@ -66,7 +66,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
 void FluidSolver::Impl::size_work_arrays() {
   const std::size_t n = ps.size();
   for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                  &asym, &source_density, &jump_curvature, &stress_x, &stress_y})
+                  &asym, &source_density, &jump_curvature})
     a->assign(n, 0.0);
   wall_heat.resize(n, 0.0);
   attached.assign(n, 0);
@@ -123,6 +123,14 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   stats.pressure_residual = s.residual;
   stats.t_assembly += s.t_assembly;
   stats.t_solve += s.t_solve;
+}
+
+void FluidSolver::Impl::predict(double dt) {
+  const double t0 = now();
+  const Cloud c_lap = cloud(lap_pairs), c_nd = cloud(nd_pairs);  // r^n, as the number density
+  const PredictionInputs in{c_lap, k_lap, norm, c_nd, k_nd, full_stress, free_slip_side, gx(), gy()};
+  prediction.step(ps, in, dt, u_star, v_star, x0, y0);
+  stats.t_operators += now() - t0;
 }
 
 void FluidSolver::Impl::detect_free_surface() {

@@ -24,6 +24,7 @@
 #include "lagrangian/free_surface.hpp"
 #include "lagrangian/pressure_correction.hpp"
 #include "lagrangian/pressure_equation.hpp"
+#include "lagrangian/viscous_prediction.hpp"
 #include "lagrangian/pressure_poisson.hpp"
 #include "particles/kernel.hpp"
 #include "particles/neighbour_search.hpp"
@@ -66,7 +67,6 @@ struct FluidSolver::Impl {
   std::vector<double> x0, y0, u_star, v_star, asym;
   std::vector<double> source_density;  // n*_i at r_e = re_source_density (the γ source's)
   std::vector<double> wall_heat, jump_curvature;
-  std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
   // Fluid particle off the free surface or next to one that is: part of a liquid body, not a
   // splash (detect_free_surface).
   std::vector<std::uint8_t> attached;
@@ -76,6 +76,7 @@ struct FluidSolver::Impl {
   std::vector<double> built_x, built_y;  // positions of the last neighbour build
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
+  ViscousPrediction prediction;
   Conduction conduction;
   Collisions collisions;
   PressureEquation pressure_equation{cfg.pressure};
@@ -123,8 +124,7 @@ struct FluidSolver::Impl {
   void capillary_curvature();
   // lagrangian/conduction.hpp, a phase of its own (the call in fluid_solver.cpp times it)
   void conduct_heat(double dt);
-  // viscous_prediction.cpp
-  void interface_viscous_stress();
+  // lagrangian/viscous_prediction.hpp, a phase of its own (the call in fluid_solver.cpp)
   void predict(double dt);
   // lagrangian/pressure_equation.hpp, a phase of its own (the call in fluid_solver.cpp)
   void solve_pressure(double dt);

@@ -1,9 +1,15 @@
-// FluidSolver, viscosity and gravity prediction: u*, r*.
+// The prediction phase (lagrangian/viscous_prediction.hpp): u*, r*.
+#include "lagrangian/viscous_prediction.hpp"
+
 #include <cmath>
 
-#include "fluid_solver_impl.hpp"
+#include "particles/wall_mirror.hpp"
 
 namespace boilcht::fluid {
+
+namespace {
+double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+}  // namespace
 
 // Viscous stress of two phases: ∇·[μ(∇u + ∇uᵀ)] = ∇·(μ∇u) + (∇u)ᵀ·∇μ + μ∇(∇·u), and the last
 // term vanishes for an incompressible flow. The Laplacian of the predictor is the first term only;
@@ -14,10 +20,13 @@ namespace boilcht::fluid {
 // and the rise velocity at t = 0.92 is 0.255 against 0.237 with it (TP2D 0.2417).
 // Gradients by the corrected operator over fluid neighbours (Khayyer & Gotoh 2011), ∇μ non-zero
 // on interface particles only (same radius as the interface flag).
-void FluidSolver::Impl::interface_viscous_stress() {
-  const Cloud c = cloud(nd_pairs);  // r^n, as the number density
+void ViscousPrediction::interface_stress(const ParticleSet& ps, const PredictionInputs& in) {
+  const Cloud& c = in.nd;
+  const double k_nd = in.k_nd;
   const std::size_t n = ps.size();
-  auto fluid_only = [&](std::size_t j) { return !is_solid(j); };
+  auto& stress_x = stress_x_;
+  auto& stress_y = stress_y_;
+  auto fluid_only = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     stress_x[i] = stress_y[i] = 0.0;
@@ -50,13 +59,21 @@ void FluidSolver::Impl::interface_viscous_stress() {
 }
 
 // ---- Phase: explicit predictor u* = u + Δt[(1/ρ)(⟨∇·(μ∇u)⟩ + (∇u)ᵀ·∇μ) + g], r* = r + Δt u* --
-void FluidSolver::Impl::predict(double dt) {
-  const double t0 = now();
-  if (full_stress) interface_viscous_stress();
-  const Cloud c = cloud(lap_pairs);  // r^n, as the number density
+void ViscousPrediction::step(ParticleSet& ps, const PredictionInputs& in, double dt, std::span<double> u_star,
+                             std::span<double> v_star, std::span<double> x0, std::span<double> y0) {
   const std::size_t n = ps.size();
+  stress_x_.assign(n, 0.0);
+  stress_y_.assign(n, 0.0);
+  if (in.full_stress) interface_stress(ps, in);
+  const auto& stress_x = stress_x_;
+  const auto& stress_y = stress_y_;
+  const Cloud& c = in.lap;
+  const double k_lap = in.k_lap;
+  const auto& norm = in.norm;
+  const Periodicity& periodicity = c.periodicity;
+  auto is_solid = [&](std::size_t j) { return ps.kind[j] != Kind::fluid; };
   auto include = [&](std::size_t j) {
-    return !is_solid(j) || !free_slip_side[static_cast<std::size_t>(ps.side[j])];
+    return !is_solid(j) || !in.free_slip[static_cast<std::size_t>(ps.side[j])];
   };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -73,7 +90,7 @@ void FluidSolver::Impl::predict(double dt) {
       const std::size_t j = p.j;
       double uj = ps.u[j], vj = ps.v[j];
       if (is_solid(j)) {
-        const double m = mirror_ratio(i, j);
+        const double m = wall_mirror_ratio(ps, periodicity, i, j);
         uj = ps.wall_u[j] - m * (ui - ps.wall_u[j]);
         vj = ps.wall_v[j] - m * (vi - ps.wall_v[j]);
       }
@@ -85,8 +102,8 @@ void FluidSolver::Impl::predict(double dt) {
       lu += coef * (uj - ui);
       lv += coef * (vj - vi);
     });
-    u_star[i] = ui + dt * ((lu + stress_x[i]) / ps.density[i] + gx());
-    v_star[i] = vi + dt * ((lv + stress_y[i]) / ps.density[i] + gy());
+    u_star[i] = ui + dt * ((lu + stress_x[i]) / ps.density[i] + in.gx);
+    v_star[i] = vi + dt * ((lv + stress_y[i]) / ps.density[i] + in.gy);
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
@@ -94,7 +111,6 @@ void FluidSolver::Impl::predict(double dt) {
       ps.x[i] = periodicity.wrap(x0[i] + dt * u_star[i]);
       ps.y[i] = y0[i] + dt * v_star[i];
     }
-  stats.t_operators += now() - t0;
 }
 
 }  // namespace boilcht::fluid

@@ -1,5 +1,5 @@
-// FluidSolver, the MAFL phases of the ALE and Eulerian motions: mirrored wall velocity,
-// re-configuration and convection (phases R and C), point population.
+// FluidSolver, the MAFL phases of the ALE and Eulerian motions in the solver's step (they call
+// ale/): mirrored wall velocity, re-configuration and convection (phases R and C), point population.
 #include "fluid_solver_impl.hpp"
 
 namespace boilcht::fluid {
