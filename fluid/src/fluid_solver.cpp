@@ -125,6 +125,15 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   stats.t_solve += s.t_solve;
 }
 
+void FluidSolver::Impl::capillary_curvature() {
+  if (!two_phase || cfg.surface_tension_N_m <= 0.0) return;
+  const double t0 = now();
+  const Cloud c = cloud();
+  const CurvatureInputs in{c, k_nd, k_lap, cfg.contact_angle_deg, surface_tension_options};
+  curvature.step(ps, in, jump_curvature, jump_phase);
+  stats.t_operators += now() - t0;
+}
+
 void FluidSolver::Impl::predict(double dt) {
   const double t0 = now();
   const Cloud c_lap = cloud(lap_pairs), c_nd = cloud(nd_pairs);  // r^n, as the number density

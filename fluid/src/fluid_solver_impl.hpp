@@ -59,7 +59,6 @@ struct FluidSolver::Impl {
   bool two_phase = false;     // vapour particles present (find_phases): interface, surface tension
   std::array<bool, 5> free_slip_side{};  // by Side: the wall is left out of the viscous sum
   bool full_stress = false;   // ViscousStress::full and two phases present
-  InterfaceGeometry interface_geometry_;
   SurfaceTensionOptions surface_tension_options;
 
   // Work arrays (length N).
@@ -77,6 +76,7 @@ struct FluidSolver::Impl {
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
   ViscousPrediction prediction;
+  CapillaryCurvature curvature;
   Conduction conduction;
   Collisions collisions;
   PressureEquation pressure_equation{cfg.pressure};
@@ -120,7 +120,7 @@ struct FluidSolver::Impl {
   void detect_free_surface();
   // interface/interface_particles.hpp, a phase of its own (the call in fluid_solver.cpp)
   void detect_interface();
-  // capillary_jump.cpp
+  // interface/capillary_jump.hpp, a phase of its own (the call in fluid_solver.cpp)
   void capillary_curvature();
   // lagrangian/conduction.hpp, a phase of its own (the call in fluid_solver.cpp times it)
   void conduct_heat(double dt);

@@ -1,9 +1,9 @@
-// FluidSolver, surface tension as a pressure jump: the curvature κ of the capillary jump, and
+// The curvature phase (interface/capillary_jump.hpp): the curvature κ of the capillary jump, and
 // the phase on either side of it.
+#include "interface/capillary_jump.hpp"
+
 #include <cmath>
 #include <numbers>
-
-#include "fluid_solver_impl.hpp"
 
 namespace boilcht::fluid {
 
@@ -21,18 +21,18 @@ namespace boilcht::fluid {
 //      because pressure-equation pairs reach 3.1 Δr across the interface.
 //      With a contact angle the normals near walls obey the wall-adhesion condition first
 //      (surface_tension.hpp, WallAdhesion), so κ carries the wall's pull on the contact line.
-void FluidSolver::Impl::capillary_curvature() {
-  if (!two_phase || cfg.surface_tension_N_m <= 0.0) return;
-  const double t0 = now();
-  const Cloud c = cloud();
+void CapillaryCurvature::step(ParticleSet& ps, const CurvatureInputs& in, std::span<double> jump_curvature,
+                              std::span<Phase> jump_phase) {
+  const Cloud& c = in.pairs;
+  const double k_nd = in.k_nd, k_lap = in.k_lap;
   const std::size_t n = ps.size();
-  InterfaceGeometry& g = interface_geometry_;
-  if (cfg.contact_angle_deg > 0.0) {
-    const WallAdhesion adhesion{cfg.contact_angle_deg * std::numbers::pi / 180.0, ps.wall_normal_x,
+  InterfaceGeometry& g = geometry_;
+  if (in.contact_angle_deg > 0.0) {
+    const WallAdhesion adhesion{in.contact_angle_deg * std::numbers::pi / 180.0, ps.wall_normal_x,
                                 ps.wall_normal_y, ps.wall_depth};
-    interface_geometry(c, k_nd, ps.phase, ps.kind, surface_tension_options, adhesion, g);
+    interface_geometry(c, k_nd, ps.phase, ps.kind, in.options, adhesion, g);
   } else {
-    interface_geometry(c, k_nd, ps.phase, ps.kind, surface_tension_options, g);
+    interface_geometry(c, k_nd, ps.phase, ps.kind, in.options, g);
   }
   auto on_band = [&](std::size_t j) { return g.band[j] != 0; };
 #pragma omp parallel for schedule(static)
@@ -68,7 +68,6 @@ void FluidSolver::Impl::capillary_curvature() {
     });
     jump_phase[i] = liquid >= 0.5 * all ? Phase::liquid : Phase::vapour;
   }
-  stats.t_operators += now() - t0;
 }
 
 }  // namespace boilcht::fluid

@@ -11,6 +11,8 @@
 #include <span>
 
 #include "boilcht/fluid/particles.hpp"
+#include "interface/surface_tension.hpp"
+#include "particles/operators.hpp"
 
 namespace boilcht::fluid {
 
@@ -27,6 +29,25 @@ struct CapillaryJump {
     const double kappa = ki != 0.0 && kj != 0.0 ? 0.5 * (ki + kj) : ki + kj;
     return surface_tension_N_m * kappa * (phase[j] == Phase::liquid ? 1.0 : -1.0);
   }
+};
+
+struct CurvatureInputs {
+  const Cloud& pairs;           // every neighbour pair at r^n
+  double k_nd, k_lap;           // the number density's and the Laplacians' radius ratios
+  double contact_angle_deg;     // 0: no wall adhesion
+  const SurfaceTensionOptions& options;
+};
+
+// The curvature phase (capillary_jump.cpp): κ of the interface band in ps.curvature; the κ each
+// particle carries into the jump (the |∇C|-weighted band average off the band, for pressure pairs
+// that reach 3.1 Δr across the interface); the phase on either side of the jump (a wall
+// particle's: that of the fluid over it).
+class CapillaryCurvature {
+ public:
+  void step(ParticleSet& ps, const CurvatureInputs& in, std::span<double> jump_curvature, std::span<Phase> jump_phase);
+
+ private:
+  InterfaceGeometry geometry_;
 };
 
 }  // namespace boilcht::fluid
