@@ -125,6 +125,15 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   stats.t_solve += s.t_solve;
 }
 
+void FluidSolver::Impl::compute_number_density(bool nd_read) {
+  const double t0 = now();
+  const Cloud c = cloud();
+  const NumberDensityInputs in{c, neighbours, k_nd, k_lap, k_src, source_kernel, lat_nd, lat_lap, cfg.laplacian_normalisation};
+  NumberDensityFields out{nd_pairs, lap_pairs, nd_weight, source_density, asym, n_lap, lam, norm, heat_norm};
+  nd_weights_valid = boilcht::fluid::compute_number_density(ps, in, out, nd_read);
+  stats.t_operators += now() - t0;
+}
+
 void FluidSolver::Impl::capillary_curvature() {
   if (!two_phase || cfg.surface_tension_N_m <= 0.0) return;
   const double t0 = now();

@@ -28,6 +28,7 @@
 #include "lagrangian/pressure_poisson.hpp"
 #include "particles/kernel.hpp"
 #include "particles/neighbour_search.hpp"
+#include "particles/number_density.hpp"
 #include "particles/operators.hpp"
 #include "particles/setup.hpp"
 #include "particles/wall_mirror.hpp"
@@ -114,7 +115,7 @@ struct FluidSolver::Impl {
   // neighbour_update.cpp
   void search();
   void refresh_neighbours_if_needed(double dt);
-  // number_density.cpp
+  // particles/number_density.hpp, a phase of its own (the call in fluid_solver.cpp)
   void compute_number_density(bool nd_read = true);
   // lagrangian/free_surface.hpp, a phase of its own (the call in fluid_solver.cpp)
   void detect_free_surface();

@@ -1,8 +1,8 @@
-// FluidSolver, number density (eq. 7), λ (eq. 10) and the Laplacian normalisation of each particle,
-// and the pairs within either radius (nd_pairs, lap_pairs) for the phases at the same positions.
-#include <type_traits>
+// The number-density phase (particles/number_density.hpp).
+#include "particles/number_density.hpp"
 
-#include "fluid_solver_impl.hpp"
+#include <cmath>
+#include <type_traits>
 
 namespace boilcht::fluid {
 
@@ -72,42 +72,43 @@ void sum_pairs(const Cloud& c, std::span<const std::int32_t> list, std::size_t i
 // pressure), never between the step's call at r^n (nd_read = false) and that one, which
 // overwrites them; the Laplacian's n and λ only by the "local" normalisation. The pair lists are
 // always made.
-void FluidSolver::Impl::compute_number_density(bool nd_read) {
-  const double t0 = now();
-  const Cloud c = cloud();
+bool compute_number_density(ParticleSet& ps, const NumberDensityInputs& in, NumberDensityFields& out, bool nd_read) {
+  const Cloud& c = in.all;
+  const NeighbourList& neighbours = in.neighbours;
+  const double k_nd = in.k_nd, k_lap = in.k_lap, k_src = in.k_src;
+  const Kernel& source_kernel = in.source_kernel;
   const std::size_t n = ps.size();
-  const bool local = cfg.laplacian_normalisation == LaplacianNormalisation::local;
+  const bool local = in.normalisation == LaplacianNormalisation::local;
   const bool nd_sums = nd_read, lap_sums = local;  // what this call must sum
-  nd_pairs.start_subset(neighbours);
-  lap_pairs.start_subset(neighbours);
-  if (nd_sums) nd_weight.resize(nd_pairs.storage_size());
-  nd_weights_valid = nd_sums;
-  const bool src_same = k_src == k_nd && source_kernel.type() == kernel.type();
+  out.nd_pairs.start_subset(neighbours);
+  out.lap_pairs.start_subset(neighbours);
+  if (nd_sums) out.nd_weight.resize(out.nd_pairs.storage_size());
+  const bool src_same = k_src == k_nd && source_kernel.type() == c.kernel.type();
   const auto pass = [&](auto periodic, auto nd_summed, auto lap_summed) {
     constexpr bool P = decltype(periodic)::value, N = decltype(nd_summed)::value, L = decltype(lap_summed)::value;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       PairSums s;
-      sum_pairs<P, N, L>(c, neighbours.of(i), i, k_nd, k_lap, k_src, source_kernel, src_same, nd_pairs.slot(i),
-                         lap_pairs.slot(i),
-                         N ? nd_weight.data() + nd_pairs.first(i) : nullptr, s);
-      nd_pairs.set_length(i, s.len_nd);
-      lap_pairs.set_length(i, s.len_lap);
+      sum_pairs<P, N, L>(c, neighbours.of(i), i, k_nd, k_lap, k_src, source_kernel, src_same, out.nd_pairs.slot(i),
+                         out.lap_pairs.slot(i),
+                         N ? out.nd_weight.data() + out.nd_pairs.first(i) : nullptr, s);
+      out.nd_pairs.set_length(i, s.len_nd);
+      out.lap_pairs.set_length(i, s.len_lap);
       if (N) {
         ps.number_density[i] = s.nd;
-        source_density[i] = s.src;
-        asym[i] = std::sqrt(s.ax * s.ax + s.ay * s.ay) / (lat_nd.n0 * ps.spacing[i]);
+        out.source_density[i] = s.src;
+        out.asym[i] = std::sqrt(s.ax * s.ax + s.ay * s.ay) / (in.lat_nd.n0 * ps.spacing[i]);
       }
       if (L) {
-        n_lap[i] = s.nl;
-        lam[i] = s.nl > 0.0 ? s.num / s.nl : 0.0;
+        out.n_lap[i] = s.nl;
+        out.lam[i] = s.nl > 0.0 ? s.num / s.nl : 0.0;
       }
       const double dr2 = ps.spacing[i] * ps.spacing[i];
-      if (local && ps.kind[i] != Kind::dummy && s.nl > 0.0 && lam[i] > 0.0)
-        norm[i] = 2.0 * kDim / (lam[i] * s.nl);
+      if (local && ps.kind[i] != Kind::dummy && s.nl > 0.0 && out.lam[i] > 0.0)
+        out.norm[i] = 2.0 * kDim / (out.lam[i] * s.nl);
       else
-        norm[i] = 2.0 * kDim / (lat_lap.lambda0 * dr2 * lat_lap.n0);
-      heat_norm[i] = norm[i] * dr2;  // volume-weighted: pair heat flows stay antisymmetric
+        out.norm[i] = 2.0 * kDim / (in.lat_lap.lambda0 * dr2 * in.lat_lap.n0);
+      out.heat_norm[i] = out.norm[i] * dr2;  // volume-weighted: pair heat flows stay antisymmetric
     }
   };
   const auto with_sums = [&](auto periodic) {
@@ -118,7 +119,7 @@ void FluidSolver::Impl::compute_number_density(bool nd_read) {
   };
   if (c.periodicity.periodic_x) with_sums(std::true_type{});
   else with_sums(std::false_type{});
-  stats.t_operators += now() - t0;
+  return nd_sums;
 }
 
 }  // namespace boilcht::fluid
