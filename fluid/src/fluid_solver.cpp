@@ -66,7 +66,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
 void FluidSolver::Impl::size_work_arrays() {
   const std::size_t n = ps.size();
   for (auto* a : {&search_radius, &n_lap, &lam, &norm, &heat_norm, &x0, &y0, &u_star, &v_star,
-                  &asym, &source_density, &jump_curvature, &stress_x, &stress_y})
+                  &asym, &source_density, &jump_curvature})
     a->assign(n, 0.0);
   wall_heat.resize(n, 0.0);
   attached.assign(n, 0);
@@ -123,6 +123,38 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   stats.pressure_residual = s.residual;
   stats.t_assembly += s.t_assembly;
   stats.t_solve += s.t_solve;
+}
+
+void FluidSolver::Impl::compute_number_density(bool nd_read) {
+  const double t0 = now();
+  const Cloud c = cloud();
+  const NumberDensityInputs in{c, neighbours, k_nd, k_lap, k_src, source_kernel, lat_nd, lat_lap, cfg.laplacian_normalisation};
+  NumberDensityFields out{nd_pairs, lap_pairs, nd_weight, source_density, asym, n_lap, lam, norm, heat_norm};
+  nd_weights_valid = boilcht::fluid::compute_number_density(ps, in, out, nd_read);
+  stats.t_operators += now() - t0;
+}
+
+void FluidSolver::Impl::capillary_curvature() {
+  if (!two_phase || cfg.surface_tension_N_m <= 0.0) return;
+  const double t0 = now();
+  const Cloud c = cloud();
+  const CurvatureInputs in{c, k_nd, k_lap, cfg.contact_angle_deg, surface_tension_options};
+  curvature.step(ps, in, jump_curvature, jump_phase);
+  stats.t_operators += now() - t0;
+}
+
+void FluidSolver::Impl::predict(double dt) {
+  const double t0 = now();
+  const Cloud c_lap = cloud(lap_pairs), c_nd = cloud(nd_pairs);  // r^n, as the number density
+  const PredictionInputs in{c_lap, k_lap, norm, c_nd, k_nd, full_stress, free_slip_side, gx(), gy()};
+  prediction.step(ps, in, dt, u_star, v_star, x0, y0);
+  stats.t_operators += now() - t0;
+}
+
+void FluidSolver::Impl::detect_free_surface() {
+  const Cloud c = nd_cloud();  // at the positions of the number density
+  const FreeSurfaceInputs in{c, k_nd, lat_nd.n0, asym, cfg.pressure.wall_pressure, cfg.free_surface};
+  stats.free_surface_particles = boilcht::fluid::detect_free_surface(ps, in, attached);
 }
 
 void FluidSolver::Impl::detect_interface() {

@@ -21,11 +21,14 @@
 #include "interface/interface_particles.hpp"
 #include "lagrangian/collisions.hpp"
 #include "lagrangian/conduction.hpp"
+#include "lagrangian/free_surface.hpp"
 #include "lagrangian/pressure_correction.hpp"
 #include "lagrangian/pressure_equation.hpp"
+#include "lagrangian/viscous_prediction.hpp"
 #include "lagrangian/pressure_poisson.hpp"
 #include "particles/kernel.hpp"
 #include "particles/neighbour_search.hpp"
+#include "particles/number_density.hpp"
 #include "particles/operators.hpp"
 #include "particles/setup.hpp"
 #include "particles/wall_mirror.hpp"
@@ -57,7 +60,6 @@ struct FluidSolver::Impl {
   bool two_phase = false;     // vapour particles present (find_phases): interface, surface tension
   std::array<bool, 5> free_slip_side{};  // by Side: the wall is left out of the viscous sum
   bool full_stress = false;   // ViscousStress::full and two phases present
-  InterfaceGeometry interface_geometry_;
   SurfaceTensionOptions surface_tension_options;
 
   // Work arrays (length N).
@@ -65,7 +67,6 @@ struct FluidSolver::Impl {
   std::vector<double> x0, y0, u_star, v_star, asym;
   std::vector<double> source_density;  // n*_i at r_e = re_source_density (the γ source's)
   std::vector<double> wall_heat, jump_curvature;
-  std::vector<double> stress_x, stress_y;  // (∇u)ᵀ·∇μ of the viscous term (two phases), N/m³
   // Fluid particle off the free surface or next to one that is: part of a liquid body, not a
   // splash (detect_free_surface).
   std::vector<std::uint8_t> attached;
@@ -75,6 +76,8 @@ struct FluidSolver::Impl {
   std::vector<double> built_x, built_y;  // positions of the last neighbour build
   AleMotion ale{cfg};  // phases R and C (motion "eulerian" / "ale")
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
+  ViscousPrediction prediction;
+  CapillaryCurvature curvature;
   Conduction conduction;
   Collisions collisions;
   PressureEquation pressure_equation{cfg.pressure};
@@ -112,18 +115,17 @@ struct FluidSolver::Impl {
   // neighbour_update.cpp
   void search();
   void refresh_neighbours_if_needed(double dt);
-  // number_density.cpp
+  // particles/number_density.hpp, a phase of its own (the call in fluid_solver.cpp)
   void compute_number_density(bool nd_read = true);
-  // free_surface.cpp
+  // lagrangian/free_surface.hpp, a phase of its own (the call in fluid_solver.cpp)
   void detect_free_surface();
   // interface/interface_particles.hpp, a phase of its own (the call in fluid_solver.cpp)
   void detect_interface();
-  // capillary_jump.cpp
+  // interface/capillary_jump.hpp, a phase of its own (the call in fluid_solver.cpp)
   void capillary_curvature();
   // lagrangian/conduction.hpp, a phase of its own (the call in fluid_solver.cpp times it)
   void conduct_heat(double dt);
-  // viscous_prediction.cpp
-  void interface_viscous_stress();
+  // lagrangian/viscous_prediction.hpp, a phase of its own (the call in fluid_solver.cpp)
   void predict(double dt);
   // lagrangian/pressure_equation.hpp, a phase of its own (the call in fluid_solver.cpp)
   void solve_pressure(double dt);
