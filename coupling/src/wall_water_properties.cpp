@@ -1,29 +1,11 @@
 #include "wall_water_properties.hpp"
 
 #include <algorithm>
-#include <array>
-#include <utility>
 
 namespace boilcht::coupling {
 namespace {
 
 using fluid::PhaseProperties;
-
-// liquid_water_1atm.csv: T_K, beta (1/K).
-constexpr std::array<std::pair<double, double>, 12> kExpansion = {{
-    {280.0, 4.410764608974279e-05},
-    {290.0, 0.00017220910098234184},
-    {293.15, 0.0002066101430354132},
-    {298.15, 0.00025691120533179586},
-    {300.15, 0.00027576672920583904},
-    {310.0, 0.00036030516970099967},
-    {320.0, 0.00043542136893419994},
-    {330.0, 0.0005030249096155224},
-    {340.0, 0.0005653006266164927},
-    {350.0, 0.000623810187092219},
-    {360.0, 0.0006797488300840583},
-    {370.0, 0.0007340884046173889},
-}};
 
 // Central differences of the module's piecewise (log-)linear tables: their slope inside a row
 // interval (the average of the two at a row).
@@ -40,15 +22,7 @@ double held_liquid_T(double T) {
   return std::clamp(T, r.min_K, r.max_K);
 }
 
-double expansion(double T) {
-  const double Tc = held_liquid_T(T);
-  const auto above = std::upper_bound(kExpansion.begin(), kExpansion.end(), Tc,
-                                      [](double t, const auto& r) { return t < r.first; });
-  if (above == kExpansion.end()) return kExpansion.back().second;
-  const auto& [t0, b0] = *(above - 1);
-  const auto& [t1, b1] = *above;
-  return b0 + (Tc - t0) / (t1 - t0) * (b1 - b0);
-}
+double expansion(double T) { return fluid::water::liquid_expansion_at(held_liquid_T(T)); }
 
 PhaseProperties liquid_held(double T) { return fluid::water::liquid_at(held_liquid_T(T)); }
 

@@ -1,8 +1,7 @@
 // Internal: water's properties where the boiling curve evaluates them, with their slopes d/dT
 // (for the exact dq/dT_w), from boilcht::fluid::water, the one source of water properties:
 //  - liquid, held at the ends of its 280–370 K table (a film temperature above 370 K reads the
-//    370 K row), and its thermal expansion β, the one property that module does not carry
-//    (β column of shared/reference/liquid_water_1atm.csv, IAPWS-95), held likewise;
+//    370 K row), and its thermal expansion β, held likewise;
 //  - steam, extrapolated above its 800 K row along the last interval, the density as an ideal
 //    gas (ρ T constant: ρ_ideal/ρ_table = 0.9993 at 800 K), for film temperatures of walls far
 //    above 1200 K.

@@ -52,7 +52,10 @@ void expect_row(const PhaseProperties& p, const std::map<std::string, std::strin
 }  // namespace
 
 TEST(WaterProperties, TablesReproduceTheIapwsRowsAtTheirTemperatures) {
-  for (const auto& r : read_csv("liquid_water_1atm.csv")) expect_row(water::liquid_at(num(r, "T_K")), r, 1e-14);
+  for (const auto& r : read_csv("liquid_water_1atm.csv")) {
+    expect_row(water::liquid_at(num(r, "T_K")), r, 1e-14);
+    EXPECT_NEAR(water::liquid_expansion_at(num(r, "T_K")) / num(r, "beta"), 1.0, 1e-14);
+  }
   for (const auto& r : read_csv("steam_1atm_superheated.csv")) expect_row(water::steam_at(num(r, "T_K")), r, 1e-14);
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace boilcht::fluid::water {
 
@@ -80,6 +81,22 @@ constexpr std::array kSteam = {
     Row{790.0, 0.27809912876104026, 2145.956108972776, 0.06866622676172558, 2.9250408763356628e-05},
     Row{800.0, 0.2746133786932764, 2152.742249116845, 0.0699086518947033, 2.9657071025604866e-05},
 };
+// Thermal expansion β, 1/K, of the compressed liquid's rows (liquid_water_1atm.csv, β column).
+constexpr std::array<std::pair<double, double>, 12> kExpansion = {{
+    {280.0, 4.410764608974279e-05},
+    {290.0, 0.00017220910098234184},
+    {293.15, 0.0002066101430354132},
+    {298.15, 0.00025691120533179586},
+    {300.15, 0.00027576672920583904},
+    {310.0, 0.00036030516970099967},
+    {320.0, 0.00043542136893419994},
+    {330.0, 0.0005030249096155224},
+    {340.0, 0.0005653006266164927},
+    {350.0, 0.000623810187092219},
+    {360.0, 0.0006797488300840583},
+    {370.0, 0.0007340884046173889},
+}};
+
 template <std::size_t N>
 PhaseProperties interpolate(const std::array<Row, N>& table, double t, double sound_speed, const char* what) {
   if (!(t >= table.front().T_K && t <= table.back().T_K))
@@ -103,6 +120,18 @@ PhaseProperties interpolate(const std::array<Row, N>& table, double t, double so
 
 PhaseProperties liquid_at(double temperature_K) {
   return interpolate(kLiquid, temperature_K, kLiquidSoundSpeed_m_s, "the liquid");
+}
+
+double liquid_expansion_at(double t) {
+  if (!(t >= kExpansion.front().first && t <= kExpansion.back().first))
+    throw std::out_of_range("the liquid's expansion table of water at 1 atm covers 280–370 K, not " +
+                            std::to_string(t) + " K");
+  const auto above = std::upper_bound(kExpansion.begin(), kExpansion.end(), t,
+                                      [](double v, const auto& r) { return v < r.first; });
+  if (above == kExpansion.end()) return kExpansion.back().second;
+  const auto& [t0, b0] = *(above - 1);
+  const auto& [t1, b1] = *above;
+  return b0 + (t - t0) / (t1 - t0) * (b1 - b0);
 }
 
 PhaseProperties steam_at(double temperature_K) {

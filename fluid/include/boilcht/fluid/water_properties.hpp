@@ -48,6 +48,9 @@ inline constexpr Saturation kSaturation1atm{
 // Liquid water at 1 atm and T (linear interpolation of the table; throws std::out_of_range
 // outside 280–370 K). Exact at the table's temperatures (293.15 K is one).
 PhaseProperties liquid_at(double temperature_K);
+// Thermal expansion coefficient β of liquid water at 1 atm and T, 1/K (linear interpolation of the
+// same table's β column; std::out_of_range outside 280–370 K): natural convection's buoyancy.
+double liquid_expansion_at(double temperature_K);
 // Superheated steam at 1 atm and T (linear interpolation; std::out_of_range outside 373.15–800 K).
 PhaseProperties steam_at(double temperature_K);
 
