@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -32,6 +31,7 @@
 #include "particles/operators.hpp"
 #include "particles/setup.hpp"
 #include "particles/wall_mirror.hpp"
+#include "wall_clock.hpp"
 
 namespace boilcht::fluid {
 
@@ -92,10 +92,7 @@ struct FluidSolver::Impl {
   void step(double dt);
   void use_own_threads() const;
 
-  static double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-  }
-  static double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+  static double now() { return wall_clock_s(); }
   Cloud cloud(const NeighbourList& l) const { return Cloud{ps.x, ps.y, ps.spacing, &l, periodicity, kernel}; }
   Cloud cloud() const { return cloud(neighbours); }
   // nd_pairs with their stored weights where valid.
@@ -107,7 +104,6 @@ struct FluidSolver::Impl {
     }
     return c;
   }
-  bool is_solid(std::size_t j) const { return ps.kind[j] != Kind::fluid; }
   double gx() const { return cfg.gravity_x_m_s2; }
   double gy() const { return cfg.gravity_y_m_s2; }
 

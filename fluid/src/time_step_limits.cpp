@@ -47,7 +47,7 @@ double FluidSolver::Impl::max_dt() const {
   // (Hysing case 2: 0.198 against 0.1; case 1: 0.0182 against 0.01), and the run blew up at
   // t = 0.025 on the phases' own limit (case 2, 40 per unit).
   if (two_phase)
-    nu = std::max(nu, harmonic(cfg.liquid.viscosity_Pa_s, cfg.vapour.viscosity_Pa_s) /
+    nu = std::max(nu, harmonic_mean(cfg.liquid.viscosity_Pa_s, cfg.vapour.viscosity_Pa_s) /
                           std::min(cfg.liquid.density_kg_m3, cfg.vapour.density_kg_m3));
   double dt = std::min(cfg.time_step.max_s, capillary_limit());
   if (umax > 0.0) dt = std::min(dt, cfg.time_step.courant * drmin / umax);

@@ -7,16 +7,12 @@ namespace boilcht::fluid {
 
 namespace {
 
-double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
-
 bool conducts(const ParticleSet& ps, std::size_t j) {
   return ps.kind[j] == Kind::fluid || ps.wall_thermal[j] == WallThermal::temperature;
 }
 
 // Heat rate from j into fluid particle i, W/m. The mirror stands for the fluid's own
-// continuation, so a solid takes the fluid particle's conductivity (with the liquid's at the
-// walls, steady conduction across a vapour film read 1.257 / 1.114 / 1.054 times k_v ΔT/H at
-// 4 / 8 / 16 Δr: test_wall_conduction).
+// continuation, so a solid takes the fluid particle's conductivity (test_wall_conduction).
 double pair_heat_rate(const ParticleSet& ps, const Periodicity& per, std::span<const double> heat_norm,
                       std::size_t i, std::size_t j, double w) {
   const double ti = ps.temperature[i];
@@ -27,7 +23,7 @@ double pair_heat_rate(const ParticleSet& ps, const Periodicity& per, std::span<c
     tj -= wall_mirror_ratio(ps, per, i, j) * (ti - tj);
     kj = ki;
   }
-  return harmonic(ki, kj) * 0.5 * (heat_norm[i] + heat_norm[j]) * (tj - ti) * w;
+  return harmonic_mean(ki, kj) * 0.5 * (heat_norm[i] + heat_norm[j]) * (tj - ti) * w;
 }
 
 // Every conducting particle at the same T (a dam break without heater): every pair term is an

@@ -3,16 +3,15 @@
 #include "lagrangian/pressure_equation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <sstream>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "wall_clock.hpp"
 
 namespace boilcht::fluid {
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // ρ_i + ρ_j of the pressure equation's coefficient 2/(ρ_i + ρ_j). A solid takes the density of
 // the fluid particle it pairs with (walls carry no phase of their own): with the liquid density
@@ -83,7 +82,7 @@ void PressureEquation::make_sources_mean_free(const ParticleSet& ps, double dt, 
 // the γ term is the lattice's, of the source kernel and radius.
 PressureSolveStats PressureEquation::solve(ParticleSet& ps, const PressureEquationInputs& in, double dt, double time_s) {
   PressureSolveStats st;
-  double t0 = now();
+  double t0 = wall_clock_s();
   // At r*, where the number density was computed: its pair lists of either radius.
   const Cloud& c_nd = in.nd;
   const Cloud& c = in.lap;
@@ -201,10 +200,10 @@ PressureSolveStats PressureEquation::solve(ParticleSet& ps, const PressureEquati
     std::copy_n(slot_val_.begin() + from, row_nnz_[static_cast<std::size_t>(r)], val + outer[r]);
   }
   if (opt_.compatibility == Compatibility::mean_free && closed) make_sources_mean_free(ps, dt, conservative);
-  st.t_assembly = now() - t0;
-  t0 = now();
+  st.t_assembly = wall_clock_s() - t0;
+  t0 = wall_clock_s();
   const LinearSolveResult res = solver_->solve(matrix_, rhs_, sol_);
-  st.t_solve = now() - t0;
+  st.t_solve = wall_clock_s() - t0;
   st.iterations = res.iterations;
   st.residual = res.relative_residual;
   if (!res.converged || !sol_.allFinite()) {

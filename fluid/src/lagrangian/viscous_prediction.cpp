@@ -7,9 +7,6 @@
 
 namespace boilcht::fluid {
 
-namespace {
-double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
-}  // namespace
 
 // Viscous stress of two phases: ∇·[μ(∇u + ∇uᵀ)] = ∇·(μ∇u) + (∇u)ᵀ·∇μ + μ∇(∇·u), and the last
 // term vanishes for an incompressible flow. The Laplacian of the predictor is the first term only;
@@ -94,11 +91,9 @@ void ViscousPrediction::step(ParticleSet& ps, const PredictionInputs& in, double
         uj = ps.wall_u[j] - m * (ui - ps.wall_u[j]);
         vj = ps.wall_v[j] - m * (vi - ps.wall_v[j]);
       }
-      // Solids carry the liquid's viscosity, so a vapour particle at a wall sees ≈ 2 μ_v. With the
-      // fluid partner's μ (as conduction takes its k) the 45° sessile bubble at ρ_l/ρ_v = 100 read
-      // 38.6° instead of 41.4° (tolerance 5°): the settled angle depends on the wall friction, the
-      // wetting bias of the adhesion model that [rest-stability] removes first.
-      const double coef = harmonic(ps.viscosity[i], ps.viscosity[j]) * 0.5 * (norm[i] + norm[j]) * p.w;
+      // Solids carry the liquid's viscosity, so a vapour particle at a wall sees ≈ 2 μ_v; the fluid
+      // partner's μ (as conduction takes its k) waits for the contact-angle fix (cases/README.md).
+      const double coef = harmonic_mean(ps.viscosity[i], ps.viscosity[j]) * 0.5 * (norm[i] + norm[j]) * p.w;
       lu += coef * (uj - ui);
       lv += coef * (vj - vi);
     });

@@ -102,6 +102,10 @@ inline void for_each_pair(const Cloud& c, double ratio, std::size_t i, Include&&
   else with_kernel(std::false_type{});
 }
 
+// Harmonic mean 2ab/(a + b) of a pair's property (conductivity, viscosity): exact within a phase,
+// the series resistance across an interface; 0 when both are 0.
+inline double harmonic_mean(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+
 inline constexpr auto all_neighbours = [](std::size_t) { return true; };
 
 inline double number_density_at(const Cloud& c, double ratio, std::size_t i) {
