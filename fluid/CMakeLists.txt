@@ -24,6 +24,8 @@ add_library(boilcht_fluid
   src/ale/convection_phase.cpp
   src/ale/mafl_convection.cpp
   src/ale/point_population.cpp
+  src/phase_change/interface_geometry.cpp
+  src/phase_change/evaporation.cpp
   src/config_limits.cpp
   src/fluid_solver.cpp
   src/ale_phases.cpp

@@ -241,6 +241,14 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
     // the liquid, strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).
     f.contact_angle_deg = t.optional_real("contact_angle_deg", range(fluid::limits::contact_angle_deg))
                               .value_or(defaults.contact_angle_deg);
+    // Evaporation and condensation at the interface (method.md §5); off unless enabled.
+    const SceneTable change = t.table("phase_change");
+    f.phase_change.enabled = change.boolean("enabled", defaults.phase_change.enabled);
+    if (f.phase_change.enabled) {
+      f.phase_change.saturation_temperature_K =
+          change.real("saturation_temperature_K", defaults.phase_change.saturation_temperature_K, Range::positive());
+      f.phase_change.latent_heat_J_kg = change.real("latent_heat_J_kg", defaults.phase_change.latent_heat_J_kg, Range::positive());
+    }
   }
   f.viscous_stress = t.choice("viscous_stress", defaults.viscous_stress);
 

@@ -44,7 +44,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   free_slip_side = free_slip_sides(cfg);
   use_own_threads();
   ps = build_particles(cfg);
-  if (ale.motion() == Motion::ale) put_solids_first();
+  if (ale.motion() == Motion::ale || cfg.phase_change.enabled) put_solids_first();
   periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
   if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly
     periodicity.length = std::round(periodicity.length / cfg.spacing_m) * cfg.spacing_m;
@@ -59,6 +59,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   compute_number_density();
   detect_free_surface();
   detect_interface();
+  initial_vapour_mass = vapour_mass();
 }
 
 // Work arrays of the particle count, and the search radii r_e,i + skin Δr_i (at construction,
@@ -104,19 +105,59 @@ void FluidSolver::Impl::find_phases() {
     vapour = ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour;
   two_phase = vapour;
   full_stress = two_phase && cfg.viscous_stress == ViscousStress::full;
+  phase_change = two_phase && evaporation.enabled();
+}
+
+void FluidSolver::Impl::find_interface_normals() {
+  if (!phase_change) return;
+  const double t0 = now();
+  interface_normals.compute(ps, cloud(lap_pairs), k_lap);
+  stats.t_operators += now() - t0;
+}
+
+void FluidSolver::Impl::evaporate(double dt) {
+  if (!phase_change) return;
+  const double t0 = now();
+  stats.evaporated_kg_m = evaporation.transfer(ps, cloud(lap_pairs), k_lap, heat_norm, interface_normals, dt, time);
+  stats.t_operators += now() - t0;
+}
+
+void FluidSolver::Impl::make_vapour_particles() {
+  if (!phase_change) return;
+  const double t0 = now();
+  if (evaporation.make_vapour_particles(ps, neighbours, periodicity, interface_normals, cfg.spacing_m)) {
+    stats.vapour_particles_made = evaporation.created();
+    stats.vapour_particles_condensed = evaporation.removed();
+    remap(wall_heat, evaporation.origin());  // solids first: their entries keep their index
+    if (ale.motion() != Motion::lagrangian) ale.follow_population(evaporation.origin());
+    size_work_arrays();
+  }
+  stats.t_operators += now() - t0;
+}
+
+double FluidSolver::Impl::vapour_mass() const {
+  double m = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour) m += ps.mass[i];
+  return m;
 }
 
 void FluidSolver::Impl::conduct_heat(double dt) {
   const double t0 = now();
-  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt);
+  const InterfaceCondition interface{phase_change ? &interface_normals : nullptr, evaporation.saturation_temperature_K()};
+  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt, interface);
   stats.t_operators += now() - t0;
 }
 
 void FluidSolver::Impl::solve_pressure(double dt) {
   const Cloud c_nd = nd_cloud(), c_lap = cloud(lap_pairs);  // r*, where the number density was computed
   const CapillaryJump jump = capillary();
-  const PressureEquationInputs in{c_nd, c_lap, k_nd, k_lap, lat_src.n0, source_density, norm, heat_norm,
-                                  u_star, v_star, gx(), gy(), jump};
+  PressureEquationInputs in{c_nd, c_lap, k_nd, k_lap, lat_src.n0, source_density, norm, heat_norm,
+                            u_star, v_star, gx(), gy(), jump};
+  if (phase_change) {
+    in.volume_source = evaporation.volume_source();
+    in.source_only = evaporation.growing();
+  }
   const PressureSolveStats s = pressure_equation.solve(ps, in, dt, time);
   stats.pressure_unknowns = s.unknowns;
   stats.pressure_iterations = s.iterations;
@@ -153,7 +194,8 @@ void FluidSolver::Impl::predict(double dt) {
 
 void FluidSolver::Impl::detect_free_surface() {
   const Cloud c = nd_cloud();  // at the positions of the number density
-  const FreeSurfaceInputs in{c, k_nd, lat_nd.n0, asym, cfg.pressure.wall_pressure, cfg.free_surface};
+  FreeSurfaceInputs in{c, k_nd, lat_nd.n0, asym, cfg.pressure.wall_pressure, cfg.free_surface};
+  if (phase_change) in.interface_band = evaporation.growing();
   stats.free_surface_particles = boilcht::fluid::detect_free_surface(ps, in, attached);
 }
 
@@ -185,7 +227,9 @@ void FluidSolver::Impl::step(double dt) {
   search();                         // neighbours at r^n
   compute_number_density(false);    // pair lists, 2d/(λ n) at r^n (n itself is read at r* only)
   detect_interface();               // two phases: interface particles at r^n
-  conduct_heat(dt);                 // T^{n+1}, wall heat
+  find_interface_normals();         // phase change: where the interface lies between particles
+  conduct_heat(dt);                 // T^{n+1}, wall heat; the interface held at T_sat
+  evaporate(dt);                    // phase change: mass across the interface, the volume source
   capillary_curvature();            // two phases: κ at r^n for the capillary jump
   predict(dt);                      // u*, r*
   if (ale.motion() != Motion::lagrangian) mirror_wall_velocity();
@@ -195,6 +239,7 @@ void FluidSolver::Impl::step(double dt) {
   solve_pressure(dt);               // P^{n+1}
   correct(dt);                      // u^{n+1}, r^{n+1}
   collide(dt);
+  make_vapour_particles();          // phase change: pending vapour becomes particles
   if (ale.motion() != Motion::lagrangian) reconfigure_and_convect(dt);  // u^n+1, T^n+1 at r^{n+1}
   if (ale.motion() == Motion::ale) populate();  // split / merge points at r^{n+1}
   time += dt;
@@ -256,7 +301,34 @@ double FluidSolver::fluid_mass_kg_m() const {
   return m;
 }
 
+double FluidSolver::vapour_mass_kg_m() const { return impl_->vapour_mass(); }
+
+double FluidSolver::liquid_mass_kg_m() const {
+  const ParticleSet& p = impl_->ps;
+  double m = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid && p.phase[i] == Phase::liquid) m += p.mass[i];
+  return m;
+}
+
+double FluidSolver::latent_heat_J_m() const {
+  if (!impl_->evaporation.enabled()) return 0.0;
+  return impl_->evaporation.latent_heat_J_kg() * (impl_->vapour_mass() - impl_->initial_vapour_mass);
+}
+
+double FluidSolver::enthalpy_J_m() const {
+  const Impl& m = *impl_;
+  if (!m.evaporation.enabled()) return 0.0;
+  const ParticleSet& p = m.ps;
+  const double t_sat = m.evaporation.saturation_temperature_K();
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid) e += p.mass[i] * p.specific_heat[i] * (p.temperature[i] - t_sat);
+  return e + m.evaporation.latent_heat_J_kg() * m.vapour_mass();
+}
+
 double FluidSolver::thermal_energy_J_m() const {
+  if (impl_->evaporation.enabled()) return enthalpy_J_m();
   const ParticleSet& p = impl_->ps;
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -31,6 +31,8 @@
 #include "particles/operators.hpp"
 #include "particles/setup.hpp"
 #include "particles/wall_mirror.hpp"
+#include "phase_change/evaporation.hpp"
+#include "phase_change/interface_geometry.hpp"
 #include "wall_clock.hpp"
 
 namespace boilcht::fluid {
@@ -82,6 +84,10 @@ struct FluidSolver::Impl {
   Collisions collisions;
   PressureEquation pressure_equation{cfg.pressure};
   PressureCorrection correction;
+  InterfaceNormals interface_normals;  // phase change: the interface's position between particles
+  Evaporation evaporation{cfg};
+  bool phase_change = false;  // enabled and two phases present (this step)
+  double initial_vapour_mass = 0.0;  // kg/m: what has evaporated since t = 0 is the rest
 
   explicit Impl(const FluidConfig& c);
 
@@ -133,6 +139,11 @@ struct FluidSolver::Impl {
   void mirror_wall_velocity();
   void reconfigure_and_convect(double dt);
   void populate();
+  // phase_change/evaporation.hpp, phases of their own (the calls in fluid_solver.cpp)
+  void find_interface_normals();
+  void evaporate(double dt);
+  void make_vapour_particles();
+  double vapour_mass() const;  // Σ m over the vapour particles, kg/m
   // state_check.cpp
   void check_state() const;
   // time_step_limits.cpp

@@ -85,3 +85,4 @@ boilcht_fluid_test(test_correction_phase unit)
 
 # The pressure-equation phase alone on a small cloud.
 boilcht_fluid_test(test_pressure_equation_phase unit)
+boilcht_fluid_test(test_phase_change verification)

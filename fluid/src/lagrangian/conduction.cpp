@@ -26,22 +26,25 @@ double pair_heat_rate(const ParticleSet& ps, const Periodicity& per, std::span<c
   return harmonic_mean(ki, kj) * 0.5 * (heat_norm[i] + heat_norm[j]) * (tj - ti) * w;
 }
 
-// Every conducting particle at the same T (a dam break without heater): every pair term is an
-// exact 0, so the phase would change nothing, bit for bit; it is skipped.
-bool isothermal(const ParticleSet& ps) {
+// Every conducting particle at the same T (a dam break without heater), and that T the
+// interface's if one is held: every pair term is an exact 0, so the phase would change nothing,
+// bit for bit; it is skipped.
+bool isothermal(const ParticleSet& ps, const double* interface_T) {
   const std::size_t n = ps.size();
   std::size_t k = 0;
   while (k < n && !conducts(ps, k)) ++k;
   for (std::size_t i = k; i < n; ++i)
     if (conducts(ps, i) && ps.temperature[i] != ps.temperature[k]) return false;  // NaN: never equal
-  return true;
+  return !interface_T || k == n || ps.temperature[k] == *interface_T;
 }
 
 }  // namespace
 
 void Conduction::step(ParticleSet& ps, const Cloud& lap, double k_lap, std::span<const double> heat_norm,
-                      std::span<double> wall_heat, double dt) {
-  if (isothermal(ps)) return;
+                      std::span<double> wall_heat, double dt, const InterfaceCondition& interface) {
+  const InterfaceNormals* normals = interface.normals;
+  const double t_sat = interface.saturation_temperature_K;
+  if (isothermal(ps, normals ? &t_sat : nullptr)) return;
   const std::size_t n = ps.size();
   t_new_.resize(n);
   const Periodicity& per = lap.periodicity;
@@ -49,10 +52,14 @@ void Conduction::step(ParticleSet& ps, const Cloud& lap, double k_lap, std::span
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    double q = 0.0;
-    for_each_pair(lap, k_lap, i, include, [&](const Pair& p) { q += pair_heat_rate(ps, per, heat_norm, i, p.j, p.w); });
+    double q = 0.0, a = 0.0;  // a: Σ of the interface coefficients
+    for_each_pair(lap, k_lap, i, include, [&](const Pair& p) {
+      if (normals && across_interface(ps, i, p.j)) a += interface_coefficient(ps, *normals, heat_norm, i, p);
+      else q += pair_heat_rate(ps, per, heat_norm, i, p.j, p.w);
+    });
     const double cap = ps.density[i] * ps.specific_heat[i] * ps.spacing[i] * ps.spacing[i];
-    t_new_[i] = ps.temperature[i] + dt * q / cap;
+    t_new_[i] = a > 0.0 ? (ps.temperature[i] + dt * (q + a * t_sat) / cap) / (1.0 + dt * a / cap)
+                        : ps.temperature[i] + dt * q / cap;
   }
   // Solid side of the same pair flows (exact accounting, one writer per solid particle).
   auto fluid_only = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };

@@ -3,7 +3,10 @@
 // over the Laplacian pairs, k_ij the harmonic mean; solids at a prescribed temperature take part
 // through the wall mirror (so the flux is that of a Dirichlet wall at the wall surface) with the
 // fluid partner's conductivity, adiabatic ones do not. The heat each solid particle gives is the
-// sum of exactly these pair terms, so the fluid's energy balance closes to round-off.
+// sum of exactly these pair terms, so the fluid's energy balance closes to round-off. With phase
+// change a pair across the liquid–vapour interface conducts to the interface at T_sat from either
+// side (interface_coefficient), point-implicit in T_i^{n+1}: what both sides give it is the heat
+// that evaporates (phase_change/evaporation.hpp).
 #pragma once
 
 #include <span>
@@ -11,6 +14,7 @@
 
 #include "boilcht/fluid/particles.hpp"
 #include "particles/operators.hpp"
+#include "phase_change/interface_geometry.hpp"
 
 namespace boilcht::fluid {
 
@@ -20,7 +24,7 @@ class Conduction {
   // Laplacian radius ratio k_lap); heat_norm = V_i N_i, the volume-weighted normalisation of
   // number_density; adds each solid particle's heat of the step (J/m) to wall_heat.
   void step(ParticleSet& ps, const Cloud& lap, double k_lap, std::span<const double> heat_norm,
-            std::span<double> wall_heat, double dt);
+            std::span<double> wall_heat, double dt, const InterfaceCondition& interface = {});
 
  private:
   std::vector<double> t_new_;  // T^{n+1} while the pair sums read T^n

@@ -14,7 +14,8 @@ std::size_t detect_free_surface(ParticleSet& ps, const FreeSurfaceInputs& in, st
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
     bool s = false;
-    if (fs.detect && ps.kind[i] == Kind::fluid) {
+    const bool band = !in.interface_band.empty() && in.interface_band[i];
+    if (fs.detect && ps.kind[i] == Kind::fluid && !band) {
       const double nd = ps.number_density[i];
       // Deficient AND one-sided, or nearly isolated, or strongly one-sided.
       s = (nd < fs.beta * n0 && asym[i] > fs.asymmetry_min) ||

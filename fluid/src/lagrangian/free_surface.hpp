@@ -19,6 +19,9 @@ struct FreeSurfaceInputs {
   std::span<const double> asymmetry;   // |Σ (r_j − r_i) w_ij| / (n⁰ Δr_i) (number_density)
   WallPressure walls;
   const FluidConfig::FreeSurface& options;
+  // Phase change: particles next to the liquid–vapour interface are never free surface (the gap
+  // the evaporated volume opens there is not a surface); empty: none.
+  std::span<const std::uint8_t> interface_band = {};
 };
 
 // Sets ps.free_surface and `attached` (fluid particles off the free surface or next to one that

@@ -180,7 +180,9 @@ PressureSolveStats PressureEquation::solve(ParticleSet& ps, const PressureEquati
     val[diag_pos] = diag;
     row_nnz_[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(pos - first);
     const double n0i = in.n0_source;
-    rhs_[r] = ghost + vol * (-(div_[i] / dt) + gamma * density_error(ps, in, opt_.density_error, i) / (n0i * dt * dt)) +
+    const double source = in.volume_source.empty() ? 0.0 : in.volume_source[i];
+    const double g = !in.source_only.empty() && in.source_only[i] ? 0.0 : gamma;
+    rhs_[r] = ghost + vol * (-((div_[i] - source) / dt) + g * density_error(ps, in, opt_.density_error, i) / (n0i * dt * dt)) +
              comp * ps.pressure[i];
     sol_[r] = ps.pressure[i];  // warm start
   }

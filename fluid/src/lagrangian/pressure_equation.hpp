@@ -29,6 +29,11 @@ struct PressureEquationInputs {
   std::span<const double> u_star, v_star;   // the predicted velocity
   double gx, gy;                            // gravity, m/s²
   const CapillaryJump& jump;
+  // Phase change (phase_change/evaporation.hpp): the volume source S_i = (dV_i/dt)/V_i, 1/s, so that
+  // ⟨∇·u⟩ = S (empty: none); on the particles marked in `source_only` the number-density error
+  // is not corrected: the gap the evaporated volume opens next to them is no compression.
+  std::span<const double> volume_source = {};
+  std::span<const std::uint8_t> source_only = {};
 };
 
 struct PressureSolveStats {

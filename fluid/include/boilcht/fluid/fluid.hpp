@@ -59,6 +59,10 @@ struct StepStats {
   double max_courant = 0.0;
   // Points split / pairs merged by the re-configuration phase in this step ("ale"; else 0).
   std::size_t particles_inserted = 0, particles_merged = 0;
+  // Phase change: net mass evaporated in the step (kg/m, < 0 condensing), vapour particles made
+  // from pending vapour and removed as condensed.
+  double evaporated_kg_m = 0.0;
+  std::size_t vapour_particles_made = 0, vapour_particles_condensed = 0;
 };
 
 // Everything FluidSolver::step() reads: the whole particle set (positions, velocities, the
@@ -96,7 +100,9 @@ class FluidSolver {
   const StepStats& last_step() const;
   std::size_t fluid_particle_count() const;
   double kinetic_energy_J_m() const;     // Σ ½ ρ Δr² |u|² over fluid particles
-  double thermal_energy_J_m() const;     // Σ ρ c_p Δr² T over fluid particles
+  // Σ ρ c_p Δr² T over fluid particles; with phase change enthalpy_J_m() (below), whose changes
+  // the wall heat balances.
+  double thermal_energy_J_m() const;
   // The vapour phase as a whole (Δr²-weighted): area, centroid, mean velocity (0 without vapour).
   struct PhaseSummary {
     double area_m2 = 0.0, centroid_x_m = 0.0, centroid_y_m = 0.0, mean_u_m_s = 0.0, mean_v_m_s = 0.0;
@@ -125,8 +131,16 @@ class FluidSolver {
   std::span<const double> displacement_x_m() const;
   std::span<const double> displacement_y_m() const;
   std::span<const double> courant() const;
-  // Σ ρ_i Δr_i² over fluid particles, kg/m: the mass that point insertion and merging conserve.
+  // Σ m_i over fluid particles, kg/m: the mass that point insertion and
+  // merging, evaporation and condensation conserve.
   double fluid_mass_kg_m() const;
+  double vapour_mass_kg_m() const;
+  double liquid_mass_kg_m() const;
+  // Phase change: h_fg times the vapour mass made since t = 0 (the latent heat taken up), J/m;
+  // and the fluid's energy relative to saturated liquid, Σ m c_p (T − T_sat) + h_fg M_vapour,
+  // which changes by the wall heat alone (0 without phase change: see thermal_energy_J_m).
+  double latent_heat_J_m() const;
+  double enthalpy_J_m() const;
 
  private:
   struct Impl;

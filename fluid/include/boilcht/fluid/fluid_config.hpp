@@ -86,6 +86,14 @@ struct FluidConfig {
   double gravity_x_m_s2 = 0.0, gravity_y_m_s2 = -9.80665;
   ViscousStress viscous_stress = ViscousStress::laplacian;
 
+  // Evaporation and condensation at the liquid–vapour interface (method.md §5, [fluid.phase_change]):
+  // the interface held at T_sat, the heat both sides conduct to it evaporates ṁ″ = (q_l + q_v)/h_fg.
+  struct PhaseChange {
+    bool enabled = false;
+    double saturation_temperature_K = water::kSaturation1atm.temperature_K;
+    double latent_heat_J_kg = water::kSaturation1atm.latent_heat_J_kg;
+  } phase_change;
+
   // Pressure equation (eq. 12 + compressibility of method.md §3, [fluid.pressure]):
   //   Σ_j a_ij (P_j − P_i) − P_i/(ρc²Δt²) = ∇·u*/Δt − γ (n* − n⁰)/(n⁰ Δt²) − P_i^n/(ρc²Δt²)
   struct Pressure {

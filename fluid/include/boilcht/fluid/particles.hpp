@@ -64,6 +64,9 @@ struct ParticleSet {
   std::vector<std::uint8_t> free_surface;    // 1 where P = 0 is imposed
   std::vector<std::uint8_t> interface;       // 1 on a fluid particle with a neighbour of the other phase
   std::vector<double> curvature;             // κ of the liquid–vapour interface, 1/m (0 off its band)
+  // Phase change (fluid/src/phase_change/): the interfacial mass flux through this particle's
+  // share of the interface, kg/(m² s), > 0 evaporating.
+  std::vector<double> mass_flux;
   // Solid (wall and dummy) particles only; neutral values on fluid particles.
   std::vector<Side> side;
   std::vector<WallThermal> wall_thermal;
@@ -116,6 +119,7 @@ struct ParticleSet {
     f(FieldInfo{"free_surface", "", true, B::either}, s.free_surface);
     f(FieldInfo{"interface", "", true, B::either}, s.interface);
     f(FieldInfo{"curvature_1_m", "1/m", true, B::mass_mean}, s.curvature);
+    f(FieldInfo{"mass_flux_kg_m2s", "kg/(m^2 s)", true, B::mass_mean}, s.mass_flux);
     f(FieldInfo{"side", "", false, B::keep_first}, s.side);
     f(FieldInfo{"wall_thermal", "", false, B::keep_first}, s.wall_thermal);
     f(FieldInfo{"wall_normal_x", "", false, B::keep_first}, s.wall_normal_x);

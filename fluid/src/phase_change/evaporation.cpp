@@ -1,0 +1,138 @@
+// Evaporation and condensation (phase_change/evaporation.hpp).
+#include "phase_change/evaporation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ale/point_population.hpp"
+
+namespace boilcht::fluid {
+
+Evaporation::Evaporation(const FluidConfig& c)
+    : enabled_(c.phase_change.enabled), t_sat_(c.phase_change.saturation_temperature_K),
+      h_fg_(c.phase_change.latent_heat_J_kg), kernel_ratio_(std::max(c.re_number_density, c.re_laplacian)) {}
+
+namespace {
+// Adds dm (> 0 or < 0) of the other phase's mass at T_sat to particle i, keeping its sensible heat
+// m c_p (T − T_sat) and its density: its area follows its mass.
+void exchange_mass(ParticleSet& ps, std::size_t i, double dm, double t_sat, double kernel_ratio) {
+  const double m = ps.mass[i];
+  ps.temperature[i] = t_sat + (ps.temperature[i] - t_sat) * (m / (m + dm));
+  ps.mass[i] = m + dm;
+  ps.spacing[i] = std::sqrt(ps.mass[i] / ps.density[i]);
+  ps.effective_radius[i] = kernel_ratio * ps.spacing[i];
+}
+}  // namespace
+
+double Evaporation::transfer(ParticleSet& ps, const Cloud& lap, double k_lap, std::span<const double> heat_norm,
+                             const InterfaceNormals& normals, double dt, double time_s) {
+  const std::size_t n = ps.size();
+  source_.assign(n, 0.0);
+  dm_.assign(n, 0.0);
+  receiver_.assign(n, -1);
+  growing_.assign(n, 0);
+  std::fill(ps.mass_flux.begin(), ps.mass_flux.end(), 0.0);
+  auto fluid = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };
+  // Each pair across the interface has one liquid end: summed there, no pair twice.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!normals.near[i] || ps.phase[i] != Phase::liquid) continue;
+    double q = 0.0, nearest = std::numeric_limits<double>::infinity();
+    std::ptrdiff_t to = -1;
+    for_each_pair(lap, k_lap, i, fluid, [&](const Pair& p) {
+      if (ps.phase[p.j] == Phase::liquid) return;
+      const Pair back{i, -p.dx, -p.dy, p.r2, p.w};
+      q += interface_coefficient(ps, normals, heat_norm, i, p) * (ps.temperature[i] - t_sat_) +
+           interface_coefficient(ps, normals, heat_norm, p.j, back) * (ps.temperature[p.j] - t_sat_);
+      if (p.r2 < nearest) {
+        nearest = p.r2;
+        to = static_cast<std::ptrdiff_t>(p.j);
+      }
+    });
+    dm_[i] = q * dt / h_fg_;
+    receiver_[i] = to;
+  }
+  double net = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {  // serial: receivers are shared
+    if (receiver_[i] < 0 || dm_[i] == 0.0) continue;
+    const auto r = static_cast<std::size_t>(receiver_[i]);
+    const double dm = dm_[i];
+    if (!(ps.mass[i] - dm > 0.0) || !(ps.mass[r] + dm > 0.0))
+      throw FluidFailure("phase change: a particle would change phase whole in one step (reduce the time step)",
+                         static_cast<std::ptrdiff_t>(i), ps.x[i], ps.y[i], time_s);
+    source_[i] -= dm / (ps.mass[i] * dt);  // dV/V = dm/m at the particle's density
+    source_[r] += dm / (ps.mass[r] * dt);
+    exchange_mass(ps, i, -dm, t_sat_, kernel_ratio_);
+    exchange_mass(ps, r, dm, t_sat_, kernel_ratio_);
+    ps.mass_flux[i] = dm / (dt * ps.spacing[i]);  // per unit of the liquid particle's share of the interface
+    growing_[i] = growing_[r] = 1;
+    net += dm;
+  }
+  return net;
+}
+
+bool Evaporation::make_vapour_particles(ParticleSet& ps, const NeighbourList& nl, const Periodicity& per,
+                                        const InterfaceNormals& normals, double spacing) {
+  const std::size_t n = ps.size();
+  created_ = removed_ = 0;
+  new_.clear();
+  dead_.assign(n, 0);
+  const double area0 = spacing * spacing;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::fluid || ps.phase[i] != Phase::vapour || dead_[i]) continue;
+    const double area = ps.mass[i] / ps.density[i];
+    if (area >= 2.0 * area0 && normals.near[i]) {
+      // Two of Δr₀, ½Δr₀ either side of its centre along the normal: the volume source grew its
+      // cell towards the liquid, and the pressure equation kept the particle at the cell's centre.
+      const double hx = 0.5 * spacing * normals.nx[i], hy = 0.5 * spacing * normals.ny[i];
+      new_.push_back({i, per.wrap(ps.x[i] + hx), ps.y[i] + hy});
+      ps.x[i] = per.wrap(ps.x[i] - hx);
+      ps.y[i] -= hy;
+      ps.mass[i] *= 0.5;
+      ps.spacing[i] = std::sqrt(ps.mass[i] / ps.density[i]);
+      ps.effective_radius[i] = kernel_ratio_ * ps.spacing[i];
+    } else if (area < 0.5 * area0) {
+      // Condensed to half a particle: merged into the nearest vapour particle (mass, momentum, heat).
+      double nearest = std::numeric_limits<double>::infinity();
+      std::ptrdiff_t to = -1;
+      for (const auto jj : nl.of(i)) {
+        const auto j = static_cast<std::size_t>(jj);
+        if (j == i || dead_[j] || ps.kind[j] != Kind::fluid || ps.phase[j] != Phase::vapour) continue;
+        const double dx = per.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i], r2 = dx * dx + dy * dy;
+        if (r2 < nearest) {
+          nearest = r2;
+          to = static_cast<std::ptrdiff_t>(j);
+        }
+      }
+      if (to < 0) continue;  // the last vapour particle of its bubble stays until it is gone
+      const auto j = static_cast<std::size_t>(to);
+      const double mi = ps.mass[i], mj = ps.mass[j], m = mi + mj;
+      ps.u[j] = (mi * ps.u[i] + mj * ps.u[j]) / m;
+      ps.v[j] = (mi * ps.v[i] + mj * ps.v[j]) / m;
+      ps.temperature[j] = (mi * ps.specific_heat[i] * ps.temperature[i] + mj * ps.specific_heat[j] * ps.temperature[j]) /
+                          (m * ps.specific_heat[j]);
+      ps.mass[j] = m;
+      ps.spacing[j] = std::sqrt(m / ps.density[j]);
+      ps.effective_radius[j] = kernel_ratio_ * ps.spacing[j];
+      dead_[i] = 1;
+      ++removed_;
+    }
+  }
+  created_ = new_.size();
+  if (created_ == 0 && removed_ == 0) return false;
+  origin_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!dead_[i]) origin_.push_back(i);
+  for (const NewParticle& c : new_) origin_.push_back(c.parent);
+  remap(ps, origin_);
+  const std::size_t first = origin_.size() - new_.size();
+  for (std::size_t k = 0; k < new_.size(); ++k) {
+    ps.x[first + k] = new_[k].x;
+    ps.y[first + k] = new_[k].y;
+    ps.mass_flux[first + k] = 0.0;
+  }
+  return true;
+}
+
+}  // namespace boilcht::fluid
