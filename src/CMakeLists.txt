@@ -17,6 +17,7 @@ add_library(boilcht_app STATIC
   boiling_curve_run.cpp
   first_crossing_time.cpp
   laplace_jump.cpp
+  bottom_wall_columns.cpp
   sanity_warnings.cpp
   run_log.cpp
   progress.cpp

@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "boiling_curve_run.hpp"
+#include "bottom_wall_columns.hpp"
 #include "errors.hpp"
 #include "face_average.hpp"
 #include "first_crossing_time.hpp"
@@ -66,7 +67,8 @@ std::vector<double> output_times(const RunConfig& run) {
 std::vector<std::string> columns(bool heater, bool fluid, bool vapour) {
   std::vector<std::string> c = {"time_s",         "power_density_W_m3", "heater_T_max_K",       "heater_T_mean_K",
                                 "wall_T_mean_K",  "wall_T_max_K",       "wall_heat_flux_W_m2",  "energy_generated_J_m",
-                                "energy_stored_J_m", "energy_out_J_m",  "energy_balance_rel",   "heater_cvode_steps"};
+                                "energy_stored_J_m", "energy_out_J_m",  "energy_balance_rel"};
+  if (heater) c.emplace_back("heater_cvode_steps");
   if (fluid) {
     for (const char* name : {"fluid_particles", "dt_s", "pressure_iterations", "fluid_kinetic_energy_J_m",
                              "fluid_energy_J_m", "fluid_energy_balance_rel", "particles_inserted",
@@ -337,6 +339,7 @@ class Run {
     } else {
       fluid_->reset_wall_heat();
       fluid_->step(last_dt_);
+      fluid_wall_heat_J_m_ += bottom_wall_heat_J_m(fluid_->particles(), fluid_->wall_heat_J_m());
     }
     fluid_heat_in_J_m_ += fluid_->total_wall_heat_J_m();
     inserted_ += fluid_->last_step().particles_inserted;
@@ -473,7 +476,9 @@ class Run {
              static_cast<double>(heater_steps_before_ + heater_->statistics().steps)};
       summary_.note_heater(heater_->max_temperature());
     } else {
-      row = {t, 0.0, nan, nan, nan, nan, nan, 0.0, 0.0, 0.0, 0.0, 0.0};
+      row = bottom_wall_columns(t, fluid_config_, fluid_->particles(),
+                                frame > 0 ? bottom_wall_heat_J_m(fluid_->particles(), fluid_->wall_heat_J_m()) : 0.0,
+                                frame > 0 ? last_dt_ : 0.0, fluid_wall_heat_J_m_);
     }
     if (fluid_) {
       const double stored = fluid_->thermal_energy_J_m() - fluid_energy0_;
@@ -840,7 +845,7 @@ class Run {
   double fluid_energy0_ = 0.0;
   double bulk_temperature_K_ = 0.0;
   double fluid_heat_in_J_m_ = 0.0;    // every solid particle, cumulative (the fluid's own balance)
-  double fluid_wall_heat_J_m_ = 0.0;  // coupled wall, fluid side, cumulative
+  double fluid_wall_heat_J_m_ = 0.0;  // coupled wall (a fluid alone: its bottom wall), fluid side, cumulative
   double heater_wall_heat_J_m_ = 0.0; // coupled wall, heater side, cumulative
   double last_dt_ = 0.0;
   double first_dt_ = 0.0;  // the fluid's first stable step (the floor's reference)

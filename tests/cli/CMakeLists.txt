@@ -43,6 +43,9 @@ target_compile_definitions(test_scene_mapping PRIVATE CASES_DIR="${PROJECT_SOURC
 boilcht_warnings(test_scene_mapping)
 gtest_discover_tests(test_scene_mapping TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)
 
+# timeseries.csv: the contract's columns in every scene, optional physics' only where it is.
+boilcht_cli_test(test_cli_columns test_timeseries_columns.cpp tomlplusplus::tomlplusplus)
+
 # Issue 27: inputs that crashed, hung or failed late, and the stop on SIGINT / SIGTERM.
 boilcht_cli_test(test_cli_reliability test_reliability.cpp)
 
