@@ -26,13 +26,11 @@ struct CommandResult {
   std::string output;   // stdout and stderr
 };
 
-// timeout_s > 0: killed (SIGKILL, status 137) after that many seconds.
-inline CommandResult run_boilcht(const std::string& arguments, int timeout_s = 0) {
+// Any shell command line, its stdout and stderr captured.
+inline CommandResult run_command(const std::string& command_line) {
   const std::filesystem::path log =
       std::filesystem::temp_directory_path() / fmt::format("boilcht_cli_{}.log", ::getpid());
-  const std::string limit = timeout_s > 0 ? fmt::format("timeout -s KILL {} ", timeout_s) : std::string();
-  const std::string command =
-      fmt::format("{}'{}' {} > '{}' 2>&1 < /dev/null", limit, BOILCHT_EXE, arguments, log.string());
+  const std::string command = fmt::format("{} > '{}' 2>&1 < /dev/null", command_line, log.string());
   const int raw = std::system(command.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -42,6 +40,12 @@ inline CommandResult run_boilcht(const std::string& arguments, int timeout_s = 0
   r.output = s.str();
   std::filesystem::remove(log);
   return r;
+}
+
+// timeout_s > 0: killed (SIGKILL, status 137) after that many seconds.
+inline CommandResult run_boilcht(const std::string& arguments, int timeout_s = 0) {
+  const std::string limit = timeout_s > 0 ? fmt::format("timeout -s KILL {} ", timeout_s) : std::string();
+  return run_command(fmt::format("{}'{}' {}", limit, BOILCHT_EXE, arguments));
 }
 
 // boilcht started as a child that the test can signal (output to /dev/null); returns its pid.
