@@ -53,14 +53,25 @@ double implied_speed(const fluid::FluidConfig& f) {
   return u;
 }
 
-// Particle-steps per second of wall time on one thread, output included, measured on the shipped
-// scenes on the 2-core development VM (cases/README.md, "Cost of the shipped scenes"):
-// Lagrangian single-phase 2.3e5–6.5e5, two-phase or Eulerian 1.7e5–2.1e5, ALE 5.7e4–1.0e5.
+// Particle-steps per CPU second on one thread, output included: the wall time of a run that has a
+// core to itself. Measured on the shipped scenes' full runs (user + system time; cases/README.md,
+// "Cost of the shipped scenes"): Lagrangian single-phase 6.1e5–7.5e5 (hydrostatic, dam_break,
+// conjugate_contact, subcooled_ramp), two-phase or Eulerian 2.9e5–3.8e5 (static_bubble,
+// cavity_re100), ALE 1.8e5–2.5e5 (sessile_bubble, dam_break_ale).
 double particle_steps_per_s(const fluid::FluidConfig& f, bool two_phase) {
-  if (f.motion == fluid::Motion::ale) return 8e4;
-  if (two_phase || f.motion == fluid::Motion::eulerian) return 2e5;
-  return 3.5e5;
+  if (f.motion == fluid::Motion::ale) return 2e5;
+  if (two_phase || f.motion == fluid::Motion::eulerian) return 3.3e5;
+  return 6.5e5;
 }
+
+// CPU seconds of the rest, from the same runs: starting boilcht (libraries; 0.066–0.090 s for the
+// heater scenes) and, for a particle fluid, the pressure solver's MPI and Hypre (0.12–0.14 s for
+// 1 µs runs); a heater's CVODE step (3.3e-5 s) and a heater frame (4e-4 s), from the four heater
+// scenes' 193–678 steps and 41–61 frames.
+constexpr double start_cpu_s = 0.04;
+constexpr double fluid_start_cpu_s = 0.08;
+constexpr double cvode_step_cpu_s = 3.3e-5;
+constexpr double heater_frame_cpu_s = 4e-4;
 
 // Bytes of one frame as written (uncompressed bound): a fluid particle carries 16 doubles and 4
 // integers plus its vertex; a heater cell 4 values.
@@ -102,8 +113,7 @@ std::string cost_estimate(const Scene& scene, const ModuleFacts& facts) {
       // the bare heater.
       const double steps = estimated_cvode_steps(h, scene.run) * (scene.boiling_curve ? 2.0 : 1.0);
       out += fmt::format("#   CVODE steps (rough estimate): {:.0f}\n", steps);
-      // Measured: 0.09–0.28 s for 193–678 steps and 41–61 frames of the shipped heater scenes.
-      wall_s = 4e-4 * steps + 1e-3 * frames;
+      wall_s = start_cpu_s + cvode_step_cpu_s * steps + heater_frame_cpu_s * frames;
     }
   }
   if (scene.fluid) {
@@ -128,16 +138,19 @@ std::string cost_estimate(const Scene& scene, const ModuleFacts& facts) {
     const double steps = std::max(std::ceil(scene.run.end_time_s / dt), frames - 1.0);
     out += fmt::format("#   fluid time step: about {:.3e} s, from {}\n", dt, limit);
     out += fmt::format("#   fluid steps: about {:.0f}\n", steps);
-    wall_s = steps * static_cast<double>(facts.all_particles) / particle_steps_per_s(f, two_phase);
+    wall_s = start_cpu_s + fluid_start_cpu_s +
+             steps * static_cast<double>(facts.all_particles) / particle_steps_per_s(f, two_phase);
     frame_bytes += bytes_per_particle * static_cast<double>(facts.all_particles);
     if (scene.heater) {
       // Each coupling window restarts BDF (the wall flux jumps): measured ~9 CVODE steps per window
       // on the standard coupled scenes.
       const bool implicit = scene.coupling.scheme == "serial-implicit";
       const double passes = implicit ? 2.5 : 1.0;  // implicit: iterations per window, measured 2-4
+      const double cvode_steps = 9.0 * steps * passes;
       out += fmt::format("#   coupling windows: about {:.0f}; heater CVODE steps about {:.0f}{}\n", steps,
-                         9.0 * steps * passes, implicit ? " (at ~2.5 coupling iterations per window)" : "");
-      wall_s *= passes;
+                         cvode_steps, implicit ? " (at ~2.5 coupling iterations per window)" : "");
+      wall_s = start_cpu_s + fluid_start_cpu_s + (wall_s - start_cpu_s - fluid_start_cpu_s) * passes +
+               cvode_step_cpu_s * cvode_steps;
     }
   } else if (scene.boiling_curve) {
     out += "#   fluid particles: 0 (physics.fluid = \"boiling_curve\": a wall law on the heater's face)\n";
@@ -146,7 +159,9 @@ std::string cost_estimate(const Scene& scene, const ModuleFacts& facts) {
   }
   const double bytes = frame_bytes * frames;
   out += fmt::format("#   output size: at most {:.3g} MB\n", bytes / 1e6);
-  out += fmt::format("#   wall time: about {:.3g} s on one thread (a factor of two either way)\n", wall_s);
+  out += fmt::format("#   wall time: about {:.3g} s on one thread with a core to itself (its CPU time; a factor of two "
+                     "either way; longer on a loaded machine{})\n",
+                     wall_s, scene.fluid ? ", and a particle fluid's MPI start may add up to a second of waiting" : "");
   if (frames > frames_warning) {
     out += fmt::format("# WARNING: {:.0f} output frames (more than {:.0f}): raise run.output_interval_s\n", frames,
                        frames_warning);

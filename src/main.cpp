@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <optional>
 #include <malloc.h>
@@ -29,6 +30,7 @@ std::string joined_command_line(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace boilcht;
+  const auto started = std::chrono::steady_clock::now();
   // Output frames are small: VTK's threaded (TBB) back end only spins idle workers on them
   // (measured: most of a heater run's system time went to their sched_yield). A user's own
   // choice of back end is kept.
@@ -123,6 +125,7 @@ int main(int argc, char** argv) {
     options.max_steps = max_steps;
     options.command_line = joined_command_line(argc, argv);
     options.stop = &*stop;
+    options.started = started;
     omp_set_num_threads(threads);
     if (const int early = stop->received()) return 128 + early;  // stopped before the run began
     const int signal = run_simulation(scene, options);

@@ -2,9 +2,18 @@
 
 #include <fmt/format.h>
 
+#include <sys/resource.h>
+
 #include "output/atomic_file.hpp"
 
 namespace boilcht {
+
+double process_cpu_s() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
 
 void RunLog::statistics(const heater::SolverStatistics& s) {
   line(fmt::format("heater CVODE: steps {}, rhs evaluations {}, jacobian evaluations {}, linear setups {}, "

@@ -8,6 +8,9 @@
 
 namespace boilcht {
 
+// CPU seconds (user + system, every thread) this process has used so far.
+double process_cpu_s();
+
 class RunLog {
  public:
   explicit RunLog(std::filesystem::path file) : file_(std::move(file)) {}

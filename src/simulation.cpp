@@ -189,7 +189,6 @@ class Run {
 
   // Returns 0, or the signal that stopped the run.
   int execute() {
-    const auto wall_start = std::chrono::steady_clock::now();
     // A restart continues the run in its own folder; a new run may not mix with an earlier one.
     if (!options_.restart) output::prepare_output_folder(options_.out_dir, options_.overwrite);
     refuse_blocked_outputs();
@@ -288,7 +287,7 @@ class Run {
                               t, options_.out_dir.string()));
       }
     }
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - options_.started).count();
     finish_log(wall_s, frames_written);
     write_summary();
     if (!options_.quiet && !signal) print_summary_line(wall_s, times.size());
@@ -790,7 +789,8 @@ class Run {
                             checkpoint_s_));
     }
     log_.line(fmt::format("frames: {}", frames));
-    log_.line(fmt::format("wall time: {:.3f} s", wall_s));
+    log_.line(fmt::format("wall time: {:.3f} s (since boilcht started)", wall_s));
+    log_.line(fmt::format("cpu time: {:.3f} s (user + system, every thread, since boilcht started)", process_cpu_s()));
     log_.flush();
   }
 

@@ -2,6 +2,7 @@
 // the outputs (interface.md). A heater-only scene builds no fluid at all.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -20,7 +21,8 @@ struct RunOptions {
   double max_steps = default_max_steps;  // --max-steps: refused (exit 2) or stopped (exit 3) beyond it
   bool restart = false;    // --restart: continue from out_dir/checkpoint.bin
   const StopSignal* stop = nullptr;  // SIGINT / SIGTERM received: stop after the current step (none: never)
-
+  // When boilcht started: the wall time in run.log and the summary line counts the set-up too.
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 
 // Throws InputError (before any computation) or RunFailure (exit 3; outputs so far stay valid).

@@ -1,11 +1,13 @@
 // `check`'s cost estimate against the runs: for every shipped scene the estimated steps lie
 // within a factor of two of the steps its full run took (measured_cost.csv; the dam break is
 // rerun here so that the table is seen to hold), and the estimate warns of runs that would write
-// more than 10,000 frames or 10 GB.
+// more than 10,000 frames or 10 GB; its wall time (that of a core to itself) is within a factor of
+// two of the CPU time of the fast scenes' runs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -84,6 +86,40 @@ TEST(CostEstimateTable, DamBreakStepsAreCurrent) {
   ASSERT_TRUE(std::regex_search(s, m, std::regex("fluid: ([0-9]+) steps"))) << s;
   EXPECT_EQ(std::stod(m[1]), measured().at("dam_break").steps);
 }
+
+// `check`'s wall time is that of a run with a core to itself: its CPU time. The fast scenes' full
+// runs hold it within a factor of two of the CPU time the run reports (run.log). Their wall time
+// on a shared machine depends on the load (2-3x the CPU time at a load of 6 on the 2-core VM), so
+// it is printed, not compared.
+double number_after(const std::string& text, const std::string& label) {
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(label + " ([0-9.e+-]+) s"))) return -1.0;
+  return std::stod(m[1]);
+}
+
+class WallTimeEstimate : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(WallTimeEstimate, WithinTwiceTheRunsCpuTime) {
+  const std::string file = fmt::format("{}/{}.toml", CASES_DIR, GetParam());
+  const auto c = run_boilcht(fmt::format("check '{}'", file));
+  ASSERT_EQ(c.status, 0) << c.output;
+  const double estimate = number_after(c.output, "wall time: about");
+  ASSERT_GT(estimate, 0.0) << c.output;
+  const auto out = boilcht::testing::scratch_dir("wall_estimate_" + GetParam()) / "out";
+  const auto r = run_boilcht(fmt::format("run '{}' --quiet --out '{}'", file, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string log = boilcht::testing::read_text(out / "run.log");
+  const double cpu = number_after(log, "cpu time:"), wall = number_after(log, "wall time:");
+  ASSERT_GT(cpu, 0.0) << log;
+  EXPECT_LE(estimate, 2.0 * cpu) << log;
+  EXPECT_GE(estimate, 0.5 * cpu) << log;
+  std::cout << fmt::format("{}: estimate {:.3g} s, CPU {:.3g} s, wall {:.3g} s\n", GetParam(), estimate, cpu, wall);
+}
+
+INSTANTIATE_TEST_SUITE_P(FastScenes, WallTimeEstimate,
+                         ::testing::Values("heater_exponential_ramp", "heater_step_power", "heater_pulse_table",
+                                           "power_excursion_boiling_curve", "hydrostatic", "dam_break"),
+                         [](const auto& p) { return p.param; });
 
 TEST(CostEstimateWarnings, TooManyFrames) {
   const auto r = run_boilcht(fmt::format("check '{}/heater_exponential_ramp.toml' --set run.output_interval_s=1e-6",
