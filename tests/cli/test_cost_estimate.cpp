@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli_harness.hpp"
+#include "timeseries_reader.hpp"
 
 namespace {
 
@@ -68,6 +69,26 @@ TEST_P(CostEstimate, StepsWithinTwiceTheRun) {
   EXPECT_GE(estimate, 0.5 * it->second.steps) << r.output;
   EXPECT_NE(r.output.find(fmt::format("output frames: {:.0f}", it->second.frames)), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("wall time: about"), std::string::npos) << r.output;
+}
+
+// The particles `check` counts are the run's (before, a vapour disc counted as "about 0").
+TEST_P(CostEstimate, ParticlesAreTheRuns) {
+  const std::string file = fmt::format("{}/{}.toml", CASES_DIR, GetParam());
+  const auto c = run_boilcht(fmt::format("check '{}'", file));
+  ASSERT_EQ(c.status, 0) << c.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(c.output, m, std::regex("fluid particles: ([0-9]+)"))) << c.output;
+  const double counted = std::stod(m[1]);
+  const auto out = boilcht::testing::scratch_dir("particles_" + GetParam()) / "out";
+  const auto r = run_boilcht(fmt::format("run '{}' --quiet --out '{}' --set run.end_time_s=1e-6 "
+                                         "--set run.output_interval_s=1e-6",
+                                         file, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto csv = boilcht::testing::read_timeseries(out / "timeseries.csv");
+  const double run = std::find(csv.names.begin(), csv.names.end(), "fluid_particles") == csv.names.end()
+                         ? 0.0
+                         : csv.column("fluid_particles").front();
+  EXPECT_EQ(counted, run) << c.output;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, CostEstimate, ::testing::ValuesIn(boilcht::testing::shipped_scenes()),
