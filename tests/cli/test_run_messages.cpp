@@ -31,23 +31,37 @@ TEST(RunMessages, SummaryLineOffATerminal) {
   EXPECT_EQ(csv.rows.size(), 41u);
 }
 
-// The progress line, read through a pseudo-terminal (script(1)).
-TEST(RunMessages, ProgressLineEndsAtOneHundredPercentWithThePhysics) {
-  const auto out = scratch_dir("progress") / "out";
+// The last state of the progress line of a run on a pseudo-terminal (script(1)), and whether the
+// summary line followed it.
+std::pair<std::string, bool> final_progress_line(const std::string& name, const std::string& arguments) {
+  const auto out = scratch_dir(name) / "out";
   const auto log = out.parent_path() / "terminal.txt";
-  const std::string command = fmt::format("'{}' run '{}/conjugate_contact.toml' --out '{}' --set run.end_time_s=2e-3",
-                                          BOILCHT_EXE, CASES_DIR, out.string());
+  const std::string command = fmt::format("'{}' run {} --out '{}'", BOILCHT_EXE, arguments, out.string());
   const std::string wrapped = fmt::format("script -qec \"{}\" /dev/null > '{}' 2>&1 < /dev/null", command, log.string());
-  ASSERT_EQ(std::system(wrapped.c_str()), 0) << read_text(log);
+  EXPECT_EQ(std::system(wrapped.c_str()), 0) << read_text(log);
   const std::string text = read_text(log);
   // The last rewrite of the line (a terminal also turns each newline into "\r\n").
   const auto last = text.rfind("\r  t = ");
-  ASSERT_NE(last, std::string::npos) << text;
-  const std::string final_line = text.substr(last + 1, text.find('\n', last) - last - 1);
-  EXPECT_NE(final_line.find("(100.0%)"), std::string::npos) << final_line;
-  EXPECT_NE(final_line.find("wall superheat"), std::string::npos) << final_line;
-  EXPECT_NE(final_line.find("q_wall"), std::string::npos) << final_line;
-  EXPECT_NE(text.find("boilcht: done:"), std::string::npos) << text;
+  if (last == std::string::npos) return {"no progress line in: " + text, false};
+  return {text.substr(last + 1, text.find('\n', last) - last - 1), text.find("boilcht: done:") != std::string::npos};
+}
+
+TEST(RunMessages, ProgressLineEndsAtOneHundredPercentWithThePhysics) {
+  const auto [line, summary] = final_progress_line(
+      "progress", fmt::format("'{}/conjugate_contact.toml' --set run.end_time_s=2e-3", CASES_DIR));
+  EXPECT_NE(line.find("(100.0%)"), std::string::npos) << line;
+  EXPECT_NE(line.find("wall superheat"), std::string::npos) << line;
+  EXPECT_NE(line.find("q_wall"), std::string::npos) << line;
+  EXPECT_TRUE(summary);
+}
+
+// A fluid alone shows its largest speed.
+TEST(RunMessages, ProgressLineOfAFluidShowsItsLargestSpeed) {
+  const auto [line, summary] =
+      final_progress_line("progress_fluid", fmt::format("'{}/dam_break.toml' --set run.end_time_s=0.01", CASES_DIR));
+  EXPECT_NE(line.find("(100.0%)"), std::string::npos) << line;
+  EXPECT_NE(line.find("|u| max"), std::string::npos) << line;
+  EXPECT_TRUE(summary);
 }
 
 TEST(RunMessages, QuietRunPrintsNothing) {
