@@ -1,6 +1,7 @@
 // The README's figures against the code: every shipped scene is in its table and nothing else,
-// each wall time is the measured one (tests/cli/measured_cost.csv, two significant figures), the
-// default scene's power is the file's, and the first command can be run again (--overwrite).
+// each wall time (one thread and two) is the measured one (tests/cli/measured_cost.csv, two
+// significant figures), the default scene's power is the file's, and the first command can be run
+// again (--overwrite).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,17 +21,6 @@ namespace {
 using boilcht::testing::read_text;
 
 
-std::map<std::string, double> measured_wall_s() {
-  std::map<std::string, double> out;
-  std::stringstream in(read_text(std::string(CLI_TEST_DIR) + "/measured_cost.csv"));
-  std::string line;
-  const std::regex row("^([a-z0-9_]+),[a-z]+,[0-9]+,[0-9]+,([0-9.]+)$");
-  std::smatch m;
-  while (std::getline(in, line))
-    if (std::regex_match(line, m, row)) out[m[1]] = std::stod(m[2]);
-  return out;
-}
-
 std::string two_figures(double v) {
   // 0.12, 4.2, 20, 232: two significant figures, whole seconds above 100 s.
   if (v >= 100.0) return fmt::format("{:.0f}", v);
@@ -38,16 +28,33 @@ std::string two_figures(double v) {
   return fmt::format("{:.{}f}", v, digits);
 }
 
+// Wall times of the full runs as the README writes them: one thread (the default) and
+// --threads 2 ("not run" where measured_cost.csv has none).
+std::map<std::string, std::pair<std::string, std::string>> measured_wall_s() {
+  std::map<std::string, std::pair<std::string, std::string>> out;
+  std::stringstream in(read_text(std::string(CLI_TEST_DIR) + "/measured_cost.csv"));
+  std::string line;
+  const std::regex row("^([a-z0-9_]+),[a-z]+,[0-9]+,[0-9]+,([0-9.]+),([0-9.]*),.*$");
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (!std::regex_match(line, m, row)) continue;
+    out[m[1]] = {two_figures(std::stod(m[2])) + " s", m[3].length() ? two_figures(std::stod(m[3])) + " s" : "not run"};
+  }
+  return out;
+}
+
+
 TEST(Readme, SceneTableIsCompleteAndItsWallTimesAreMeasured) {
   const std::string readme = read_text(README_PATH);
-  const std::regex row("\\| `cases/([a-z0-9_]+)\\.toml` \\|[^|]*\\|[^|]*\\| ([0-9.]+) s \\|");
+  const std::regex row("\\| `cases/([a-z0-9_]+)\\.toml` \\|[^|]*\\|[^|]*\\| ([0-9.]+ s) \\| ([0-9.]+ s|not run) \\|");
   std::set<std::string> listed;
   const auto wall = measured_wall_s();
   for (auto it = std::sregex_iterator(readme.begin(), readme.end(), row); it != std::sregex_iterator(); ++it) {
     const std::string scene = (*it)[1];
     listed.insert(scene);
     ASSERT_TRUE(wall.count(scene)) << scene << " is not in measured_cost.csv";
-    EXPECT_EQ((*it)[2].str(), two_figures(wall.at(scene))) << scene;
+    EXPECT_EQ((*it)[2].str(), wall.at(scene).first) << scene;
+    EXPECT_EQ((*it)[3].str(), wall.at(scene).second) << scene << ", --threads 2";
   }
   for (const auto& entry : std::filesystem::directory_iterator(CASES_DIR)) {
     if (entry.path().extension() != ".toml") continue;
