@@ -65,7 +65,7 @@ double particle_steps_per_s(const fluid::FluidConfig& f, bool two_phase) {
 }
 
 // CPU seconds of the rest, from the same runs: starting boilcht (libraries; 0.066–0.090 s for the
-// heater scenes) and, for a particle fluid, the pressure solver's MPI and Hypre (0.12–0.14 s for
+// heater scenes) and, for a particle fluid, the pressure solver's MPI and Hypre (0.11–0.13 s for
 // 1 µs runs); a heater's CVODE step (3.3e-5 s) and a heater frame (4e-4 s), from the four heater
 // scenes' 193–678 steps and 41–61 frames.
 constexpr double start_cpu_s = 0.04;
