@@ -248,6 +248,19 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
       f.phase_change.saturation_temperature_K =
           change.real("saturation_temperature_K", defaults.phase_change.saturation_temperature_K, Range::positive());
       f.phase_change.latent_heat_J_kg = change.real("latent_heat_J_kg", defaults.phase_change.latent_heat_J_kg, Range::positive());
+      // A phase that cannot exist where it starts: vapour below saturation would condense at once,
+      // liquid beyond the limit of superheat flash at once (neither is what a scene means).
+      const double t_sat = f.phase_change.saturation_temperature_K;
+      for (std::size_t k = 0; k < f.blocks.size(); ++k) {
+        const fluid::FluidBlock& b = f.blocks[k];
+        if (b.phase == fluid::Phase::vapour && b.temperature_K < t_sat)
+          blocks[k].fail("temperature_K", fmt::format("a vapour block at {} K is below saturation ({} K) with phase "
+                                                     "change on", b.temperature_K, t_sat));
+        if (b.phase == fluid::Phase::liquid && b.temperature_K > fluid::water::kLimitOfSuperheat1atm_K)
+          blocks[k].fail("temperature_K", fmt::format("a liquid block at {} K is beyond the limit of superheat ({} K "
+                                                     "at 1 atm, Lienhard 1976)", b.temperature_K,
+                                                     fluid::water::kLimitOfSuperheat1atm_K));
+      }
     }
   }
   f.viscous_stress = t.choice("viscous_stress", defaults.viscous_stress);

@@ -64,7 +64,7 @@ std::vector<double> output_times(const RunConfig& run) {
   return times;
 }
 
-std::vector<std::string> columns(bool heater, bool fluid, bool vapour) {
+std::vector<std::string> columns(bool heater, bool fluid, bool vapour, bool phase_change) {
   std::vector<std::string> c = {"time_s",         "power_density_W_m3", "heater_T_max_K",       "heater_T_mean_K",
                                 "wall_T_mean_K",  "wall_T_max_K",       "wall_heat_flux_W_m2",  "energy_generated_J_m",
                                 "energy_stored_J_m", "energy_out_J_m",  "energy_balance_rel"};
@@ -81,6 +81,10 @@ std::vector<std::string> columns(bool heater, bool fluid, bool vapour) {
                              "vapour_rise_velocity_m_s"}) {
       c.emplace_back(name);
     }
+  }
+  if (vapour && phase_change) {
+    for (const char* name : {"evaporation_rate_kg_ms", "vapour_mass_kg_m", "liquid_mass_kg_m", "latent_heat_J_m"})
+      c.emplace_back(name);
   }
   if (heater && fluid) {
     for (const char* name : {"fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
@@ -147,6 +151,8 @@ class Run {
           if (b->phase == fluid::Phase::liquid) bulk_temperature_K_ = b->temperature_K;
           has_vapour_ = has_vapour_ || b->phase == fluid::Phase::vapour;
         }
+        has_phase_change_ = config.phase_change.enabled;
+        row_vapour_mass_kg_m_ = fluid_->vapour_mass_kg_m();
       }
       if (options.restart) resume_from_checkpoint();
     } catch (const heater::ConfigError& e) {
@@ -217,7 +223,7 @@ class Run {
     // After any kill, run.log says at least what was run.
     log_.flush();
 
-    std::vector<std::string> names = columns(heater_.has_value(), fluid_.has_value(), has_vapour_);
+    std::vector<std::string> names = columns(heater_.has_value(), fluid_.has_value(), has_vapour_, has_phase_change_);
     if (wall_model_) {
       const std::vector<std::string> more = BoilingCurveRun::columns();
       names.insert(names.end(), more.begin(), more.end());
@@ -234,6 +240,10 @@ class Run {
     if (resume_) {
       t = resume_->time_s;
       frames_written = resume_->frames_written;
+      if (fluid_) {  // the evaporation rate of the next row counts from the restored state
+        row_vapour_mass_kg_m_ = fluid_->vapour_mass_kg_m();
+        row_time_s_ = t;
+      }
       try {
         series.resume(frames_written);
       } catch (const std::invalid_argument& e) {
@@ -492,6 +502,14 @@ class Run {
       if (has_vapour_) {
         const fluid::FluidSolver::PhaseSummary v = fluid_->vapour_summary();
         row.insert(row.end(), {v.area_m2, v.centroid_x_m, v.centroid_y_m, v.mean_u_m_s, v.mean_v_m_s});
+      }
+      if (has_vapour_ && has_phase_change_) {
+        // Mean over the output interval: the vapour made since the last row (mass is conserved).
+        const double vapour = fluid_->vapour_mass_kg_m();
+        const double rate = t > row_time_s_ ? (vapour - row_vapour_mass_kg_m_) / (t - row_time_s_) : 0.0;
+        row.insert(row.end(), {rate, vapour, fluid_->liquid_mass_kg_m(), fluid_->latent_heat_J_m()});
+        row_vapour_mass_kg_m_ = vapour;
+        row_time_s_ = t;
       }
     }
     if (heater_ && fluid_) {
@@ -877,6 +895,8 @@ class Run {
   double checkpoint_s_ = 0.0;  // writing them and rebuilding the solvers from them
   // A scene with a block of vapour: the timeseries carries the vapour columns.
   bool has_vapour_ = false;
+  bool has_phase_change_ = false;             // [fluid.phase_change] enabled
+  double row_vapour_mass_kg_m_ = 0.0, row_time_s_ = 0.0;  // at the last timeseries row
 };
 
 }  // namespace

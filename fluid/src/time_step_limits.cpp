@@ -58,6 +58,14 @@ double FluidSolver::Impl::max_dt() const {
   const double lam_min = lat_lap.lambda0 * drmin * drmin;
   if (nu > 0.0) dt = std::min(dt, cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * nu));
   if (alpha > 0.0) dt = std::min(dt, cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * alpha));
+  // Phase change: the interface moves through the vapour at |ṁ″|/ρ_v; at most C_u Δr a step (the
+  // last step's mass flux, method.md §7).
+  if (phase_change) {
+    double flux = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (ps.kind[i] == Kind::fluid) flux = std::max(flux, std::abs(ps.mass_flux[i]));
+    if (flux > 0.0) dt = std::min(dt, cfg.time_step.courant * drmin * cfg.vapour.density_kg_m3 / flux);
+  }
   return dt;
 }
 

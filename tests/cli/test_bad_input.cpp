@@ -314,6 +314,26 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.contact_angle_deg", "must be a number"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
 
+// Phase change, on the Stefan scene (vapour blocks at T_sat + 1–9 K over saturated liquid).
+class BadPhaseChange : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadPhaseChange, ExitsTwoNamingTheKey) {
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/stefan_vapour_layer.toml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadPhaseChange,
+    ::testing::Values(BadSet{"vapour_below_saturation", "fluid.blocks[0].temperature_K=370",
+                             {"fluid.blocks[0].temperature_K", "below saturation"}},
+                      BadSet{"liquid_beyond_superheat_limit", "fluid.blocks[5].temperature_K=600",
+                             {"fluid.blocks[5].temperature_K", "limit of superheat"}},
+                      BadSet{"zero_latent_heat", "fluid.phase_change.latent_heat_J_kg=0",
+                             {"fluid.phase_change.latent_heat_J_kg", "> 0"}},
+                      BadSet{"latent_heat_with_phase_change_off",
+                             "fluid.phase_change.enabled=false' --set 'fluid.phase_change.latent_heat_J_kg=2e6",
+                             {"fluid.phase_change.latent_heat_J_kg", "not used"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
 // A misspelt table is reported on its own line with the name it was meant to have (not as a
 // missing key of the table it should have been).
 TEST(BadInputFile, MisspeltTableIsNamedWithASuggestion) {

@@ -44,6 +44,8 @@ std::vector<std::string> expected_columns(const toml::table& scene) {
     add({"vapour_area_m2", "vapour_centroid_x_m", "vapour_centroid_y_m", "vapour_mean_u_m_s",
          "vapour_rise_velocity_m_s"});
   }
+  if (vapour && scene["fluid"]["phase_change"]["enabled"].value_or(false))
+    add({"evaporation_rate_kg_ms", "vapour_mass_kg_m", "liquid_mass_kg_m", "latent_heat_J_m"});
   if (heater && fluid == "mps") {
     add({"fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
          "system_energy_balance_rel", "wall_superheat_K", "thermal_layer_thickness_m", "onset_superheat_hsu_K",

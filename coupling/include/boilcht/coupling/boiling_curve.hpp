@@ -39,10 +39,8 @@
 
 namespace boilcht::coupling {
 
-// Limit of superheat (homogeneous nucleation) at 1 atm, Lienhard (1976):
-// (T_sl − T_sat)/T_c = 0.905 − T_sat/T_c + 0.095 (T_sat/T_c)^8, ΔT = 213.249 K
-// (shared/reference/onb_exponential_heating_water_1atm.csv).
-inline constexpr double kLimitOfSuperheat1atm_K = 373.12429603877786 + 213.249;
+// Limit of superheat at 1 atm (the water module's, Lienhard 1976).
+inline constexpr double kLimitOfSuperheat1atm_K = fluid::water::kLimitOfSuperheat1atm_K;
 
 enum class OnsetCriterion { bergles_rohsenow_1964, davis_anderson_1966 };
 enum class CriticalHeatFluxModel { zuber_1959, lienhard_dhir_1973 };

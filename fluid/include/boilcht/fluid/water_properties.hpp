@@ -45,6 +45,11 @@ inline constexpr Saturation kSaturation1atm{
     {0.5976567734628981, 1.223125938795241e-05, 0.024567736437490526, 2079.937082832666,
      kSteamSoundSpeed_m_s}};
 
+// Limit of superheat (homogeneous nucleation) at 1 atm, Lienhard (1976):
+// (T_sl − T_sat)/T_c = 0.905 − T_sat/T_c + 0.095 (T_sat/T_c)^8, ΔT = 213.249 K
+// (shared/reference/onb_exponential_heating_water_1atm.csv).
+inline constexpr double kLimitOfSuperheat1atm_K = kSaturation1atm.temperature_K + 213.249;
+
 // Liquid water at 1 atm and T (linear interpolation of the table; throws std::out_of_range
 // outside 280–370 K). Exact at the table's temperatures (293.15 K is one).
 PhaseProperties liquid_at(double temperature_K);
