@@ -25,6 +25,7 @@ bool run(const std::vector<std::string>& overrides, const std::filesystem::path&
   boilcht::RunOptions options;
   options.out_dir = out;
   options.quiet = true;
+  options.overwrite = true;  // each iteration replaces the last one's outputs
   try {
     boilcht::run_simulation(scene, options);
   } catch (const boilcht::RunFailure&) {
