@@ -195,7 +195,7 @@ void FluidSolver::Impl::predict(double dt) {
 void FluidSolver::Impl::detect_free_surface() {
   const Cloud c = nd_cloud();  // at the positions of the number density
   FreeSurfaceInputs in{c, k_nd, lat_nd.n0, asym, cfg.pressure.wall_pressure, cfg.free_surface};
-  if (phase_change) in.interface_band = evaporation.growing();
+  if (phase_change) in.interface_band = interface_normals.near;
   stats.free_surface_particles = boilcht::fluid::detect_free_surface(ps, in, attached);
 }
 
