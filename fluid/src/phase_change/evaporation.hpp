@@ -42,7 +42,7 @@ class Evaporation {
   // 1/s on every particle of the last transfer (0 away from the interface).
   std::span<const double> volume_source() const { return source_; }
   // 1 on the particles that exchanged mass in the last transfer: their number density is low or
-  // high by the volume they gained or lost, not a free surface.
+  // high by the volume they gained or lost, not by compression.
   std::span<const std::uint8_t> growing() const { return growing_; }
 
   // Phase make_vapour_particles over the neighbour list `nl` (at r^n, enough to find the nearest
