@@ -35,6 +35,20 @@ void remap(ParticleSet& ps, std::span<const std::size_t> origin) {
   ps.for_each_array([&](auto& a) { remap(a, origin); });
 }
 
+void repopulate(ParticleSet& ps, std::span<const std::uint8_t> dead, std::span<const AddedPoint> added,
+                std::vector<std::size_t>& origin) {
+  origin.clear();
+  for (std::size_t i = 0; i < dead.size(); ++i)
+    if (!dead[i]) origin.push_back(i);
+  for (const AddedPoint& c : added) origin.push_back(c.parent);
+  remap(ps, origin);
+  const std::size_t first = origin.size() - added.size();
+  for (std::size_t k = 0; k < added.size(); ++k) {
+    ps.x[first + k] = added[k].x;
+    ps.y[first + k] = added[k].y;
+  }
+}
+
 PointPopulation::PointPopulation(const FluidConfig& c)
     : insert_ratio_(c.ale.insert_spacing_ratio),
       merge_ratio_(c.ale.merge_spacing_ratio),
@@ -283,15 +297,7 @@ PopulationChange PointPopulation::apply(ParticleSet& ps, const NeighbourList& nl
   }
 
   // Re-index: survivors in order, then the second children (copies of the first, moved).
-  for (std::size_t i = 0; i < n; ++i)
-    if (!dead_[i]) origin_.push_back(i);
-  for (const SecondChild& c : appended_) origin_.push_back(c.parent);
-  remap(ps, origin_);
-  const std::size_t first_appended = origin_.size() - appended_.size();
-  for (std::size_t k = 0; k < appended_.size(); ++k) {
-    ps.x[first_appended + k] = appended_[k].x;
-    ps.y[first_appended + k] = appended_[k].y;
-  }
+  repopulate(ps, std::span<const std::uint8_t>(dead_).first(n), appended_, origin_);
   return {splits_.size(), merges_.size()};
 }
 

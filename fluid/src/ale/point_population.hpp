@@ -76,6 +76,16 @@ void remap(Array& a, std::span<const std::size_t> origin) {
 // Every array of the particle set re-indexed by `origin` (see remap).
 void remap(ParticleSet& ps, std::span<const std::size_t> origin);
 
+// A point added by a population change (a split, a new vapour particle): a copy of `parent`, at (x, y).
+struct AddedPoint {
+  std::size_t parent;
+  double x, y;
+};
+// The set after a population change: the first dead.size() points but those marked dead, in
+// order, then the added ones; `origin` gets new[k] = old[origin[k]], for the solver's own arrays.
+void repopulate(ParticleSet& ps, std::span<const std::uint8_t> dead, std::span<const AddedPoint> added,
+                std::vector<std::size_t>& origin);
+
 struct PopulationChange {
   std::size_t inserted = 0;  // splits (one point more each)
   std::size_t merged = 0;    // merges (one point fewer each)
@@ -109,11 +119,6 @@ class PointPopulation {
     std::size_t i;
     double ex, ey;   // unit direction from i toward the middle of the widest gap
   };
-  // The second child of a split: a copy of the first, at its own position.
-  struct SecondChild {
-    std::size_t parent;
-    double x, y;
-  };
 
   void find_merges(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per);
   void find_splits(const ParticleSet& ps, const NeighbourList& nl, const Periodicity& per);
@@ -133,7 +138,7 @@ class PointPopulation {
   std::vector<std::uint8_t> used_, dead_;
   std::vector<Merge> merges_;
   std::vector<Split> splits_;
-  std::vector<SecondChild> appended_;
+  std::vector<AddedPoint> appended_;  // the second children of the splits
   std::vector<std::size_t> origin_;
 };
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "ale/point_population.hpp"
 
 namespace boilcht::fluid {
 
@@ -121,17 +120,8 @@ bool Evaporation::make_vapour_particles(ParticleSet& ps, const NeighbourList& nl
   }
   created_ = new_.size();
   if (created_ == 0 && removed_ == 0) return false;
-  origin_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (!dead_[i]) origin_.push_back(i);
-  for (const NewParticle& c : new_) origin_.push_back(c.parent);
-  remap(ps, origin_);
-  const std::size_t first = origin_.size() - new_.size();
-  for (std::size_t k = 0; k < new_.size(); ++k) {
-    ps.x[first + k] = new_[k].x;
-    ps.y[first + k] = new_[k].y;
-    ps.mass_flux[first + k] = 0.0;
-  }
+  repopulate(ps, dead_, new_, origin_);
+  for (std::size_t k = origin_.size() - new_.size(); k < origin_.size(); ++k) ps.mass_flux[k] = 0.0;
   return true;
 }
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "ale/point_population.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/operators.hpp"
 #include "phase_change/interface_geometry.hpp"
@@ -61,11 +62,7 @@ class Evaporation {
   std::vector<std::ptrdiff_t> receiver_;
   std::vector<std::uint8_t> growing_, dead_;
   std::vector<std::size_t> origin_;
-  struct NewParticle {
-    std::size_t parent;
-    double x, y;
-  };
-  std::vector<NewParticle> new_;
+  std::vector<AddedPoint> new_;
   std::size_t created_ = 0, removed_ = 0;
 };
 
