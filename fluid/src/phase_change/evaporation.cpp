@@ -78,20 +78,38 @@ bool Evaporation::make_vapour_particles(ParticleSet& ps, const NeighbourList& nl
   new_.clear();
   dead_.assign(n, 0);
   const double area0 = spacing * spacing;
+  const auto area = [&](std::size_t i) { return ps.mass[i] / ps.density[i]; };
+  const auto grown = [&](std::size_t i, double ratio) {
+    return ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour && normals.near[i] && area(i) >= ratio * area0;
+  };
+  // A front that splits splits together: the vapour neighbours within 1.5 Δr₀ of a particle at
+  // twice the lattice area split with it from 1.5 times (a front split column by column left a
+  // staggered front; measured in cases/README.md).
+  split_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!grown(i, 2.0)) continue;
+    split_[i] = 1;
+    for (const auto jj : nl.of(i)) {
+      const auto j = static_cast<std::size_t>(jj);
+      const double dx = per.dx(ps.x[i], ps.x[j]), dy = ps.y[j] - ps.y[i];
+      if (dx * dx + dy * dy < 2.25 * area0 && grown(j, 1.5)) split_[j] = 1;
+    }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid || ps.phase[i] != Phase::vapour || dead_[i]) continue;
-    const double area = ps.mass[i] / ps.density[i];
-    if (area >= 2.0 * area0 && normals.near[i]) {
-      // Two of Δr₀, ½Δr₀ either side of its centre along the normal: the volume source grew its
-      // cell towards the liquid, and the pressure equation kept the particle at the cell's centre.
-      const double hx = 0.5 * spacing * normals.nx[i], hy = 0.5 * spacing * normals.ny[i];
+    if (split_[i]) {
+      // Two halves, a quarter of its height A/Δr₀ either side of its centre along the normal: the
+      // volume source grew its cell towards the liquid, and the pressure equation kept the
+      // particle at the cell's centre.
+      const double h = 0.25 * area(i) / spacing;
+      const double hx = h * normals.nx[i], hy = h * normals.ny[i];
       new_.push_back({i, per.wrap(ps.x[i] + hx), ps.y[i] + hy});
       ps.x[i] = per.wrap(ps.x[i] - hx);
       ps.y[i] -= hy;
       ps.mass[i] *= 0.5;
       ps.spacing[i] = std::sqrt(ps.mass[i] / ps.density[i]);
       ps.effective_radius[i] = kernel_ratio_ * ps.spacing[i];
-    } else if (area < 0.5 * area0) {
+    } else if (area(i) < 0.5 * area0) {
       // Condensed to half a particle: merged into the nearest vapour particle (mass, momentum, heat).
       double nearest = std::numeric_limits<double>::infinity();
       std::ptrdiff_t to = -1;

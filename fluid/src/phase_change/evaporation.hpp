@@ -60,7 +60,7 @@ class Evaporation {
   double t_sat_, h_fg_, kernel_ratio_;
   std::vector<double> source_, dm_;
   std::vector<std::ptrdiff_t> receiver_;
-  std::vector<std::uint8_t> growing_, dead_;
+  std::vector<std::uint8_t> growing_, dead_, split_;
   std::vector<std::size_t> origin_;
   std::vector<AddedPoint> new_;
   std::size_t created_ = 0, removed_ = 0;
