@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <string>
+#include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "two_phase_blocks.hpp"
@@ -97,6 +99,48 @@ inline BubbleResult static_bubble(double density_ratio, int per_radius = 10, Com
   r.voronoi_area_change = vapour_voronoi_area(p, dr) / voronoi0 - 1.0;
   r.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;
+}
+
+// Frame by frame, as the verification reads it: every `frame_s` the jump of that frame
+// (P̄_vapour(r < R/2) − P̄_liquid(1.5 R < r < 1.9 R), not time-averaged) against σ/R, the
+// capillary number of the largest speed and the vapour's Voronoi area change.
+struct BubbleFrame {
+  double t_s, jump_rel, ca, area_change;
+};
+
+inline std::vector<BubbleFrame> static_bubble_frames(FluidConfig c, double end_s, double frame_s) {
+  const double radius = kStaticBubbleRadius_m, dr = c.spacing_m, side = c.domain.x_max - c.domain.x_min;
+  FluidSolver s(c);
+  const ParticleSet& p = s.particles();
+  const double sigma = c.surface_tension_N_m, jump = sigma / radius;
+  const double voronoi0 = vapour_voronoi_area(p, dr);
+  std::vector<BubbleFrame> frames;
+  double next = frame_s;
+  while (s.time_s() < end_s * (1.0 - 1e-9)) {
+    s.step(s.max_dt());
+    if (s.time_s() < next * (1.0 - 1e-9)) continue;
+    next += frame_s;
+    double pin = 0.0, pout = 0.0;
+    int nin = 0, nout = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != Kind::fluid) continue;
+      const double rc = std::hypot(p.x[i] - 0.5 * side, p.y[i] - 0.5 * side);
+      if (p.phase[i] == Phase::vapour && rc < 0.5 * radius) {
+        pin += p.pressure[i];
+        ++nin;
+      }
+      if (p.phase[i] == Phase::liquid && rc > 1.5 * radius && rc < 1.9 * radius) {
+        pout += p.pressure[i];
+        ++nout;
+      }
+    }
+    frames.push_back({s.time_s(), (pin / nin - pout / nout) / jump - 1.0,
+                      c.liquid.viscosity_Pa_s * largest_fluid_speed(p) / sigma, vapour_voronoi_area(p, dr) / voronoi0 - 1.0});
+    std::printf("R/dr %.0f t %.4f s: jump %+.4f Ca %.2e area %+.4f\n", radius / dr, frames.back().t_s,
+                frames.back().jump_rel, frames.back().ca, frames.back().area_change);
+    std::fflush(stdout);
+  }
+  return frames;
 }
 
 }  // namespace boilcht::fluid::testing

@@ -66,11 +66,13 @@ FluidConfig periodic_layer() {
 // off, "mean_free"), with density ratio `ratio` and surface tension `sigma`; the γ source's
 // radius on the second shell, so that the lattice's own mode is gone; Δt that of the water–steam
 // capillary limit in either case.
-FluidConfig static_bubble(double ratio, double sigma) {
+FluidConfig static_bubble(double ratio, double sigma, Curvature curvature = FluidConfig{}.curvature,
+                          double dt_fraction = 1.0) {
   FluidConfig c = boilcht::fluid::testing::static_bubble_config(ratio, 10, Compatibility::mean_free);
   c.surface_tension_N_m = sigma;
+  c.curvature = curvature;
   c.re_source_density = 2.0;
-  c.time_step.max_s = 1.33e-5;  // the capillary limit of σ = 0.0589 N/m, with or without σ
+  c.time_step.max_s = 1.33e-5 * dt_fraction;  // the capillary limit of σ = 0.0589 N/m, with or without σ
   return c;
 }
 
@@ -204,3 +206,24 @@ TEST(LinearStability, StaticBubbleWithoutSurfaceTensionIsNeutral) {
 TEST(LinearStability, DISABLED_StaticBubbleAtRestIsNeutral) {
   EXPECT_LT(largest_amplification(static_bubble(10.0, 0.05891682234780747), 300, 0.002), 1.003);
 }
+
+struct BubbleCase {
+  double ratio;
+  Curvature curvature;
+  double dt_fraction;
+};
+class StaticBubbleAmplification : public ::testing::TestWithParam<BubbleCase> {};
+
+TEST_P(StaticBubbleAmplification, DISABLED_Measured) {
+  const BubbleCase b = GetParam();
+  const double a = largest_amplification(static_bubble(b.ratio, 0.05891682234780747, b.curvature, b.dt_fraction), 300, 0.002);
+  std::printf("ratio %g %s dt x %.2f: %.5f\n", b.ratio, b.curvature == Curvature::interface_fit ? "fit" : "div",
+              b.dt_fraction, a);
+  EXPECT_LT(a, 1.0001);
+}
+INSTANTIATE_TEST_SUITE_P(
+    Curvature, StaticBubbleAmplification,
+    ::testing::Values(BubbleCase{10.0, Curvature::interface_fit, 1.0}, BubbleCase{1603.5, Curvature::interface_fit, 1.0},
+                      BubbleCase{10.0, Curvature::interface_fit, 0.5}, BubbleCase{10.0, Curvature::interface_fit, 0.25},
+                      BubbleCase{1603.5, Curvature::interface_fit, 0.5}, BubbleCase{1603.5, Curvature::interface_fit, 0.25},
+                      BubbleCase{1603.5, Curvature::normal_divergence, 1.0}));

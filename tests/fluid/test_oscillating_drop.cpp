@@ -20,7 +20,9 @@
 
 using namespace boilcht::fluid;
 
-TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
+class OscillatingDrop : public ::testing::TestWithParam<Curvature> {};
+
+TEST_P(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = water::kSaturation1atm.temperature_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
@@ -33,6 +35,7 @@ TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   c.liquid = water::kSaturation1atm.liquid;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::liquid, 0.5 * side, 0.5 * side, radius, {0.0, 0.0, side, side}, t_sat);
   c.spacing_m = dr;
+  c.curvature = GetParam();
   FluidSolver s(c);
 
   const double rho = c.liquid.density_kg_m3 + c.vapour.density_kg_m3;
@@ -87,8 +90,10 @@ TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   }
   ASSERT_GE(crossings.size(), 3u);
   const double measured = (crossings.back() - crossings.front()) / (0.5 * static_cast<double>(crossings.size() - 1));
-  std::printf("oscillating drop, rho_l/rho_v = %.0f, R/dr = 10, %ld steps: period %.4e s, 2-D formula %.4e s, "
-              "ratio %.4f\n", c.liquid.density_kg_m3 / c.vapour.density_kg_m3, steps, measured, period,
+  std::printf("%s oscillating drop, rho_l/rho_v = %.0f, R/dr = 10, %ld steps: period %.4e s, 2-D formula %.4e s, "
+              "ratio %.4f\n", GetParam() == Curvature::interface_fit ? "fit" : "div", c.liquid.density_kg_m3 / c.vapour.density_kg_m3, steps, measured, period,
               measured / period);
   EXPECT_NEAR(measured / period, 1.0, 0.05);
 }
+
+INSTANTIATE_TEST_SUITE_P(Curvature, OscillatingDrop, ::testing::Values(Curvature::normal_divergence, Curvature::interface_fit));

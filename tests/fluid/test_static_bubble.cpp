@@ -86,3 +86,42 @@ TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
   EXPECT_LT(r.drift_dr, 0.05);
   EXPECT_LT(std::abs(r.voronoi_area_change), 0.005);
 }
+
+// The issue's per-frame verification (issue #21): frames every 0.5 ms to end_s, at R/Δr and the
+// curvature given by the environment-free parameters below. Prints every frame; asserts the
+// targets after 1 ms: |jump − σ/R| ≤ 3 %, Ca ≤ 5e-4, vapour area within 0.5 %.
+struct FrameCase {
+  int per_radius;
+  Curvature curvature;
+  double end_s;
+};
+
+class StaticBubbleFrames : public ::testing::TestWithParam<FrameCase> {};
+
+TEST_P(StaticBubbleFrames, DISABLED_JumpCaAndAreaInEveryFrame) {
+  const FrameCase fc = GetParam();
+  FluidConfig c = boilcht::fluid::testing::static_bubble_config(1603.5, fc.per_radius, Compatibility::mean_free);
+  c.curvature = fc.curvature;
+  const auto frames = boilcht::fluid::testing::static_bubble_frames(c, fc.end_s, 5.0e-4);
+  double worst_jump = 0.0, worst_ca = 0.0, worst_area = 0.0, mean_jump = 0.0;
+  int late = 0;
+  for (const auto& f : frames) {
+    if (f.t_s <= 1.0e-3) continue;
+    worst_jump = std::max(worst_jump, std::abs(f.jump_rel));
+    worst_ca = std::max(worst_ca, f.ca);
+    worst_area = std::max(worst_area, std::abs(f.area_change));
+    mean_jump += f.jump_rel;
+    ++late;
+  }
+  std::printf("R/dr %d: worst |jump| %.4f, mean jump %+.4f, worst Ca %.2e, worst |area| %.4f\n", fc.per_radius,
+              worst_jump, mean_jump / late, worst_ca, worst_area);
+  EXPECT_LE(worst_jump, 0.03);
+  EXPECT_LE(worst_ca, 5e-4);
+  EXPECT_LE(worst_area, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Resolution, StaticBubbleFrames,
+    ::testing::Values(FrameCase{10, Curvature::normal_divergence, 0.05}, FrameCase{10, Curvature::interface_fit, 0.05},
+                      FrameCase{20, Curvature::normal_divergence, 0.02}, FrameCase{20, Curvature::interface_fit, 0.02},
+                      FrameCase{40, Curvature::normal_divergence, 0.003}));
