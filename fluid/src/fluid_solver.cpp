@@ -42,7 +42,6 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
       k_nd(cfg.re_number_density), k_lap(cfg.re_laplacian),
       k_src(cfg.re_source_density.value_or(cfg.re_number_density)) {
   free_slip_side = free_slip_sides(cfg);
-  surface_tension_options.curvature = cfg.curvature;
   use_own_threads();
   ps = build_particles(cfg);
   if (ale.motion() == Motion::ale) put_solids_first();

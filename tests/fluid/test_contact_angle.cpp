@@ -31,6 +31,13 @@
 //   ρ_l/ρ_v = 100,    θ = 120°: 117.69° (0.47°), 0.033 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 120°: 117.68° (0.61°), 0.12 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 45°:  40.69° (0.92°), 0.21 m/s
+// Re-measured with κ = −∇·n̂ (issue #21, before/after the candidate below): 41.38°, 117.69°, 117.68°
+// and 41.51° (R0/Δr = 15, steps 1600–2000). The candidate κ from a least-squares parabola through
+// the band's interface points (commit 2ab4692, removed) fails here: it reads positions, so the
+// normals the adhesion imposes never reach κ (45° → 61.0°, 120° → 2.5° at ratio 100); with the
+// imposed normals as slope data h'(s) of the fit, weight 1 / 4 / 16 × a point's: 45° → 38.5° /
+// 36.7° / 29.7°, 120° → 118.3° / 116.5° / 124.4°; the fit only off the contact line (−∇·n̂ within
+// 3.1 Δr of an imposed normal): 39.2°, 116.4° (all ratio 100, R0/Δr = 10).
 // Run on to 2000 steps (scratch copy of this test, averaged over steps 1600–2000) the ratio-100
 // 45° case holds 40.79° (sd 0.22°), but the ratio-1603.5 one drifts to 39.48° (sd 0.06°, |u|max
 // 0.30 m/s) and 39.24° over steps 3600–4000: at R0/Δr = 10 it settles 5.5–5.8° short of 45°, so

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
@@ -66,11 +67,9 @@ FluidConfig periodic_layer() {
 // off, "mean_free"), with density ratio `ratio` and surface tension `sigma`; the γ source's
 // radius on the second shell, so that the lattice's own mode is gone; Δt that of the water–steam
 // capillary limit in either case.
-FluidConfig static_bubble(double ratio, double sigma, Curvature curvature = FluidConfig{}.curvature,
-                          double dt_fraction = 1.0) {
+FluidConfig static_bubble(double ratio, double sigma, double dt_fraction = 1.0) {
   FluidConfig c = boilcht::fluid::testing::static_bubble_config(ratio, 10, Compatibility::mean_free);
   c.surface_tension_N_m = sigma;
-  c.curvature = curvature;
   c.re_source_density = 2.0;
   c.time_step.max_s = 1.33e-5 * dt_fraction;  // the capillary limit of σ = 0.0589 N/m, with or without σ
   return c;
@@ -207,23 +206,38 @@ TEST(LinearStability, DISABLED_StaticBubbleAtRestIsNeutral) {
   EXPECT_LT(largest_amplification(static_bubble(10.0, 0.05891682234780747), 300, 0.002), 1.003);
 }
 
-struct BubbleCase {
-  double ratio;
-  Curvature curvature;
-  double dt_fraction;
-};
-class StaticBubbleAmplification : public ::testing::TestWithParam<BubbleCase> {};
+// Issue #21, item 2: the static bubble with surface tension at ratio 10 and 1603.5, at 1, ½ and ¼
+// of the capillary Δt, against the issue's bound 1 + 1e-4. NOT PASSING, disabled (run with
+// --gtest_also_run_disabled_tests; about 20–40 s each on one thread). Measured (300 iterations
+// after settling 2 ms; the σ = 0 baseline of this harness reads 1.0024, so below ~1.003 it cannot
+// tell neutral from weakly growing):
+//                                     ratio 10: Δt ×1 / ×½ / ×¼   ratio 1603.5: ×1 / ×½ / ×¼
+//   κ = −∇·n̂ (the default)             1.0194 / 1.0112 / 1.0064    1.0202 / 1.0069 / 1.0071
+//   κ from a least-squares parabola    1.0203 / 1.0061 / 1.0044    1.0194 / 1.0078 / 1.0052
+//     (weighted over the band's interface points r − d n̂, d = (C̃ − ½)/|∇C̃|, within 3.1 Δr, two κ
+//     passes; the same as a circle h = a + bs + c(s² + h²): 1.0185 at ratio 10; commit 2ab4692,
+//     removed: it failed the contact-angle test, test_contact_angle.cpp)
+//   the jump's κ frozen at its values in the rest state (temporary change): −∇·n̂ 1.0204 (ratio
+//     1603.5), parabola 1.0157 (ratio 10); κR there: mean 0.996 / 0.992, rms deviation 0.085 /
+//     0.125 over the 232 band particles
+//   the jump on the band's mean κ, the deviation σ(κ − κ̄)∇C/ρ̄ as a force in the prediction
+//     (temporary change): 1.0317 at ratio 10; blew up in the settling at 1603.5
+// So the growth does not come from κ's response to the displacements (frozen κ grows as fast) but
+// from its non-uniformity in the rest state: with κ fixed at −1/R (uniform) the jump is neutral
+// (1.0025, above), with κ frozen non-uniform it is not — the ghost differences P_j − J_ij − P_i
+// are then non-zero at rest and the displaced particles' gradient operator acts on them. A lattice
+// disc's staircase makes any local κ non-uniform (rms of κR on lattice circles, R/Δr = 8 / 16 / 32:
+// −∇·n̂ 0.09 / 0.44 / 1.10, the parabola fit 0.08 / 0.37 / 0.85), so a better local κ alone does not
+// make the rest state neutral.
+class StaticBubbleAmplification : public ::testing::TestWithParam<std::pair<double, double>> {};
 
-TEST_P(StaticBubbleAmplification, DISABLED_Measured) {
-  const BubbleCase b = GetParam();
-  const double a = largest_amplification(static_bubble(b.ratio, 0.05891682234780747, b.curvature, b.dt_fraction), 300, 0.002);
-  std::printf("ratio %g %s dt x %.2f: %.5f\n", b.ratio, b.curvature == Curvature::interface_fit ? "fit" : "div",
-              b.dt_fraction, a);
-  EXPECT_LT(a, 1.0001);
+TEST_P(StaticBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
+  const auto [ratio, dt_fraction] = GetParam();
+  const double a = largest_amplification(static_bubble(ratio, 0.05891682234780747, dt_fraction), 300, 0.002);
+  std::printf("static bubble, ratio %g, dt x %.2f: largest amplification %.5f\n", ratio, dt_fraction, a);
+  EXPECT_LE(a, 1.0001);
 }
-INSTANTIATE_TEST_SUITE_P(
-    Curvature, StaticBubbleAmplification,
-    ::testing::Values(BubbleCase{10.0, Curvature::interface_fit, 1.0}, BubbleCase{1603.5, Curvature::interface_fit, 1.0},
-                      BubbleCase{10.0, Curvature::interface_fit, 0.5}, BubbleCase{10.0, Curvature::interface_fit, 0.25},
-                      BubbleCase{1603.5, Curvature::interface_fit, 0.5}, BubbleCase{1603.5, Curvature::interface_fit, 0.25},
-                      BubbleCase{1603.5, Curvature::normal_divergence, 1.0}));
+
+INSTANTIATE_TEST_SUITE_P(RatioAndTimeStep, StaticBubbleAmplification,
+                         ::testing::Values(std::pair{10.0, 1.0}, std::pair{10.0, 0.5}, std::pair{10.0, 0.25},
+                                           std::pair{1603.5, 1.0}, std::pair{1603.5, 0.5}, std::pair{1603.5, 0.25}));

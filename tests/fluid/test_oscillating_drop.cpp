@@ -8,6 +8,8 @@
 // Measured (1 thread, about 9 s): period/reference 1.0185 at R/Δr = 10 (748 steps; 1.0257 before the
 // vapour's repulsion carried its pair-density inertia, pressure_correction.cpp); a scratch
 // driver with the same set-up gave 0.984 at R/Δr = 14. Tolerance 5 % (the issue's).
+// Issue #21: re-measured 1.0185; with the parabola-fit κ (commit 2ab4692, removed for the contact
+// angle, test_contact_angle.cpp) 1.0368.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,9 +22,7 @@
 
 using namespace boilcht::fluid;
 
-class OscillatingDrop : public ::testing::TestWithParam<Curvature> {};
-
-TEST_P(OscillatingDrop, Mode2PeriodMatches2DFormula) {
+TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   const double radius = 0.5e-3, dr = radius / 10.0, side = 4.0 * radius, t_sat = water::kSaturation1atm.temperature_K;
   FluidConfig c;
   c.domain = {0.0, 0.0, side, side};
@@ -35,7 +35,6 @@ TEST_P(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   c.liquid = water::kSaturation1atm.liquid;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::liquid, 0.5 * side, 0.5 * side, radius, {0.0, 0.0, side, side}, t_sat);
   c.spacing_m = dr;
-  c.curvature = GetParam();
   FluidSolver s(c);
 
   const double rho = c.liquid.density_kg_m3 + c.vapour.density_kg_m3;
@@ -90,10 +89,8 @@ TEST_P(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   }
   ASSERT_GE(crossings.size(), 3u);
   const double measured = (crossings.back() - crossings.front()) / (0.5 * static_cast<double>(crossings.size() - 1));
-  std::printf("%s oscillating drop, rho_l/rho_v = %.0f, R/dr = 10, %ld steps: period %.4e s, 2-D formula %.4e s, "
-              "ratio %.4f\n", GetParam() == Curvature::interface_fit ? "fit" : "div", c.liquid.density_kg_m3 / c.vapour.density_kg_m3, steps, measured, period,
+  std::printf("oscillating drop, rho_l/rho_v = %.0f, R/dr = 10, %ld steps: period %.4e s, 2-D formula %.4e s, "
+              "ratio %.4f\n", c.liquid.density_kg_m3 / c.vapour.density_kg_m3, steps, measured, period,
               measured / period);
   EXPECT_NEAR(measured / period, 1.0, 0.05);
 }
-
-INSTANTIATE_TEST_SUITE_P(Curvature, OscillatingDrop, ::testing::Values(Curvature::normal_divergence, Curvature::interface_fit));

@@ -86,6 +86,9 @@ void report(const RiseHistory& h, double v_max, double t_max) {
 // Enabled: the centroid height at t = 3 (free-slip sides; with no-slip sides 1.0313, −4.6 %, at
 // 40 per unit, Lagrangian). Measured (1 thread, 30 s): y_c(3) = 1.0881 (+0.63 %) at 40 per unit;
 // Lagrangian MPS gave 1.1005 (+1.78 %). The scene (80 per unit): 1.0861 (+0.44 %).
+// With the parabola-fit κ of issue #21 (commit 2ab4692, removed for the contact angle,
+// test_contact_angle.cpp): y_c(3) 1.0869 (+0.52 %), the centroid slope's maximum 0.2450 at t = 0.96,
+// the particle mean's 0.2472 (−∇·n̂: 0.2478 at 0.97, 0.2513).
 TEST(RisingBubbleHysing1, CentroidHeightAtT3WithinThreePercent) {
   const RiseHistory h = rise(40, 3.0);
   double v_max = 0.0, t_max = 0.0;

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "static_bubble.hpp"
@@ -87,22 +88,25 @@ TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
   EXPECT_LT(std::abs(r.voronoi_area_change), 0.005);
 }
 
-// The issue's per-frame verification (issue #21): frames every 0.5 ms to end_s, at R/Δr and the
-// curvature given by the environment-free parameters below. Prints every frame; asserts the
-// targets after 1 ms: |jump − σ/R| ≤ 3 %, Ca ≤ 5e-4, vapour area within 0.5 %.
-struct FrameCase {
-  int per_radius;
-  Curvature curvature;
-  double end_s;
-};
-
-class StaticBubbleFrames : public ::testing::TestWithParam<FrameCase> {};
+// The issue's per-frame verification (issue #21, ratio 1603.5, Lagrangian): frames every 0.5 ms,
+// asserting after the first 1 ms in every frame |jump/(σ/R) − 1| ≤ 3 % (the jump of that frame, not
+// time-averaged), Ca of the largest speed ≤ 5e-4 and the vapour's Voronoi area within 0.5 %. NOT
+// PASSING, disabled (run with --gtest_also_run_disabled_tests). Measured (1 thread; frames after
+// 1 ms: mean and worst |jump − σ/R|, worst Ca, worst area):
+//   R/Δr = 10, 50 ms: R10
+//   R/Δr = 20, 20 ms: mean −2.5 %, worst 25 %, 10 of 38 frames within 3 %; Ca up to 1.7e-3 (3.8e-4
+//                     in the second tenth of the run, 1.1e-3 in the last: growing); area within 0.73 %
+//   R/Δr = 40,  3 ms: R40
+// With the parabola-fit κ (commit 2ab4692, removed): R/Δr = 10 ran the 50 ms (mean −2.9 %, worst
+// 12.8 %, 45 of 97 frames within 3 %, Ca ≤ 7.2e-4, area within 0.76 %) where a first run with
+// −∇·n̂ stopped at 48 ms (a particle out of the box); R/Δr = 20: mean −7.8 %, worst 29 %, 7 of 38
+// within 3 %, Ca up to 1.0e-3.
+class StaticBubbleFrames : public ::testing::TestWithParam<std::pair<int, double>> {};
 
 TEST_P(StaticBubbleFrames, DISABLED_JumpCaAndAreaInEveryFrame) {
-  const FrameCase fc = GetParam();
-  FluidConfig c = boilcht::fluid::testing::static_bubble_config(1603.5, fc.per_radius, Compatibility::mean_free);
-  c.curvature = fc.curvature;
-  const auto frames = boilcht::fluid::testing::static_bubble_frames(c, fc.end_s, 5.0e-4);
+  const auto [per_radius, end_s] = GetParam();
+  const FluidConfig c = boilcht::fluid::testing::static_bubble_config(1603.5, per_radius, Compatibility::mean_free);
+  const auto frames = boilcht::fluid::testing::static_bubble_frames(c, end_s, 5.0e-4);
   double worst_jump = 0.0, worst_ca = 0.0, worst_area = 0.0, mean_jump = 0.0;
   int late = 0;
   for (const auto& f : frames) {
@@ -113,15 +117,12 @@ TEST_P(StaticBubbleFrames, DISABLED_JumpCaAndAreaInEveryFrame) {
     mean_jump += f.jump_rel;
     ++late;
   }
-  std::printf("R/dr %d: worst |jump| %.4f, mean jump %+.4f, worst Ca %.2e, worst |area| %.4f\n", fc.per_radius,
+  std::printf("R/dr %d: worst |jump| %.4f, mean jump %+.4f, worst Ca %.2e, worst |area| %.4f\n", per_radius,
               worst_jump, mean_jump / late, worst_ca, worst_area);
   EXPECT_LE(worst_jump, 0.03);
   EXPECT_LE(worst_ca, 5e-4);
   EXPECT_LE(worst_area, 0.005);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Resolution, StaticBubbleFrames,
-    ::testing::Values(FrameCase{10, Curvature::normal_divergence, 0.05}, FrameCase{10, Curvature::interface_fit, 0.05},
-                      FrameCase{20, Curvature::normal_divergence, 0.02}, FrameCase{20, Curvature::interface_fit, 0.02},
-                      FrameCase{40, Curvature::normal_divergence, 0.003}));
+INSTANTIATE_TEST_SUITE_P(Resolution, StaticBubbleFrames,
+                         ::testing::Values(std::pair{10, 0.05}, std::pair{20, 0.02}, std::pair{40, 0.003}));

@@ -47,7 +47,7 @@ CircleResult circle(int r_over_dr, bool bubble, double ratio, const SurfaceTensi
       kind.push_back(Kind::fluid);
     }
   NeighbourList list;
-  const std::vector<double> search(x.size(), std::max(ratio, opt.fit_radius_ratio) * dr);
+  const std::vector<double> search(x.size(), ratio * dr);
   list.build(x, y, search, Periodicity{});
   const Kernel kernel = Kernel(KernelType::seed);
   const Cloud c{x, y, s, &list, Periodicity{}, kernel};
@@ -104,21 +104,6 @@ TEST(SurfaceTension, DefaultMeanCurvatureOfACircle) {
       EXPECT_LT(std::abs(r.curvature_rel), 0.01);
       EXPECT_GT(r.into_liquid, 0.9) << "the normal must point into the liquid";
     }
-}
-
-TEST(SurfaceTension, DISABLED_InterfaceFitCurvatureOfACircle) {
-  for (const int passes : {0, 1, 2})
-    for (const double fr : {3.1})
-      for (const bool bubble : {true, false})
-        for (const int m : {8, 16, 32}) {
-          SurfaceTensionOptions o;
-          o.curvature = Curvature::interface_fit;
-          o.smoothing_passes = passes;
-          o.fit_radius_ratio = fr;
-          const CircleResult r = circle(m, bubble, 2.1, o);
-          std::printf("fit passes %d r_fit %.1f %s R/dr = %2d: mean curvature %+.4f, rms %.4f\n", passes, fr,
-                      bubble ? "bubble" : "drop  ", m, r.curvature_rel, r.curvature_rms);
-        }
 }
 
 TEST(SurfaceTension, CapillaryTimeStepMatchesMethodTable) {

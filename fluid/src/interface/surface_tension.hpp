@@ -22,18 +22,11 @@
 #include <vector>
 
 #include "boilcht/fluid/particles.hpp"
-#include "boilcht/fluid/schemes.hpp"
 #include "particles/operators.hpp"
 
 namespace boilcht::fluid {
 
 struct SurfaceTensionOptions {
-  Curvature curvature = Curvature::normal_divergence;
-  // Radius of the fit's neighbourhood, in Δr_i (the pairs must be in the cloud: the solver's
-  // reach r_e = 3.1 Δr of the Laplacians).
-  double fit_radius_ratio = 3.1;
-  // Weight of the contact angle's slope against an interface point in the fit (interface_fit).
-  double adhesion_slope_weight = 4.0;
   double band_threshold = 0.1;  // |∇C| Δr above which a particle belongs to the interface band
   int smoothing_passes = 2;     // |∇C|-weighted averages of κ over the band
   // Kernel averages of the colour before its gradient, C̃_i = Σ_j w_ij C_j / Σ_j w_ij (j = i
@@ -86,12 +79,8 @@ struct InterfaceGeometry {
   std::vector<double> normal_x, normal_y;             // n̂ (after wall adhesion), on the band
   std::vector<double> curvature;                      // κ, 1/m
   std::vector<std::uint8_t> band;                     // 1 on the interface band
-  std::vector<std::uint8_t> adhered;                  // 1 where the wall adhesion set n̂
   std::vector<std::uint8_t> curvature_defined;        // 1 where κ was computed (min_conditioning)
   std::vector<double> colour, scratch;                 // (smoothed) colour; work array
-  // The band particle's point on the interface C̃ = ½ along its normal, r_i − d_i n̂_i with
-  // d_i = (C̃_i − ½)/|∇C̃_i| (interface_fit only).
-  std::vector<double> interface_x, interface_y;
 };
 
 // Colour gradient, band, normal and curvature over the fluid particles (kind == fluid) of the

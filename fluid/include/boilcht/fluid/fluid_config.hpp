@@ -80,7 +80,6 @@ struct FluidConfig {
   PhaseProperties vapour = water::kSaturation1atm.vapour;  // used by blocks of Phase::vapour
   // Surface tension (seed eq. 14), applied as the pressure jump σκ across liquid–vapour pairs.
   double surface_tension_N_m = water::kSaturation1atm.surface_tension_N_m;
-  Curvature curvature = Curvature::normal_divergence;
   // Static contact angle through the liquid, degrees; 0 = no adhesion condition, else in
   // (0, 180): Brackbill, Kothe & Zemach (1992) wall adhesion (method.md §4).
   double contact_angle_deg = 0.0;

@@ -44,9 +44,6 @@ enum class ShiftScaling { step, flow };
 // Velocity of wall and dummy particles in the convection phase: the wall's own image, or the
 // tangential component extended evenly.
 enum class WallExtension { mirror, slip };
-// Curvature of the capillary jump: the corrected divergence of the normal (−∇·n̂), or a weighted
-// least-squares parabola through the band's interface points in each particle's normal frame.
-enum class Curvature { normal_divergence, interface_fit };
 
 constexpr auto choices(KernelType) {
   return std::array{NamedChoice<KernelType>{"seed", KernelType::seed}, NamedChoice<KernelType>{"wendland", KernelType::wendland}};
