@@ -31,8 +31,12 @@
 //   ρ_l/ρ_v = 100,    θ = 120°: 117.69° (0.47°), 0.033 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 120°: 117.68° (0.61°), 0.12 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 45°:  40.69° (0.92°), 0.21 m/s
-// Re-measured with κ = −∇·n̂ (issue #21, before/after the candidate below): 41.38°, 117.69°, 117.68°
-// and 41.51° (R0/Δr = 15, steps 1600–2000). The candidate κ from a least-squares parabola through
+// Issue #21, item 4: the imposed normal turned by the interface's own curvature over the first
+// row's height (κ d / sin θ, surface_tension.hpp, WallAdhesion) removes that bias. Measured (same
+// runs): ratio 100, R0/Δr = 10: 45.62° (sd 0.55°), 119.72° (0.37°); ratio 1603.5, R0/Δr = 10:
+// 43.19° (0.22°, |u|max 0.22 m/s), 119.05° (0.61°); R0/Δr = 15 (steps 1600–2000): 44.03° (0.01°),
+// 120.25° (0.01°). The tolerance is the issue's 2° (5° before). Before the turn, with κ = −∇·n̂:
+// 41.38°, 117.69°, 117.68° and 41.51° (R0/Δr = 15). The candidate κ from a least-squares parabola through
 // the band's interface points (commit 2ab4692, removed) fails here: it reads positions, so the
 // normals the adhesion imposes never reach κ (45° → 61.0°, 120° → 2.5° at ratio 100); with the
 // imposed normals as slope data h'(s) of the fit, weight 1 / 4 / 16 × a point's: 45° → 38.5° /
@@ -223,7 +227,7 @@ void expect_settles(double density_ratio, double theta_deg, int per_radius = 10,
   std::printf("rho_l/rho_v = %g, theta = %g deg, R0/dr = %d: apparent angle %.2f deg (sd %.2f over steps %d-%d), "
               "|u|max %.2e m/s\n", kLiquidDensity / rho_v, theta_deg, per_radius, r.mean_deg, r.sd_deg,
               average_from, steps, r.umax_m_s);
-  EXPECT_LT(std::abs(r.mean_deg - theta_deg), 5.0);
+  EXPECT_LT(std::abs(r.mean_deg - theta_deg), 2.0);  // issue #21, item 4 (5° before the turned normal)
   EXPECT_EQ(r.vapour1, r.vapour0);
 }
 
@@ -232,8 +236,9 @@ void expect_settles(double density_ratio, double theta_deg, int per_radius = 10,
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRatio100) { expect_settles(100.0, 45.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRatio100) { expect_settles(100.0, 120.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatio) { expect_settles(0.0, 120.0); }
-// The issue's case, ρ_l/ρ_v = 1603.5 with θ = 45°, at R0/Δr = 15 (at R0/Δr = 10 it settles to
-// 39.2–39.5°, above), over steps 1600–2000 (84 s on the shared machine). Measured: 41.52° (sd 0.03°),
+// The issue's case, ρ_l/ρ_v = 1603.5 with θ = 45°, at R0/Δr = 15, over steps 1600–2000 (56–84 s on
+// the shared machine): 44.03° with the turned normal (above). Before it (at R0/Δr = 10 it then settled
+// to 39.2–39.5°, now 43.19°, the test after the next): 41.52° (sd 0.03°),
 // |u|max 0.14 m/s: within 5° (41.46° before the MAFL evaluation change, a round-off change). The disabled one runs on to 4000 steps (72 s):
 // 40.80° (sd 0.03°) over 3600–4000 (41.47° before that change); a scratch copy run on to 8000
 // steps reads 40.96° / 40.98° / 41.07° over steps 4800–5200 / 6000–6400 / 7600–8000: it has
@@ -241,3 +246,6 @@ TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatio) { expect_settles(0.0, 1
 // (ratio 100, 45°, at R0/Δr = 15: 42.17° over steps 1200–1600, 40.68° over 3600–4000).
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatio) { expect_settles(0.0, 45.0, 15, 2000, 1600); }
 TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatioLong) { expect_settles(0.0, 45.0, 15, 4000, 3600); }
+// Issue #21, item 4: both angles at the physical ratio at R0/Δr = 10 and 15 (measured above).
+TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatioAtTenPerRadius) { expect_settles(0.0, 45.0); }
+TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatioAtFifteenPerRadius) { expect_settles(0.0, 120.0, 15, 2000, 1600); }

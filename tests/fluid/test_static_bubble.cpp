@@ -93,10 +93,15 @@ TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
 // time-averaged), Ca of the largest speed ≤ 5e-4 and the vapour's Voronoi area within 0.5 %. NOT
 // PASSING, disabled (run with --gtest_also_run_disabled_tests). Measured (1 thread; frames after
 // 1 ms: mean and worst |jump − σ/R|, worst Ca, worst area):
-//   R/Δr = 10, 50 ms: R10
+//   R/Δr = 10, 50 ms: 1–25 ms mean −1.6 %, −16 … +11 %, 25 of 48 frames within 3 %, Ca above 5e-4
+//                     from 12 ms, 1.5e-3 by 25 ms; 25–40 ms −174 … +154 %, Ca 4.1e-3; at 47.5 ms Ca
+//                     1.8e-2, area +16.6 % (the phases mixed; a first run stopped at 48 ms with a
+//                     particle out of the box)
 //   R/Δr = 20, 20 ms: mean −2.5 %, worst 25 %, 10 of 38 frames within 3 %; Ca up to 1.7e-3 (3.8e-4
 //                     in the second tenth of the run, 1.1e-3 in the last: growing); area within 0.73 %
-//   R/Δr = 40,  3 ms: R40
+//   R/Δr = 40,  3 ms: +76 % at 1 ms, then −3.9 / −26.8 / −34.4 / −33.9 % at 1.5 / 2 / 2.5 / 3 ms; Ca
+//                     8.4e-4 → 1.1e-3; area within 0.57 %
+// The jump's error grows with resolution: no order of convergence.
 // With the parabola-fit κ (commit 2ab4692, removed): R/Δr = 10 ran the 50 ms (mean −2.9 %, worst
 // 12.8 %, 45 of 97 frames within 3 %, Ca ≤ 7.2e-4, area within 0.76 %) where a first run with
 // −∇·n̂ stopped at 48 ms (a particle out of the box); R/Δr = 20: mean −7.8 %, worst 29 %, 7 of 38

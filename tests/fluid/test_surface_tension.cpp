@@ -143,7 +143,7 @@ TEST(SurfaceTension, WallAdhesionSetsTheFirstRowNormalsFromTheContactAngle) {
   for (const double theta_deg : {45.0, 90.0, 120.0}) {
     const double theta = theta_deg * std::numbers::pi / 180.0;
     InterfaceGeometry g;
-    interface_geometry(c, ratio, phase, kind, SurfaceTensionOptions{}, WallAdhesion{theta, nx, ny, depth}, g);
+    interface_geometry(c, ratio, phase, kind, SurfaceTensionOptions{}, WallAdhesion{theta, nx, ny, depth, 1.0, {}}, g);
     int first_row = 0;
     for (std::size_t k = 0; k < x.size(); ++k) {
       if (!g.band[k] || std::abs(x[k]) > 6.0 * dr) continue;  // away from the side edges of the patch

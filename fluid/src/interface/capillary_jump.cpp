@@ -29,7 +29,7 @@ void CapillaryCurvature::step(ParticleSet& ps, const CurvatureInputs& in, std::s
   InterfaceGeometry& g = geometry_;
   if (in.contact_angle_deg > 0.0) {
     const WallAdhesion adhesion{in.contact_angle_deg * std::numbers::pi / 180.0, ps.wall_normal_x,
-                                ps.wall_normal_y, ps.wall_depth};
+                                ps.wall_normal_y, ps.wall_depth, 1.0, ps.curvature};
     interface_geometry(c, k_nd, ps.phase, ps.kind, in.options, adhesion, g);
   } else {
     interface_geometry(c, k_nd, ps.phase, ps.kind, in.options, g);

@@ -37,8 +37,19 @@ void apply_wall_adhesion(const Cloud& c, double ratio, std::span<const Kind> kin
     if (!(tn > 1e-12)) continue;
     tx /= tn;
     ty /= tn;
-    g.normal_x[i] = tx * sin_t - wx * cos_t;
-    g.normal_y[i] = ty * sin_t - wy * cos_t;
+    double mx = tx * sin_t - wx * cos_t, my = ty * sin_t - wy * cos_t;
+    if (!a.curvature.empty() && sin_t > 0.0) {
+      // The normal at the particle's height, not at the wall: turned by κ ℓ, ℓ = d / sin θ the arc
+      // from the contact line up to height d, in the sense that carries n_w into t_w.
+      const double turn = (wx * ty - wy * tx) > 0.0 ? 1.0 : -1.0;
+      const double alpha = turn * a.curvature[i] * std::max(d, 0.0) / sin_t;
+      const double ca = std::cos(alpha), sa = std::sin(alpha);
+      const double rx = mx * ca - my * sa, ry = mx * sa + my * ca;
+      mx = rx;
+      my = ry;
+    }
+    g.normal_x[i] = mx;
+    g.normal_y[i] = my;
   }
 }
 

@@ -66,11 +66,19 @@ struct SurfaceTensionOptions {
 // of a 120° bubble read 131.4° where the fit above r_e read 114.4°; with one row, 116.9° and
 // 115.5° (ρ_l/ρ_v = 10, liquid viscosity 10 × water's, otherwise the set-up of
 // tests/fluid/test_contact_angle.cpp; measured).
+// θ holds at the contact line, but the first row is centred a height d ≈ Δr/2 above it: there the
+// interface normal has already turned by κ ℓ, ℓ = d / sin θ the arc up to that height, so the
+// imposed normal is the wall's turned by κ ℓ (κ of the last step, `curvature`; none at the first
+// step). Imposing the wall's own normal at the first row kinked the interface there and read as a
+// wetting bias of 2–6° (45° → 41.4°, 120° → 117.7° at ρ_l/ρ_v = 100; 45° → 39.2–39.5° at 1603.5,
+// R0/Δr = 10); turned, 45.6°, 119.7° and 43.2° (test_contact_angle.cpp, measured); turned the
+// other way, 35.8° and 116.0°.
 struct WallAdhesion {
   double contact_angle_rad = 0.0;              // θ in (0, π)
   std::span<const double> normal_x, normal_y;  // wall normal into the fluid, on solid particles
   std::span<const double> depth;               // distance of a solid particle behind the wall surface
   double thickness_ratio = 1.0;                // imposed where the distance from the wall < this · Δr_i
+  std::span<const double> curvature;           // κ of the last step (empty: none)
 };
 
 // Per-particle interface geometry, length N (0 off the band).
