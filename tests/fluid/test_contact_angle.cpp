@@ -245,6 +245,8 @@ TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatio) { expect_settles(0.0, 1
 // settled near 41°, within 5°. The wetting bias shrinks with resolution
 // (ratio 100, 45°, at R0/Δr = 15: 42.17° over steps 1200–1600, 40.68° over 3600–4000).
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatio) { expect_settles(0.0, 45.0, 15, 2000, 1600); }
+// With the turned normal (issue #21): 43.69° (sd 0.03°) over steps 3600–4000, |u|max 0.31 m/s
+// (246 s on the shared machine).
 TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatioLong) { expect_settles(0.0, 45.0, 15, 4000, 3600); }
 // Issue #21, item 4: both angles at the physical ratio at R0/Δr = 10 and 15 (measured above).
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatioAtTenPerRadius) { expect_settles(0.0, 45.0); }

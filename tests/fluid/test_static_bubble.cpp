@@ -97,7 +97,7 @@ TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
 //                     from 12 ms, 1.5e-3 by 25 ms; 25–40 ms −174 … +154 %, Ca 4.1e-3; at 47.5 ms Ca
 //                     1.8e-2, area +16.6 % (the phases mixed; a first run stopped at 48 ms with a
 //                     particle out of the box)
-//   R/Δr = 20, 20 ms: mean −2.5 %, worst 25 %, 10 of 38 frames within 3 %; Ca up to 1.7e-3 (3.8e-4
+//   R/Δr = 20, 20 ms: mean −2.5 %, −25 … +18 %, 10 of 38 frames within 3 %; Ca up to 1.7e-3 (3.8e-4
 //                     in the second tenth of the run, 1.1e-3 in the last: growing); area within 0.73 %
 //   R/Δr = 40,  3 ms: +76 % at 1 ms, then −3.9 / −26.8 / −34.4 / −33.9 % at 1.5 / 2 / 2.5 / 3 ms; Ca
 //                     8.4e-4 → 1.1e-3; area within 0.57 %
