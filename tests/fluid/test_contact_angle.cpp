@@ -106,13 +106,13 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "two_phase_blocks.hpp"
+#include "sessile_bubble.hpp"
 
 using namespace boilcht::fluid;
 
 namespace {
 
-constexpr double kR0 = 0.5e-3;
+constexpr double kR0 = boilcht::fluid::testing::kSessileRadius_m;
 const double kLiquidDensity = water::kSaturation1atm.liquid.density_kg_m3;
 
 struct Circle {
@@ -178,24 +178,7 @@ long vapour_count(const ParticleSet& p) {
 }
 
 SessileResult sessile_bubble(double vapour_density, double theta_deg, double dr, int steps, int average_from) {
-  const double width = 5.0 * kR0, height = 2.0 * kR0, t_sat = water::kSaturation1atm.temperature_K;
-  FluidConfig c;
-  c.domain = {0.0, 0.0, width, height};
-  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.gravity_y_m_s2 = 0.0;
-  // Saturated water at 1 atm (IAPWS-95), viscosity × 100 (see the header).
-  c.liquid = water::kSaturation1atm.liquid;
-  c.liquid.viscosity_Pa_s *= 100.0;
-  c.vapour.density_kg_m3 = vapour_density;
-  c.free_surface.detect = false;  // the box is full
-  c.spacing_m = dr;
-  c.threads = 1;
-  c.contact_angle_deg = theta_deg;
-  // ALE, population off: the bulk points shifted toward uniform spacing (fluid.ale).
-  c.motion = Motion::ale;
-  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
-  // Centred on the wall surface: a half-disc.
-  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * width, 0.0, kR0, c.domain, t_sat);
+  const FluidConfig c = boilcht::fluid::testing::sessile_bubble_config(vapour_density, theta_deg, dr);
   FluidSolver s(c);
   const ParticleSet& p = s.particles();
   SessileResult r;

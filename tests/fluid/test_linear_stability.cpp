@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "sessile_bubble.hpp"
 #include "static_bubble.hpp"
 
 using namespace boilcht::fluid;
@@ -241,3 +242,22 @@ TEST_P(StaticBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
 INSTANTIATE_TEST_SUITE_P(RatioAndTimeStep, StaticBubbleAmplification,
                          ::testing::Values(std::pair{10.0, 1.0}, std::pair{10.0, 0.5}, std::pair{10.0, 0.25},
                                            std::pair{1603.5, 1.0}, std::pair{1603.5, 0.5}, std::pair{1603.5, 0.25}));
+
+// Issue #21, item 1: the sessile bubble of test_contact_angle.cpp at 45°, ρ_l/ρ_v = 1603.5,
+// R0/Δr = 10, settled 400 steps, at 1, ½ and ¼ of the capillary Δt. NOT PASSING, disabled.
+// Measured (300 iterations): Δt × ½ 1.0036, × ¼ 1.0015 (with the imposed normal not turned by
+// the curvature, surface_tension.hpp: × ½ 1.0034). At the full capillary Δt the run leaves the
+// domain in the settling (t = 0.15 ms) in this harness, turned or not, though test_contact_angle
+// runs the same scene through at that Δt; not explained (the harness solves with CHOLMOD).
+class SessileBubbleAmplification : public ::testing::TestWithParam<double> {};
+
+TEST_P(SessileBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
+  FluidConfig c = boilcht::fluid::testing::sessile_bubble_config(water::kSaturation1atm.vapour.density_kg_m3, 45.0,
+                                                                   boilcht::fluid::testing::kSessileRadius_m / 10);
+  c.time_step.max_s = 1.27e-5 * GetParam();
+  const double a = largest_amplification(c, 300, 400 * 1.27e-5);
+  std::printf("sessile bubble 45 deg, ratio 1603.5, dt x %.2f: largest amplification %.5f\n", GetParam(), a);
+  EXPECT_LE(a, 1.0001);
+}
+
+INSTANTIATE_TEST_SUITE_P(TimeStep, SessileBubbleAmplification, ::testing::Values(1.0, 0.5, 0.25));
