@@ -26,7 +26,6 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
-#include <utility>
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
@@ -215,6 +214,7 @@ TEST(LinearStability, DISABLED_StaticBubbleAtRestIsNeutral) {
 //                                     ratio 10: Δt ×1 / ×½ / ×¼   ratio 1603.5: ×1 / ×½ / ×¼
 //   κ = −∇·n̂ (the default)             1.0194 / 1.0112 / 1.0064    1.0202 / 1.0069 / 1.0071
 //   κ from a least-squares parabola    1.0203 / 1.0061 / 1.0044    1.0194 / 1.0078 / 1.0052
+//   −∇·n̂, ALE (population off)                                     1.0095 / 1.0085 / 1.0063
 //     (weighted over the band's interface points r − d n̂, d = (C̃ − ½)/|∇C̃|, within 3.1 Δr, two κ
 //     passes; the same as a circle h = a + bs + c(s² + h²): 1.0185 at ratio 10; commit 2ab4692,
 //     removed: it failed the contact-angle test, test_contact_angle.cpp)
@@ -230,18 +230,30 @@ TEST(LinearStability, DISABLED_StaticBubbleAtRestIsNeutral) {
 // disc's staircase makes any local κ non-uniform (rms of κR on lattice circles, R/Δr = 8 / 16 / 32:
 // −∇·n̂ 0.09 / 0.44 / 1.10, the parabola fit 0.08 / 0.37 / 0.85), so a better local κ alone does not
 // make the rest state neutral.
-class StaticBubbleAmplification : public ::testing::TestWithParam<std::pair<double, double>> {};
+struct BubbleCase {
+  double ratio, dt_fraction;
+  Motion motion;
+};
+class StaticBubbleAmplification : public ::testing::TestWithParam<BubbleCase> {};
 
 TEST_P(StaticBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
-  const auto [ratio, dt_fraction] = GetParam();
-  const double a = largest_amplification(static_bubble(ratio, 0.05891682234780747, dt_fraction), 300, 0.002);
-  std::printf("static bubble, ratio %g, dt x %.2f: largest amplification %.5f\n", ratio, dt_fraction, a);
+  const BubbleCase b = GetParam();
+  FluidConfig c = static_bubble(b.ratio, 0.05891682234780747, b.dt_fraction);
+  c.motion = b.motion;
+  if (b.motion == Motion::ale) c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;  // population off
+  const double a = largest_amplification(c, 300, 0.002);
+  std::printf("static bubble, ratio %g, %s, dt x %.2f: largest amplification %.5f\n", b.ratio,
+              std::string(name_of(b.motion)).c_str(), b.dt_fraction, a);
   EXPECT_LE(a, 1.0001);
 }
 
-INSTANTIATE_TEST_SUITE_P(RatioAndTimeStep, StaticBubbleAmplification,
-                         ::testing::Values(std::pair{10.0, 1.0}, std::pair{10.0, 0.5}, std::pair{10.0, 0.25},
-                                           std::pair{1603.5, 1.0}, std::pair{1603.5, 0.5}, std::pair{1603.5, 0.25}));
+INSTANTIATE_TEST_SUITE_P(
+    RatioAndTimeStep, StaticBubbleAmplification,
+    ::testing::Values(BubbleCase{10.0, 1.0, Motion::lagrangian}, BubbleCase{10.0, 0.5, Motion::lagrangian},
+                      BubbleCase{10.0, 0.25, Motion::lagrangian}, BubbleCase{1603.5, 1.0, Motion::lagrangian},
+                      BubbleCase{1603.5, 0.5, Motion::lagrangian}, BubbleCase{1603.5, 0.25, Motion::lagrangian},
+                      BubbleCase{1603.5, 1.0, Motion::ale}, BubbleCase{1603.5, 0.5, Motion::ale},
+                      BubbleCase{1603.5, 0.25, Motion::ale}));
 
 // Issue #21, item 1: the sessile bubble of test_contact_angle.cpp at 45°, ρ_l/ρ_v = 1603.5,
 // R0/Δr = 10, settled 400 steps, at 1, ½ and ¼ of the capillary Δt. NOT PASSING, disabled.

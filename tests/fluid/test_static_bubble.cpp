@@ -33,7 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <utility>
+#include <string>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "static_bubble.hpp"
@@ -101,17 +101,26 @@ TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
 //                     in the second tenth of the run, 1.1e-3 in the last: growing); area within 0.73 %
 //   R/Δr = 40,  3 ms: +76 % at 1 ms, then −3.9 / −26.8 / −34.4 / −33.9 % at 1.5 / 2 / 2.5 / 3 ms; Ca
 //                     8.4e-4 → 1.1e-3; area within 0.57 %
-// The jump's error grows with resolution: no order of convergence.
+// The jump's error grows with resolution: no order of convergence. ALE (population off), R/Δr = 10,
+// 50 ms: mean +1.3 %, −30 … +90 %, 36 of 98 frames within 3 %, Ca above 5e-4 from 9 ms, 5.6e-3 at
+// most; area within 0.58 %.
 // With the parabola-fit κ (commit 2ab4692, removed): R/Δr = 10 ran the 50 ms (mean −2.9 %, worst
 // 12.8 %, 45 of 97 frames within 3 %, Ca ≤ 7.2e-4, area within 0.76 %) where a first run with
 // −∇·n̂ stopped at 48 ms (a particle out of the box); R/Δr = 20: mean −7.8 %, worst 29 %, 7 of 38
 // within 3 %, Ca up to 1.0e-3.
-class StaticBubbleFrames : public ::testing::TestWithParam<std::pair<int, double>> {};
+struct FrameCase {
+  int per_radius;
+  double end_s;
+  Motion motion;
+};
+class StaticBubbleFrames : public ::testing::TestWithParam<FrameCase> {};
 
 TEST_P(StaticBubbleFrames, DISABLED_JumpCaAndAreaInEveryFrame) {
-  const auto [per_radius, end_s] = GetParam();
-  const FluidConfig c = boilcht::fluid::testing::static_bubble_config(1603.5, per_radius, Compatibility::mean_free);
-  const auto frames = boilcht::fluid::testing::static_bubble_frames(c, end_s, 5.0e-4);
+  const FrameCase fc = GetParam();
+  FluidConfig c = boilcht::fluid::testing::static_bubble_config(1603.5, fc.per_radius, Compatibility::mean_free);
+  c.motion = fc.motion;
+  if (fc.motion == Motion::ale) c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;  // population off
+  const auto frames = boilcht::fluid::testing::static_bubble_frames(c, fc.end_s, 5.0e-4);
   double worst_jump = 0.0, worst_ca = 0.0, worst_area = 0.0, mean_jump = 0.0;
   int late = 0;
   for (const auto& f : frames) {
@@ -122,12 +131,13 @@ TEST_P(StaticBubbleFrames, DISABLED_JumpCaAndAreaInEveryFrame) {
     mean_jump += f.jump_rel;
     ++late;
   }
-  std::printf("R/dr %d: worst |jump| %.4f, mean jump %+.4f, worst Ca %.2e, worst |area| %.4f\n", per_radius,
-              worst_jump, mean_jump / late, worst_ca, worst_area);
+  std::printf("R/dr %d, %s: worst |jump| %.4f, mean jump %+.4f, worst Ca %.2e, worst |area| %.4f\n", fc.per_radius,
+              std::string(name_of(fc.motion)).c_str(), worst_jump, mean_jump / late, worst_ca, worst_area);
   EXPECT_LE(worst_jump, 0.03);
   EXPECT_LE(worst_ca, 5e-4);
   EXPECT_LE(worst_area, 0.005);
 }
 
 INSTANTIATE_TEST_SUITE_P(Resolution, StaticBubbleFrames,
-                         ::testing::Values(std::pair{10, 0.05}, std::pair{20, 0.02}, std::pair{40, 0.003}));
+                         ::testing::Values(FrameCase{10, 0.05, Motion::lagrangian}, FrameCase{20, 0.02, Motion::lagrangian},
+                                           FrameCase{40, 0.003, Motion::lagrangian}, FrameCase{10, 0.05, Motion::ale}));
