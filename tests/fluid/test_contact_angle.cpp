@@ -234,3 +234,10 @@ TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatioLong) { expect_se
 // Issue #21, item 4: both angles at the physical ratio at R0/Δr = 10 and 15 (measured above).
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatioAtTenPerRadius) { expect_settles(0.0, 45.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatioAtFifteenPerRadius) { expect_settles(0.0, 120.0, 15, 2000, 1600); }
+
+// Issue #21: stable over 20,000 steps (R0/Δr = 10, physical ratio, the angle over the last 400).
+// Disabled (about 6 min each on the shared machine). Measured: 120° holds 119.46° (sd 0.01°,
+// |u|max 0.023 m/s): passes; 45° holds 42.94° (sd 0.01°, |u|max 0.14 m/s), 2.06° short: NOT
+// PASSING by 0.06° (43.19° over steps 400–800: it settles, it does not drift away).
+TEST(ContactAngle, DISABLED_BubbleHolds45DegreesOver20000Steps) { expect_settles(0.0, 45.0, 10, 20000, 19600); }
+TEST(ContactAngle, DISABLED_BubbleHolds120DegreesOver20000Steps) { expect_settles(0.0, 120.0, 10, 20000, 19600); }

@@ -88,7 +88,7 @@ TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
   EXPECT_LT(std::abs(r.voronoi_area_change), 0.005);
 }
 
-// The issue's per-frame verification (issue #21, ratio 1603.5, Lagrangian): frames every 0.5 ms,
+// The issue's per-frame verification (issue #21, ratio 1603.5, Lagrangian unless stated): frames every 0.5 ms,
 // asserting after the first 1 ms in every frame |jump/(σ/R) − 1| ≤ 3 % (the jump of that frame, not
 // time-averaged), Ca of the largest speed ≤ 5e-4 and the vapour's Voronoi area within 0.5 %. NOT
 // PASSING, disabled (run with --gtest_also_run_disabled_tests). Measured (1 thread; frames after
