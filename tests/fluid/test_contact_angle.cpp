@@ -31,6 +31,17 @@
 //   ρ_l/ρ_v = 100,    θ = 120°: 117.69° (0.47°), 0.033 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 120°: 117.68° (0.61°), 0.12 m/s
 //   ρ_l/ρ_v = 1603.5, θ = 45°:  40.69° (0.92°), 0.21 m/s
+// Issue #21, item 4: the imposed normal turned by the interface's own curvature over the first
+// row's height (κ d / sin θ, surface_tension.hpp, WallAdhesion) removes that bias. Measured (same
+// runs): ratio 100, R0/Δr = 10: 45.62° (sd 0.55°), 119.72° (0.37°); ratio 1603.5, R0/Δr = 10:
+// 43.19° (0.22°, |u|max 0.22 m/s), 119.05° (0.61°); R0/Δr = 15 (steps 1600–2000): 44.03° (0.01°),
+// 120.25° (0.01°). The tolerance is the issue's 2° (5° before). Before the turn, with κ = −∇·n̂:
+// 41.38°, 117.69°, 117.68° and 41.51° (R0/Δr = 15). The candidate κ from a least-squares parabola through
+// the band's interface points (commit 2ab4692, removed) fails here: it reads positions, so the
+// normals the adhesion imposes never reach κ (45° → 61.0°, 120° → 2.5° at ratio 100); with the
+// imposed normals as slope data h'(s) of the fit, weight 1 / 4 / 16 × a point's: 45° → 38.5° /
+// 36.7° / 29.7°, 120° → 118.3° / 116.5° / 124.4°; the fit only off the contact line (−∇·n̂ within
+// 3.1 Δr of an imposed normal): 39.2°, 116.4° (all ratio 100, R0/Δr = 10).
 // Run on to 2000 steps (scratch copy of this test, averaged over steps 1600–2000) the ratio-100
 // 45° case holds 40.79° (sd 0.22°), but the ratio-1603.5 one drifts to 39.48° (sd 0.06°, |u|max
 // 0.30 m/s) and 39.24° over steps 3600–4000: at R0/Δr = 10 it settles 5.5–5.8° short of 45°, so
@@ -95,13 +106,13 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
-#include "two_phase_blocks.hpp"
+#include "sessile_bubble.hpp"
 
 using namespace boilcht::fluid;
 
 namespace {
 
-constexpr double kR0 = 0.5e-3;
+constexpr double kR0 = boilcht::fluid::testing::kSessileRadius_m;
 const double kLiquidDensity = water::kSaturation1atm.liquid.density_kg_m3;
 
 struct Circle {
@@ -167,24 +178,7 @@ long vapour_count(const ParticleSet& p) {
 }
 
 SessileResult sessile_bubble(double vapour_density, double theta_deg, double dr, int steps, int average_from) {
-  const double width = 5.0 * kR0, height = 2.0 * kR0, t_sat = water::kSaturation1atm.temperature_K;
-  FluidConfig c;
-  c.domain = {0.0, 0.0, width, height};
-  c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.gravity_y_m_s2 = 0.0;
-  // Saturated water at 1 atm (IAPWS-95), viscosity × 100 (see the header).
-  c.liquid = water::kSaturation1atm.liquid;
-  c.liquid.viscosity_Pa_s *= 100.0;
-  c.vapour.density_kg_m3 = vapour_density;
-  c.free_surface.detect = false;  // the box is full
-  c.spacing_m = dr;
-  c.threads = 1;
-  c.contact_angle_deg = theta_deg;
-  // ALE, population off: the bulk points shifted toward uniform spacing (fluid.ale).
-  c.motion = Motion::ale;
-  c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
-  // Centred on the wall surface: a half-disc.
-  c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 0.5 * width, 0.0, kR0, c.domain, t_sat);
+  const FluidConfig c = boilcht::fluid::testing::sessile_bubble_config(vapour_density, theta_deg, dr);
   FluidSolver s(c);
   const ParticleSet& p = s.particles();
   SessileResult r;
@@ -216,7 +210,7 @@ void expect_settles(double density_ratio, double theta_deg, int per_radius = 10,
   std::printf("rho_l/rho_v = %g, theta = %g deg, R0/dr = %d: apparent angle %.2f deg (sd %.2f over steps %d-%d), "
               "|u|max %.2e m/s\n", kLiquidDensity / rho_v, theta_deg, per_radius, r.mean_deg, r.sd_deg,
               average_from, steps, r.umax_m_s);
-  EXPECT_LT(std::abs(r.mean_deg - theta_deg), 5.0);
+  EXPECT_LT(std::abs(r.mean_deg - theta_deg), 2.0);  // issue #21, item 4 (5° before the turned normal)
   EXPECT_EQ(r.vapour1, r.vapour0);
 }
 
@@ -225,12 +219,25 @@ void expect_settles(double density_ratio, double theta_deg, int per_radius = 10,
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRatio100) { expect_settles(100.0, 45.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRatio100) { expect_settles(100.0, 120.0); }
 TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatio) { expect_settles(0.0, 120.0); }
-// The issue's case, ρ_l/ρ_v = 1603.5 with θ = 45°, at R0/Δr = 15 (at R0/Δr = 10 it settles to
-// 39.2–39.5°, above), over steps 1600–2000 (84 s on the shared machine). Measured: 41.52° (sd 0.03°),
+// The issue's case, ρ_l/ρ_v = 1603.5 with θ = 45°, at R0/Δr = 15, over steps 1600–2000 (56–84 s on
+// the shared machine): 44.03° with the turned normal (above). Before it (at R0/Δr = 10 it then settled
+// to 39.2–39.5°, now 43.19°, the test after the next): 41.52° (sd 0.03°),
 // |u|max 0.14 m/s: within 5° (41.46° before the MAFL evaluation change, a round-off change). The disabled one runs on to 4000 steps (72 s):
 // 40.80° (sd 0.03°) over 3600–4000 (41.47° before that change); a scratch copy run on to 8000
 // steps reads 40.96° / 40.98° / 41.07° over steps 4800–5200 / 6000–6400 / 7600–8000: it has
 // settled near 41°, within 5°. The wetting bias shrinks with resolution
 // (ratio 100, 45°, at R0/Δr = 15: 42.17° over steps 1200–1600, 40.68° over 3600–4000).
 TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatio) { expect_settles(0.0, 45.0, 15, 2000, 1600); }
+// With the turned normal (issue #21): 43.69° (sd 0.03°) over steps 3600–4000, |u|max 0.31 m/s
+// (246 s on the shared machine).
 TEST(ContactAngle, DISABLED_BubbleSettlesTo45DegreesAtRealRatioLong) { expect_settles(0.0, 45.0, 15, 4000, 3600); }
+// Issue #21, item 4: both angles at the physical ratio at R0/Δr = 10 and 15 (measured above).
+TEST(ContactAngle, BubbleSettlesTo45DegreesAtRealRatioAtTenPerRadius) { expect_settles(0.0, 45.0); }
+TEST(ContactAngle, BubbleSettlesTo120DegreesAtRealRatioAtFifteenPerRadius) { expect_settles(0.0, 120.0, 15, 2000, 1600); }
+
+// Issue #21: stable over 20,000 steps (R0/Δr = 10, physical ratio, the angle over the last 400).
+// Disabled (about 6 min each on the shared machine). Measured: 120° holds 119.46° (sd 0.01°,
+// |u|max 0.023 m/s): passes; 45° holds 42.94° (sd 0.01°, |u|max 0.14 m/s), 2.06° short: NOT
+// PASSING by 0.06° (43.19° over steps 400–800: it settles, it does not drift away).
+TEST(ContactAngle, DISABLED_BubbleHolds45DegreesOver20000Steps) { expect_settles(0.0, 45.0, 10, 20000, 19600); }
+TEST(ContactAngle, DISABLED_BubbleHolds120DegreesOver20000Steps) { expect_settles(0.0, 120.0, 10, 20000, 19600); }

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "sessile_bubble.hpp"
 #include "static_bubble.hpp"
 
 using namespace boilcht::fluid;
@@ -66,11 +67,11 @@ FluidConfig periodic_layer() {
 // off, "mean_free"), with density ratio `ratio` and surface tension `sigma`; the γ source's
 // radius on the second shell, so that the lattice's own mode is gone; Δt that of the water–steam
 // capillary limit in either case.
-FluidConfig static_bubble(double ratio, double sigma) {
+FluidConfig static_bubble(double ratio, double sigma, double dt_fraction = 1.0) {
   FluidConfig c = boilcht::fluid::testing::static_bubble_config(ratio, 10, Compatibility::mean_free);
   c.surface_tension_N_m = sigma;
   c.re_source_density = 2.0;
-  c.time_step.max_s = 1.33e-5;  // the capillary limit of σ = 0.0589 N/m, with or without σ
+  c.time_step.max_s = 1.33e-5 * dt_fraction;  // the capillary limit of σ = 0.0589 N/m, with or without σ
   return c;
 }
 
@@ -204,3 +205,71 @@ TEST(LinearStability, StaticBubbleWithoutSurfaceTensionIsNeutral) {
 TEST(LinearStability, DISABLED_StaticBubbleAtRestIsNeutral) {
   EXPECT_LT(largest_amplification(static_bubble(10.0, 0.05891682234780747), 300, 0.002), 1.003);
 }
+
+// Issue #21, item 2: the static bubble with surface tension at ratio 10 and 1603.5, at 1, ½ and ¼
+// of the capillary Δt, against the issue's bound 1 + 1e-4. NOT PASSING, disabled (run with
+// --gtest_also_run_disabled_tests; about 20–40 s each on one thread). Measured (300 iterations
+// after settling 2 ms; the σ = 0 baseline of this harness reads 1.0024, so below ~1.003 it cannot
+// tell neutral from weakly growing):
+//                                     ratio 10: Δt ×1 / ×½ / ×¼   ratio 1603.5: ×1 / ×½ / ×¼
+//   κ = −∇·n̂ (the default)             1.0194 / 1.0112 / 1.0064    1.0202 / 1.0069 / 1.0071
+//   κ from a least-squares parabola    1.0203 / 1.0061 / 1.0044    1.0194 / 1.0078 / 1.0052
+//   −∇·n̂, ALE (population off)                                     1.0095 / 1.0085 / 1.0063
+//     (weighted over the band's interface points r − d n̂, d = (C̃ − ½)/|∇C̃|, within 3.1 Δr, two κ
+//     passes; the same as a circle h = a + bs + c(s² + h²): 1.0185 at ratio 10; commit 2ab4692,
+//     removed: it failed the contact-angle test, test_contact_angle.cpp)
+//   the jump's κ frozen at its values in the rest state (temporary change): −∇·n̂ 1.0204 (ratio
+//     1603.5), parabola 1.0157 (ratio 10); κR there: mean 0.996 / 0.992, rms deviation 0.085 /
+//     0.125 over the 232 band particles
+//   the jump on the band's mean κ, the deviation σ(κ − κ̄)∇C/ρ̄ as a force in the prediction
+//     (temporary change): 1.0317 at ratio 10; blew up in the settling at 1603.5
+// So the growth does not come from κ's response to the displacements (frozen κ grows as fast) but
+// from its non-uniformity in the rest state: with κ fixed at −1/R (uniform) the jump is neutral
+// (1.0025, above), with κ frozen non-uniform it is not — the ghost differences P_j − J_ij − P_i
+// are then non-zero at rest and the displaced particles' gradient operator acts on them. A lattice
+// disc's staircase makes any local κ non-uniform (rms of κR on lattice circles, R/Δr = 8 / 16 / 32:
+// −∇·n̂ 0.09 / 0.44 / 1.10, the parabola fit 0.08 / 0.37 / 0.85), so a better local κ alone does not
+// make the rest state neutral.
+struct BubbleCase {
+  double ratio, dt_fraction;
+  Motion motion;
+};
+class StaticBubbleAmplification : public ::testing::TestWithParam<BubbleCase> {};
+
+TEST_P(StaticBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
+  const BubbleCase b = GetParam();
+  FluidConfig c = static_bubble(b.ratio, 0.05891682234780747, b.dt_fraction);
+  c.motion = b.motion;
+  if (b.motion == Motion::ale) c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;  // population off
+  const double a = largest_amplification(c, 300, 0.002);
+  std::printf("static bubble, ratio %g, %s, dt x %.2f: largest amplification %.5f\n", b.ratio,
+              std::string(name_of(b.motion)).c_str(), b.dt_fraction, a);
+  EXPECT_LE(a, 1.0001);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RatioAndTimeStep, StaticBubbleAmplification,
+    ::testing::Values(BubbleCase{10.0, 1.0, Motion::lagrangian}, BubbleCase{10.0, 0.5, Motion::lagrangian},
+                      BubbleCase{10.0, 0.25, Motion::lagrangian}, BubbleCase{1603.5, 1.0, Motion::lagrangian},
+                      BubbleCase{1603.5, 0.5, Motion::lagrangian}, BubbleCase{1603.5, 0.25, Motion::lagrangian},
+                      BubbleCase{1603.5, 1.0, Motion::ale}, BubbleCase{1603.5, 0.5, Motion::ale},
+                      BubbleCase{1603.5, 0.25, Motion::ale}));
+
+// Issue #21, item 1: the sessile bubble of test_contact_angle.cpp at 45°, ρ_l/ρ_v = 1603.5,
+// R0/Δr = 10, settled 400 steps, at 1, ½ and ¼ of the capillary Δt. NOT PASSING, disabled.
+// Measured (300 iterations): Δt × ½ 1.0036, × ¼ 1.0015 (with the imposed normal not turned by
+// the curvature, surface_tension.hpp: × ½ 1.0034). At the full capillary Δt the run leaves the
+// domain in the settling (t = 0.15 ms) in this harness, turned or not, though test_contact_angle
+// runs the same scene through at that Δt; not explained (the harness solves with CHOLMOD).
+class SessileBubbleAmplification : public ::testing::TestWithParam<double> {};
+
+TEST_P(SessileBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
+  FluidConfig c = boilcht::fluid::testing::sessile_bubble_config(water::kSaturation1atm.vapour.density_kg_m3, 45.0,
+                                                                   boilcht::fluid::testing::kSessileRadius_m / 10);
+  c.time_step.max_s = 1.27e-5 * GetParam();
+  const double a = largest_amplification(c, 300, 400 * 1.27e-5);
+  std::printf("sessile bubble 45 deg, ratio 1603.5, dt x %.2f: largest amplification %.5f\n", GetParam(), a);
+  EXPECT_LE(a, 1.0001);
+}
+
+INSTANTIATE_TEST_SUITE_P(TimeStep, SessileBubbleAmplification, ::testing::Values(1.0, 0.5, 0.25));

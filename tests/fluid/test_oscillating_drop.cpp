@@ -8,6 +8,8 @@
 // Measured (1 thread, about 9 s): period/reference 1.0185 at R/Δr = 10 (748 steps; 1.0257 before the
 // vapour's repulsion carried its pair-density inertia, pressure_correction.cpp); a scratch
 // driver with the same set-up gave 0.984 at R/Δr = 14. Tolerance 5 % (the issue's).
+// Issue #21: re-measured 1.0185; with the parabola-fit κ (commit 2ab4692, removed for the contact
+// angle, test_contact_angle.cpp) 1.0368.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "static_bubble.hpp"
@@ -86,3 +87,57 @@ TEST(StaticBubbleLong, DISABLED_StaysAtRestOver4000StepsAtRatio10) {
   EXPECT_LT(r.drift_dr, 0.05);
   EXPECT_LT(std::abs(r.voronoi_area_change), 0.005);
 }
+
+// The issue's per-frame verification (issue #21, ratio 1603.5, Lagrangian unless stated): frames every 0.5 ms,
+// asserting after the first 1 ms in every frame |jump/(σ/R) − 1| ≤ 3 % (the jump of that frame, not
+// time-averaged), Ca of the largest speed ≤ 5e-4 and the vapour's Voronoi area within 0.5 %. NOT
+// PASSING, disabled (run with --gtest_also_run_disabled_tests). Measured (1 thread; frames after
+// 1 ms: mean and worst |jump − σ/R|, worst Ca, worst area):
+//   R/Δr = 10, 50 ms: 1–25 ms mean −1.6 %, −16 … +11 %, 25 of 48 frames within 3 %, Ca above 5e-4
+//                     from 12 ms, 1.5e-3 by 25 ms; 25–40 ms −174 … +154 %, Ca 4.1e-3; at 47.5 ms Ca
+//                     1.8e-2, area +16.6 % (the phases mixed; a first run stopped at 48 ms with a
+//                     particle out of the box)
+//   R/Δr = 20, 20 ms: mean −2.5 %, −25 … +18 %, 10 of 38 frames within 3 %; Ca up to 1.7e-3 (3.8e-4
+//                     in the second tenth of the run, 1.1e-3 in the last: growing); area within 0.73 %
+//   R/Δr = 40,  3 ms: +76 % at 1 ms, then −3.9 / −26.8 / −34.4 / −33.9 % at 1.5 / 2 / 2.5 / 3 ms; Ca
+//                     8.4e-4 → 1.1e-3; area within 0.57 %
+// The jump's error grows with resolution: no order of convergence. ALE (population off), R/Δr = 10,
+// 50 ms: mean +1.3 %, −30 … +90 %, 36 of 98 frames within 3 %, Ca above 5e-4 from 9 ms, 5.6e-3 at
+// most; area within 0.58 %.
+// With the parabola-fit κ (commit 2ab4692, removed): R/Δr = 10 ran the 50 ms (mean −2.9 %, worst
+// 12.8 %, 45 of 97 frames within 3 %, Ca ≤ 7.2e-4, area within 0.76 %) where a first run with
+// −∇·n̂ stopped at 48 ms (a particle out of the box); R/Δr = 20: mean −7.8 %, worst 29 %, 7 of 38
+// within 3 %, Ca up to 1.0e-3.
+struct FrameCase {
+  int per_radius;
+  double end_s;
+  Motion motion;
+};
+class StaticBubbleFrames : public ::testing::TestWithParam<FrameCase> {};
+
+TEST_P(StaticBubbleFrames, DISABLED_JumpCaAndAreaInEveryFrame) {
+  const FrameCase fc = GetParam();
+  FluidConfig c = boilcht::fluid::testing::static_bubble_config(1603.5, fc.per_radius, Compatibility::mean_free);
+  c.motion = fc.motion;
+  if (fc.motion == Motion::ale) c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;  // population off
+  const auto frames = boilcht::fluid::testing::static_bubble_frames(c, fc.end_s, 5.0e-4);
+  double worst_jump = 0.0, worst_ca = 0.0, worst_area = 0.0, mean_jump = 0.0;
+  int late = 0;
+  for (const auto& f : frames) {
+    if (f.t_s <= 1.0e-3) continue;
+    worst_jump = std::max(worst_jump, std::abs(f.jump_rel));
+    worst_ca = std::max(worst_ca, f.ca);
+    worst_area = std::max(worst_area, std::abs(f.area_change));
+    mean_jump += f.jump_rel;
+    ++late;
+  }
+  std::printf("R/dr %d, %s: worst |jump| %.4f, mean jump %+.4f, worst Ca %.2e, worst |area| %.4f\n", fc.per_radius,
+              std::string(name_of(fc.motion)).c_str(), worst_jump, mean_jump / late, worst_ca, worst_area);
+  EXPECT_LE(worst_jump, 0.03);
+  EXPECT_LE(worst_ca, 5e-4);
+  EXPECT_LE(worst_area, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Resolution, StaticBubbleFrames,
+                         ::testing::Values(FrameCase{10, 0.05, Motion::lagrangian}, FrameCase{20, 0.02, Motion::lagrangian},
+                                           FrameCase{40, 0.003, Motion::lagrangian}, FrameCase{10, 0.05, Motion::ale}));
