@@ -1,6 +1,7 @@
 // Solid (wall and dummy) particles take the fluid partner's conductivity and viscosity in each
 // pair ([phase-change] item 0): built with the liquid's properties, a wall next to vapour used to
-// conduct through the harmonic mean of k_v and k_l, about 2 k_v, and biased every film-boiling flux.
+// conduct through the harmonic mean of k_v and k_l, about 2 k_v, and biased every film-boiling flux;
+// the viscous term the same (Couette flow below).
 // Verified on steady conduction across a film of saturated steam between two walls at prescribed
 // temperatures (periodic in x, no gravity): the flux must be k_v ΔT/H, H the distance between the
 // wall surfaces (the domain's height), at every film thickness in particles.
@@ -68,4 +69,46 @@ TEST(WallConduction, SteadyFluxAcrossAVapourFilmIsTheVapoursConduction) {
     EXPECT_NEAR(f.bottom_W_m2 / f.exact_W_m2, 1.0, 1e-3) << rows;
     EXPECT_NEAR(f.top_W_m2 / f.exact_W_m2, 1.0, 1e-3) << rows;
   }
+}
+
+namespace {
+
+// Couette flow of saturated steam, `rows` particles between a resting bottom wall and a top wall
+// moving at U (periodic in x, no gravity), started from the linear profile u = U y/H and run for
+// two viscous times H²/ν: the largest departure of a particle's velocity from U y/H, over U.
+double vapour_couette_error(int rows) {
+  const double dr = 1.0e-4, speed = 0.01;
+  FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 8, rows);
+  c.blocks.front().phase = Phase::vapour;
+  c.blocks.front().temperature_K = water::kSaturation1atm.temperature_K;
+  c.free_surface.detect = false;
+  c.top.tangential_velocity_m_s = speed;
+  c.threads = 1;
+  FluidSolver s(c);
+  const double h = c.domain.y_max - c.domain.y_min;
+  FluidCheckpoint cp = s.checkpoint();
+  for (std::size_t i = 0; i < cp.particles.size(); ++i)
+    if (cp.particles.kind[i] == Kind::fluid) cp.particles.u[i] = speed * cp.particles.y[i] / h;
+  s.restore(cp);
+  const double tau = h * h * c.vapour.density_kg_m3 / c.vapour.viscosity_Pa_s;
+  while (s.time_s() < 2.0 * tau) s.step(std::min(s.max_dt(), 2.0 * tau - s.time_s() + 1e-15));
+  double worst = 0.0;
+  const ParticleSet& p = s.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid) worst = std::max(worst, std::abs(p.u[i] - speed * p.y[i] / h) / speed);
+  return worst;
+}
+
+}  // namespace
+
+// The viscous half: with the walls' liquid viscosity in the harmonic mean (≈ 2 μ_v next to them)
+// the profile bent at the walls: largest departure 5.6e-2 / 4.1e-2 of U at 4 / 8 rows (measured as
+// a temporary change); with the vapour's μ at the walls 3.4e-3 / 9.6e-4, falling at second order
+// (the particles' own motion in the shear; the temperature's linear profile above is exact). The
+// bound separates the two by a factor of ten; the second asserts that it falls with resolution.
+TEST(WallConduction, VapourCouetteFlowKeepsTheLinearProfile) {
+  const double coarse = vapour_couette_error(4), fine = vapour_couette_error(8);
+  std::printf("vapour Couette flow: largest |u - U y/H| / U = %.2e (4 rows), %.2e (8 rows)\n", coarse, fine);
+  EXPECT_LT(coarse, 5e-3);
+  EXPECT_LT(fine, 0.5 * coarse);
 }

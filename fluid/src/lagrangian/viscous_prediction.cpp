@@ -91,9 +91,10 @@ void ViscousPrediction::step(ParticleSet& ps, const PredictionInputs& in, double
         uj = ps.wall_u[j] - m * (ui - ps.wall_u[j]);
         vj = ps.wall_v[j] - m * (vi - ps.wall_v[j]);
       }
-      // Solids carry the liquid's viscosity, so a vapour particle at a wall sees ≈ 2 μ_v; the fluid
-      // partner's μ (as conduction takes its k) waits for the contact-angle fix (cases/README.md).
-      const double coef = harmonic_mean(ps.viscosity[i], ps.viscosity[j]) * 0.5 * (norm[i] + norm[j]) * p.w;
+      // A solid takes the fluid partner's μ, as conduction takes its k: the mirror continues the
+      // fluid (with the liquid's μ on the walls a vapour particle there saw ≈ 2 μ_v).
+      const double mu_j = is_solid(j) ? ps.viscosity[i] : ps.viscosity[j];
+      const double coef = harmonic_mean(ps.viscosity[i], mu_j) * 0.5 * (norm[i] + norm[j]) * p.w;
       lu += coef * (uj - ui);
       lv += coef * (vj - vi);
     });
