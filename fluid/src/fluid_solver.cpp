@@ -51,6 +51,8 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   lat_nd = lattice_values(kernel, k_nd);
   lat_lap = lattice_values(kernel, k_lap);
   lat_src = lattice_values(source_kernel, k_src);
+  potential_n0 = lattice_divergence_potential(k_nd);
+  potential_scale = lat_nd.n0 / kDim;
   const std::size_t n = ps.size();
   wall_heat.assign(n, 0.0);
   size_work_arrays();
@@ -115,7 +117,9 @@ void FluidSolver::Impl::conduct_heat(double dt) {
 void FluidSolver::Impl::solve_pressure(double dt) {
   const Cloud c_nd = nd_cloud(), c_lap = cloud(lap_pairs);  // r*, where the number density was computed
   const CapillaryJump jump = capillary();
-  const PressureEquationInputs in{c_nd, c_lap, k_nd, k_lap, lat_src.n0, source_density, norm, heat_norm,
+  const bool potential = cfg.pressure.source_density == SourceDensity::divergence_potential;
+  const PressureEquationInputs in{c_nd, c_lap, k_nd, k_lap, potential ? potential_n0 : lat_src.n0,
+                                  potential ? potential_scale : lat_src.n0, source_density, norm, heat_norm,
                                   u_star, v_star, gx(), gy(), jump};
   const PressureSolveStats s = pressure_equation.solve(ps, in, dt, time);
   stats.pressure_unknowns = s.unknowns;
@@ -128,7 +132,9 @@ void FluidSolver::Impl::solve_pressure(double dt) {
 void FluidSolver::Impl::compute_number_density(bool nd_read) {
   const double t0 = now();
   const Cloud c = cloud();
-  const NumberDensityInputs in{c, neighbours, k_nd, k_lap, k_src, source_kernel, lat_nd, lat_lap, cfg.laplacian_normalisation};
+  const NumberDensityInputs in{c, neighbours, k_nd, k_lap, k_src, source_kernel,
+                               cfg.pressure.source_density == SourceDensity::divergence_potential, lat_nd, lat_lap,
+                               cfg.laplacian_normalisation};
   NumberDensityFields out{nd_pairs, lap_pairs, nd_weight, source_density, asym, n_lap, lam, norm, heat_norm};
   nd_weights_valid = boilcht::fluid::compute_number_density(ps, in, out, nd_read);
   stats.t_operators += now() - t0;

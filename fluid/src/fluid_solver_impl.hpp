@@ -55,6 +55,9 @@ struct FluidSolver::Impl {
   bool nd_weights_valid = false;
   double k_nd, k_lap, k_src, skin_ratio = 0.5;
   LatticeValues lat_nd, lat_lap, lat_src;
+  // The γ source on the divergence potential (pressure_equation.cpp): n_W⁰
+  // (lattice_divergence_potential) and its scale n⁰/d, so that e = −⟨∇·ξ⟩ on the lattice.
+  double potential_n0 = 0.0, potential_scale = 0.0;
   double time = 0.0;
   StepStats stats;
   bool two_phase = false;     // vapour particles present (find_phases): interface, surface tension

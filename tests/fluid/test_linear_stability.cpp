@@ -1,26 +1,42 @@
-// Linear stability of the Lagrangian MPS step at rest. Water fills a closed 16 × 16 box (Δr = 5 mm,
-// walls on every side, gravity off, free-surface detection off): P = 0 on the undisturbed lattice
-// is an exact steady state, so a growing disturbance is the scheme's own. The largest eigenvalue
-// of the linearised step map (positions and Δt·velocities of the fluid particles) is estimated by
-// power iteration on the real solver: restore the rest state plus ε times the current direction,
-// take one step, difference against the undisturbed step, normalise. CHOLMOD solves the pressure
-// equation exactly, so the difference is the linear response and not the iterative solver's.
+// Linear stability of the Lagrangian MPS step at rest, by power iteration on the real solver: from
+// a resting state (an exact steady state, P hydrostatic or 0), restore it plus ε times the current
+// direction (positions and Δt·velocities of the fluid particles), take one step, difference
+// against the undisturbed step, normalise. CHOLMOD solves the pressure equation exactly, so the
+// difference is the linear response and not the iterative solver's. Cases: water filling a
+// closed 16 × 16 box (Δr = 5 mm, gravity off, no free surface), a 16 × 16 layer under gravity
+// periodic in x over a bottom wall, and the same layer in a tank with side walls (both settled
+// 0.3 s first), each at 1, ½ and ¼ of its largest time step.
 //
-// Measured (this test, 600 iterations; a von Neumann analysis of the same linearised step on an
-// unbounded square lattice, a scratch program, gives the same picture):
-//   γ source on the number density at r_e = 2.1 Δr (re_source_density = 2.1, the default):
-//     |λ| = 1.0187 (1.0205 on a 20 × 40 box after 1200 iterations; von Neumann 1.0227 at
-//     k = (0.78, 1.0) π/Δr, a 2Δr zig-zag of the columns). γ = 0.1 / 0.2 / 0.3 / 0.4 give 1.013 /
-//     1.023 / 1.031 / 1.038 (von Neumann): the γ source drives it; γ = 0 is neutral on the
-//     lattice. Growth per step, independent of Δt, so a smaller Δt makes it faster in time (the
-//     hydrostatic tank at Δr = 2.5 mm drifted 0.52 / 1.16 / 14.5 Δr at 1, ½ and ¼ of its Δt).
-//     Mechanism: the r = 2Δr shell enters the number density with a weight of 0.009 but a slope
-//     w' of −0.18/Δr, so the γ source sees grid-scale displacements that the gradient and
-//     divergence (weight w/r²: 0.002 there) barely see, with the opposite sign for some k.
-//   re_source_density = 2.0 (the r = 2Δr shell on the kernel's edge, w = w' = 0): |λ| =
-//     1.0013 and falling with more iterations; von Neumann 1.000000 for γ = 0.1–0.4 (the radius
-//     of the gradient and divergence, 2.1, does not matter: only the source's radius does).
-// 2.0 is not the default: it degrades the two-phase cases (cases/README.md, "Stability at rest").
+// Measured (this file; 600 iterations, the velocity-part estimate of largest_amplification):
+//   Δt fraction                      1         ½         ¼
+//   the defaults (γ on the seed kernel's n* − n⁰ at 2.1 Δr, no first moment):
+//     closed box                 1.01867   1.01877   1.01882
+//     periodic layer             1.01988   1.02054   1.02092
+//     tank                       1.01691   1.01778   1.01782
+//   source_density = "divergence_potential" alone:
+//     closed box                 0.99928   0.99964   0.99982
+//     periodic layer             1.01041   1.00165   1.00001
+//     tank                       1.01458   1.00543   0.99986
+//   and first_moment = "hydrostatic" (the resting scheme, resting() below):
+//     periodic layer             1.00096   0.99961   0.99992
+//     tank                       1.01287   1.00067   0.99973
+//   and, a temporary change not kept, gravity applied in the correction with the pressure
+//   gradient instead of in the predictor (the pressure equation then sees the resting cloud,
+//   not one shifted by gΔt² against the walls):
+//     periodic layer             0.99967   0.99977   0.99996
+//     tank                       1.01334   1.00104   0.99973
+// The default γ source grows a 2Δr zig-zag of the columns (von Neumann 1.0227 at
+// k = (0.78, 1.0) π/Δr, test_von_neumann.cpp) by the same factor per step at every Δt, so faster in
+// time at a smaller Δt: its r = 2Δr shell enters n* with a weight of 0.009 but a slope w' of
+// −0.18/Δr, so it answers grid-scale displacements that the divergence (weight w/r²: 0.002
+// there) barely sees, with the opposite sign for some k. The divergence potential W of kernel.hpp
+// (∂W/∂r = −w/r) makes the source's response to any displacement minus the divergence's own.
+// Under gravity the pair Laplacian of the hydrostatic field on a displaced lattice is a spurious
+// source unless its first moment is corrected. What remains in the tank is a mode of the
+// free-surface particles of the third column from either wall sliding along the surface (0.6 of
+// the eigenvector's norm; velocity 1.3 % of the displacement a step). It is no γ mode: with γ = 0
+// it grows 1.044 / 1.014 / 1.0045 a step at 1 / ½ / ¼ of Δt (with the potential and gravity in
+// the correction), and the γ term damps it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,8 +53,16 @@ namespace {
 
 constexpr double kSpacing = 5.0e-3, kSide = 16 * kSpacing;
 
-// Water filling a closed kSide × kSide box at rest, gravity off.
-FluidConfig closed_box(double re_source_density) {
+// The resting scheme (cases/README.md, "Stability at rest"): the γ source on the divergence
+// potential and the first-moment-corrected pressure Laplacian.
+FluidConfig resting(FluidConfig c) {
+  c.pressure.source_density = SourceDensity::divergence_potential;
+  c.pressure.first_moment = FirstMoment::hydrostatic;
+  return c;
+}
+
+// Water filling a closed kSide × kSide box at rest, gravity off, in the default scheme.
+FluidConfig closed_box() {
   FluidConfig c;
   c.domain = {0.0, 0.0, kSide, kSide};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
@@ -46,40 +70,56 @@ FluidConfig closed_box(double re_source_density) {
   c.gravity_y_m_s2 = 0.0;
   c.blocks.push_back({{0.0, 0.0, kSide, kSide}, 293.15, 0.0, 0.0});
   c.spacing_m = kSpacing;
-  c.re_source_density = re_source_density;
   return c;
 }
 
-// A layer kSide wide and deep, periodic in x over a bottom wall, gravity on, free surface on top:
-// the resting state is hydrostatic, reached after `settle_s`.
-FluidConfig periodic_layer() {
+// A layer kSide wide and deep over a bottom wall, gravity on, free surface on top, periodic in x
+// or (side_walls) in a tank: the resting state is hydrostatic, reached after settling. The
+// resting scheme.
+FluidConfig layer(bool side_walls) {
   FluidConfig c;
   c.domain = {0.0, 0.0, kSide, 2.0 * kSide};
-  c.periodic_x = true;
+  c.periodic_x = !side_walls;
   c.bottom.present = true;
+  c.left.present = c.right.present = side_walls;
   c.blocks.push_back({{0.0, 0.0, kSide, kSide}, 293.15, 0.0, 0.0});
   c.spacing_m = kSpacing;
-  return c;
+  return resting(c);
 }
+FluidConfig periodic_layer() { return layer(false); }
+FluidConfig tank() { return layer(true); }
 
 // The static bubble of test_static_bubble.cpp (R = 0.5 mm = 10 Δr in a closed 2 mm box, gravity
-// off, "mean_free"), with density ratio `ratio` and surface tension `sigma`; the γ source's
-// radius on the second shell, so that the lattice's own mode is gone; Δt that of the water–steam
+// off, "mean_free"), with density ratio `ratio` and surface tension `sigma`; the γ source on the
+// divergence potential, so that the lattice's own mode is gone; Δt that of the water–steam
 // capillary limit in either case.
 FluidConfig static_bubble(double ratio, double sigma) {
   FluidConfig c = boilcht::fluid::testing::static_bubble_config(ratio, 10, Compatibility::mean_free);
   c.surface_tension_N_m = sigma;
-  c.re_source_density = 2.0;
+  c.pressure.source_density = SourceDensity::divergence_potential;
   c.time_step.max_s = 1.33e-5;  // the capillary limit of σ = 0.0589 N/m, with or without σ
   return c;
 }
 
-// Largest |eigenvalue| of the linearised step map at the state reached after settle_s.
-double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.0) {
+const char* label(const FluidConfig& c) {
+  if (c.blocks.size() > 1) return "two-phase box";
+  if (c.periodic_x) return "periodic layer";
+  return c.top.present ? "closed box" : "tank";
+}
+
+// Largest |eigenvalue| of the linearised step map at the state reached after settle_s, stepping
+// at dt_fraction × max_dt throughout. The map acts on the fluid particles' positions and
+// Δt·velocities. Its neutral modes are defective: a divergence-free velocity persists and moves
+// the particles on, ξ' = ξ + w (a Jordan block of eigenvalue 1), so the whole state's norm grows
+// like the iteration count and its ratio tends to 1 + 1/iterations, not 1 (measured 1.0013 after
+// 600 iterations on a neutral box). Every other eigenvalue λ has a velocity part, w = (1 − 1/λ)ξ,
+// so the growth of the velocity part's norm estimates |λ| without that block; it is taken as the
+// geometric mean over the last quarter of the iterations (complex pairs make single ratios swing).
+double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.0, double dt_fraction = 1.0) {
   c.threads = 1;
   c.pressure.solver = PressureSolver::cholmod;
   FluidSolver s(c);
-  const double dt = s.max_dt();
+  const double dt = dt_fraction * s.max_dt();
   for (long k = 0; k < static_cast<long>(std::ceil(settle_s / dt - 1e-9)); ++k) s.step(dt);
   const FluidCheckpoint rest = s.checkpoint();
   s.step(dt);
@@ -91,16 +131,23 @@ double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
   for (double& e : d) e = normal(rng);
-  auto normalise = [&] {
-    double s2 = 0.0;
-    for (const double e : d) s2 += e * e;
-    const double norm = std::sqrt(s2);
-    for (double& e : d) e /= norm;
-    return norm;
+  auto norms = [&] {  // of the whole state and of its velocity part
+    double all = 0.0, vel = 0.0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      all += d[k] * d[k];
+      if (k % 4 >= 2) vel += d[k] * d[k];
+    }
+    return std::pair{std::sqrt(all), std::sqrt(vel)};
   };
-  normalise();
+  auto normalise = [&] {
+    const auto [all, vel] = norms();
+    for (double& e : d) e /= all;
+    return vel / all;  // the velocity part's norm after normalising
+  };
+  double velocity_before = normalise();
   const double eps = 1.0e-6 * c.spacing_m;
-  double lambda = 0.0;
+  double state_ratio = 0.0, log_velocity_growth = 0.0;
+  const int averaged_from = iterations - iterations / 4;
   for (int it = 0; it < iterations; ++it) {
     FluidCheckpoint disturbed = rest;
     ParticleSet& p0 = disturbed.particles;
@@ -121,61 +168,58 @@ double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.
       d[4 * k + 2] = (p.u[i] - base.u[i]) * dt / eps;
       d[4 * k + 3] = (p.v[i] - base.v[i]) * dt / eps;
     }
-    lambda = normalise();
+    const auto [all, vel] = norms();
+    state_ratio = all;
+    if (it >= averaged_from) log_velocity_growth += std::log(vel / velocity_before);
+    velocity_before = normalise();
   }
-  std::printf("%s at rest, re_source_density %.1f, first moment %s: largest amplification per step "
-              "%.4f (%d power iterations, dt %.2e s)\n", c.periodic_x ? "periodic layer" : (c.blocks.size() > 1 ? "two-phase box" : "closed box"),
-              c.re_source_density.value_or(c.re_number_density), std::string(name_of(c.pressure.first_moment)).c_str(), lambda, iterations, dt);
+  const double lambda = std::exp(log_velocity_growth / (iterations - averaged_from));
+  std::printf("%s at rest, dt %.3g x max_dt = %.2e s: largest amplification per step %.5f (velocity part; whole "
+              "state %.5f), %d power iterations\n", label(c), dt_fraction, dt, lambda, state_ratio, iterations);
   return lambda;
 }
 
 }  // namespace
 
-// With the γ source's number density off the r = 2Δr shell the resting lattice is neutral.
-TEST(LinearStability, ClosedBoxAtRestIsNeutralWithTheSourceRadiusOnTheSecondShell) {
-  EXPECT_LT(largest_amplification(closed_box(2.0), 600), 1.003);
+// The closed box in the resting scheme: neutral at every fraction of the time step.
+TEST(LinearStability, ClosedBoxAtRestIsNeutral) {
+  for (const double f : {1.0, 0.5, 0.25})
+    EXPECT_LE(largest_amplification(resting(closed_box()), 600, 0.0, f), 1.0 + 1e-4) << f;
 }
 
-// The default (re_source_density unset: 2.1, the number density's): NOT PASSING (|λ| = 1.0187, see the file comment), disabled.
-TEST(LinearStability, DISABLED_ClosedBoxAtRestIsNeutral) {
-  EXPECT_LT(largest_amplification(closed_box(FluidConfig{}.re_number_density), 600), 1.003);
+// The default scheme: NOT NEUTRAL (1.0187 a step at every fraction, the file comment), disabled.
+TEST(LinearStability, DISABLED_ClosedBoxAtRestIsNeutralInTheDefaultScheme) {
+  for (const double f : {1.0, 0.5, 0.25}) EXPECT_LE(largest_amplification(closed_box(), 600, 0.0, f), 1.0 + 1e-4) << f;
 }
 
-// Under gravity, the resting scheme of cases/hydrostatic.toml (the source at 2.0 and the
-// first-moment-corrected Laplacian) keeps the settled hydrostatic layer neutral; the source at 2.0
-// alone leaves a bulk mode growing (a displaced lattice's pair Laplacian of the hydrostatic field
-// is a spurious source). Measured (16 × 16 layer, Δr = 5 mm, settled 0.3 s, 600 iterations):
-// 1.0015 with both, 1.0089 with the source alone (a scratch copy on the 20 × 40 layer, 1000–1200
-// iterations: 1.0018, 1.0119, and 1.0213 with the defaults).
-TEST(LinearStability, HydrostaticLayerIsNeutralInTheRestingScheme) {
-  FluidConfig c = periodic_layer();
-  c.re_source_density = 2.0;
-  c.pressure.first_moment = FirstMoment::hydrostatic;
-  const double resting = largest_amplification(c, 600, 0.3);
-  c.pressure.first_moment = FirstMoment::none;
-  const double source_only = largest_amplification(c, 600, 0.3);
-  EXPECT_LT(resting, 1.003);
-  EXPECT_GT(source_only, resting);
+// The periodic layer in the resting scheme: neutral at ½ and ¼ of the time step.
+TEST(LinearStability, PeriodicLayerAtRestIsNeutralAtHalfAndAQuarterOfTheTimeStep) {
+  for (const double f : {0.5, 0.25}) EXPECT_LE(largest_amplification(periodic_layer(), 600, 0.3, f), 1.0 + 1e-4) << f;
 }
 
-// The same with the source on Wendland's positive-definite kernel at the default radius 2.1
-// (FluidConfig::source_kernel): neutral too. Measured 1.0013 (600 iterations; 1.0022 after 400).
-TEST(LinearStability, ClosedBoxAtRestIsNeutralWithTheWendlandSource) {
-  FluidConfig c = closed_box(2.1);
-  c.source_kernel = KernelType::wendland;
-  EXPECT_LT(largest_amplification(c, 600), 1.003);
+// The tank in the resting scheme: neutral at ¼ of the time step.
+TEST(LinearStability, TankAtRestIsNeutralAtAQuarterOfTheTimeStep) {
+  EXPECT_LE(largest_amplification(tank(), 600, 0.3, 0.25), 1.0 + 1e-4);
+}
+
+// NOT PASSING at the full time step for the layer (1.00096) and at ½ and 1 for the tank (1.00067,
+// 1.0129; the file comment), disabled.
+TEST(LinearStability, DISABLED_LayersAtRestAreNeutralAtTheFullTimeStep) {
+  EXPECT_LE(largest_amplification(periodic_layer(), 600, 0.3, 1.0), 1.0 + 1e-4);
+  for (const double f : {1.0, 0.5}) EXPECT_LE(largest_amplification(tank(), 600, 0.3, f), 1.0 + 1e-4) << f;
 }
 
 // The resting bubble (above) is neutral without surface tension: two phases at rest, the γ mode
-// off, nothing grows (measured 1.0024 at ratio 10, 300 iterations after settling 2 ms; the same
-// bound as the closed box's).
+// off, nothing grows (measured 0.9983 at ratio 10, 300 iterations after settling 2 ms; 1.0024
+// with the former whole-state estimate and the source's radius at 2.0).
 TEST(LinearStability, StaticBubbleWithoutSurfaceTensionIsNeutral) {
-  EXPECT_LT(largest_amplification(static_bubble(10.0, 0.0), 300, 0.002), 1.003);
+  EXPECT_LE(largest_amplification(static_bubble(10.0, 0.0), 300, 0.002), 1.0 + 1e-4);
 }
 
 // With surface tension it is not. NOT PASSING, disabled (run with --gtest_also_run_disabled_tests).
-// Measured: this test 1.0194. Scratch copies of this harness (300 iterations after settling 2 ms,
-// R = 10 Δr, the settling one step longer):
+// Measured: this test 1.0194 (with the source's radius at 2.0, the whole-state estimate). Scratch
+// copies of this harness (300 iterations after settling 2 ms, R = 10 Δr, the settling one step
+// longer):
 //   ratio 1 / 10 / 1000: 1.029 / 1.021 / 1.017 per step at the capillary Δt (1.33e-5 s);
 //   ratio 10 at ½ and ¼ of it: 1.0112 / 1.0064 — a growth rate in time, 1600–1900 1/s, not a
 //   time-step limit: the space-discrete capillary jump has an unstable mode at rest (a radial

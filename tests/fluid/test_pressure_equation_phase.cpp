@@ -49,7 +49,8 @@ double hydrostatic_error(PressureSolver kind, FirstMoment first_moment) {
   }
   const std::vector<double> zero(ps.size(), 0.0);
   const CapillaryJump none{};
-  const PressureEquationInputs in{cloud, cloud, c.re_number_density, c.re_laplacian, nd.n0, source, norm, heat_norm,
+  const PressureEquationInputs in{cloud, cloud, c.re_number_density, c.re_laplacian, nd.n0, nd.n0, source, norm,
+                                  heat_norm,
                                   zero, zero, 0.0, g, none};
   PressureEquation equation(c.pressure);
   const PressureSolveStats st = equation.solve(ps, in, dt, 0.0);

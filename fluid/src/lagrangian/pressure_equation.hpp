@@ -23,7 +23,8 @@ struct PressureEquationInputs {
   const Cloud& nd;                          // number-density pairs at r* (the divergence)
   const Cloud& lap;                         // Laplacian pairs at r*
   double k_nd, k_lap;                       // their radius ratios
-  double n0_source;                         // lattice n⁰ of the γ source's kernel and radius
+  double n0_source;                         // the γ source's lattice value (n⁰ of its kernel and radius, or n_W⁰)
+  double source_scale;                      // e = (n_src − n0_source)/source_scale (n⁰, or n⁰/d for n_W)
   std::span<const double> source_density;   // n*_i of the γ source
   std::span<const double> norm, heat_norm;  // N_i = 2d/(λ n) and V_i N_i (number_density)
   std::span<const double> u_star, v_star;   // the predicted velocity

@@ -6,6 +6,9 @@
 //                  definite in 2-D (its Fourier transform is nowhere negative), w(0) = 1.
 #pragma once
 
+#include <cmath>
+#include <numbers>
+
 #include "boilcht/fluid/fluid.hpp"
 
 namespace boilcht::fluid {
@@ -43,5 +46,18 @@ class Kernel {
  private:
   Type type_;
 };
+
+// The divergence potential of the seed kernel, W(r) = ∫_r^{r_e} w(s)/s ds (q = r/r_e):
+//   8q − 2q² − 6 − 4 ln q                 for ½ ≤ q < 1,
+//   2q² − 2 ln 2q + 4 ln 2 − 3            for q < ½ (continuous at ½), 0 beyond.
+// Its slope is the divergence's and gradient's pair weight (eq. 6, 8), ∂W/∂r = −w/r, so the change
+// of n_W = Σ_j W(r_ij) under a displacement ξ is −(n⁰/d) times their divergence of ξ on the
+// lattice, at every wavelength (the γ source's source_density = "divergence_potential").
+inline double divergence_potential(double r, double re) {
+  const double q = r / re;
+  if (q >= 1.0) return 0.0;
+  if (q >= 0.5) return 8.0 * q - 2.0 * q * q - 6.0 - 4.0 * std::log(q);
+  return 2.0 * q * q - 2.0 * std::log(2.0 * q) + 4.0 * std::numbers::ln2 - 3.0;
+}
 
 }  // namespace boilcht::fluid

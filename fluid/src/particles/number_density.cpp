@@ -21,7 +21,7 @@ struct PairSums {
 // stores alone.
 template <bool Periodic, bool NdSums, bool LapSums>
 void sum_pairs(const Cloud& c, std::span<const std::int32_t> list, std::size_t i, double k_nd,
-               double k_lap, double k_src, const Kernel& src_kernel, bool src_same, std::int32_t* to_nd,
+               double k_lap, double k_src, const Kernel& src_kernel, bool src_same, bool potential, std::int32_t* to_nd,
                std::int32_t* to_lap, double* w_nd, PairSums& s) {
   const double xi = c.x[i], yi = c.y[i], si = c.spacing[i];
   std::size_t len_nd = 0, len_lap = 0;
@@ -49,7 +49,10 @@ void sum_pairs(const Cloud& c, std::span<const std::int32_t> list, std::size_t i
           s.ay += dy * w;
           // The γ source's n (k_src ≤ k_nd, so within this pair list); the same w when its radius
           // and kernel are the number density's (src_same).
-          s.src += src_same ? w : src_kernel(r, pair_radius(k_src, si, c.spacing[j]));
+          // Or on the divergence potential of the same pair (kernel.hpp).
+          s.src += potential  ? divergence_potential(r, re_nd)
+                   : src_same ? w
+                              : src_kernel(r, pair_radius(k_src, si, c.spacing[j]));
         }
       }
       if (sum_lap) {
@@ -89,7 +92,7 @@ bool compute_number_density(ParticleSet& ps, const NumberDensityInputs& in, Numb
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       PairSums s;
-      sum_pairs<P, N, L>(c, neighbours.of(i), i, k_nd, k_lap, k_src, source_kernel, src_same, out.nd_pairs.slot(i),
+      sum_pairs<P, N, L>(c, neighbours.of(i), i, k_nd, k_lap, k_src, source_kernel, src_same, in.potential_source, out.nd_pairs.slot(i),
                          out.lap_pairs.slot(i),
                          N ? out.nd_weight.data() + out.nd_pairs.first(i) : nullptr, s);
       out.nd_pairs.set_length(i, s.len_nd);

@@ -19,6 +19,7 @@ struct NumberDensityInputs {
   const NeighbourList& neighbours;      // the same lists
   double k_nd, k_lap, k_src;            // radius ratios: number density, Laplacians, γ source
   const Kernel& source_kernel;
+  bool potential_source;                // the γ source's n on the divergence potential at k_nd
   const LatticeValues& lat_nd, lat_lap;
   LaplacianNormalisation normalisation;
 };

@@ -98,4 +98,13 @@ LatticeValues lattice_values(const Kernel& kernel, double ratio) {
   return {n0, n0 > 0.0 ? num / n0 : 0.0};
 }
 
+double lattice_divergence_potential(double ratio) {
+  const int m = static_cast<int>(std::ceil(ratio)) + 1;
+  double n0 = 0.0;
+  for (int a = -m; a <= m; ++a)
+    for (int b = -m; b <= m; ++b)
+      if (a != 0 || b != 0) n0 += divergence_potential(std::hypot(a, b), ratio);
+  return n0;
+}
+
 }  // namespace boilcht::fluid

@@ -269,5 +269,7 @@ struct LatticeValues {
   double n0 = 0.0, lambda0 = 0.0;
 };
 LatticeValues lattice_values(const Kernel& kernel, double ratio);
+// n_W⁰ = Σ W(r) of the divergence potential (kernel.hpp) on the same lattice.
+double lattice_divergence_potential(double ratio);
 
 }  // namespace boilcht::fluid

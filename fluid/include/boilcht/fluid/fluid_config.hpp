@@ -91,6 +91,7 @@ struct FluidConfig {
   struct Pressure {
     double source_relaxation = 0.2;     // γ (Tanaka & Masunaga 2010); 0 = eq. 12
     DensityError density_error = DensityError::reference;
+    SourceDensity source_density = SourceDensity::number_density;
     PressureSolver solver = PressureSolver::amg_cg;
     double tolerance = 1.0e-8;          // relative residual |b − AP|/|b|
     int max_iterations = 2000;

@@ -35,6 +35,10 @@ enum class WallPressure { truncated, neumann };
 enum class PressureLaplacian { pair_average, conservative };
 // First-moment correction of the pressure Laplacian with the hydrostatic gradient.
 enum class FirstMoment { none, hydrostatic };
+// What the γ source measures the compression on: the number density n* (seed eq. 7, with
+// re_source_density and source_kernel), or the divergence potential of kernel.hpp, which answers
+// a displacement as the divergence does.
+enum class SourceDensity { number_density, divergence_potential };
 // Pressure level of a closed domain: free, or the sources made mean-free.
 enum class Compatibility { none, mean_free };
 // Computing-point motion (method.md §1): u^c = u, u^c = 0, or shifted from r^L.
@@ -78,6 +82,10 @@ constexpr auto choices(WallPressure) {
 constexpr auto choices(PressureLaplacian) {
   return std::array{NamedChoice<PressureLaplacian>{"pair_average", PressureLaplacian::pair_average},
                     NamedChoice<PressureLaplacian>{"conservative", PressureLaplacian::conservative}};
+}
+constexpr auto choices(SourceDensity) {
+  return std::array{NamedChoice<SourceDensity>{"number_density", SourceDensity::number_density},
+                    NamedChoice<SourceDensity>{"divergence_potential", SourceDensity::divergence_potential}};
 }
 constexpr auto choices(FirstMoment) {
   return std::array{NamedChoice<FirstMoment>{"none", FirstMoment::none},
