@@ -21,25 +21,39 @@ struct FilmFlux {
   double bottom_W_m2, top_W_m2, exact_W_m2;
 };
 
+// A film of saturated steam, `rows` particles of 0.1 mm between two walls (periodic in x, no
+// gravity, one thread).
+FluidConfig vapour_channel(int rows) {
+  FluidConfig c = boilcht::fluid::testing::periodic_channel(1.0e-4, 8, rows);
+  c.blocks.front().phase = Phase::vapour;
+  c.blocks.front().temperature_K = water::kSaturation1atm.temperature_K;
+  c.free_surface.detect = false;
+  c.threads = 1;
+  return c;
+}
+
+// The solver of `c` with each fluid particle's field set by f(particles, i) from the built cloud.
+template <class F>
+FluidSolver started(const FluidConfig& c, F&& f) {
+  FluidSolver s(c);
+  FluidCheckpoint cp = s.checkpoint();
+  for (std::size_t i = 0; i < cp.particles.size(); ++i)
+    if (cp.particles.kind[i] == Kind::fluid) f(cp.particles, i);
+  s.restore(cp);
+  return s;
+}
+
 // A vapour film of `rows` particles between a bottom wall at T_sat + 10 K and a top wall at T_sat,
 // started from the linear profile and run for two diffusion times H²/α; the flux from each wall's
 // booked heat over the second of them.
 FilmFlux vapour_film_flux(int rows) {
-  const double dr = 1.0e-4, t_cold = water::kSaturation1atm.temperature_K, t_hot = t_cold + 10.0;
-  FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 8, rows);
-  c.blocks.front().phase = Phase::vapour;
-  c.blocks.front().temperature_K = 0.5 * (t_hot + t_cold);
-  c.free_surface.detect = false;
+  const double t_cold = water::kSaturation1atm.temperature_K, t_hot = t_cold + 10.0;
+  FluidConfig c = vapour_channel(rows);
   c.bottom.thermal = c.top.thermal = WallThermal::temperature;
   c.bottom.temperature_K = t_hot;
   c.top.temperature_K = t_cold;
-  c.threads = 1;
-  FluidSolver s(c);
   const double h = c.domain.y_max - c.domain.y_min;
-  FluidCheckpoint cp = s.checkpoint();
-  for (std::size_t i = 0; i < cp.particles.size(); ++i)
-    if (cp.particles.kind[i] == Kind::fluid) cp.particles.temperature[i] = t_hot - (t_hot - t_cold) * cp.particles.y[i] / h;
-  s.restore(cp);
+  FluidSolver s = started(c, [&](ParticleSet& p, std::size_t i) { p.temperature[i] = t_hot - (t_hot - t_cold) * p.y[i] / h; });
   const PhaseProperties& v = c.vapour;
   const double tau = h * h * v.density_kg_m3 * v.specific_heat_J_kgK / v.conductivity_W_mK;
   while (s.time_s() < tau) s.step(std::min(s.max_dt(), tau - s.time_s() + 1e-15));
@@ -77,19 +91,11 @@ namespace {
 // moving at U (periodic in x, no gravity), started from the linear profile u = U y/H and run for
 // two viscous times H²/ν: the largest departure of a particle's velocity from U y/H, over U.
 double vapour_couette_error(int rows) {
-  const double dr = 1.0e-4, speed = 0.01;
-  FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 8, rows);
-  c.blocks.front().phase = Phase::vapour;
-  c.blocks.front().temperature_K = water::kSaturation1atm.temperature_K;
-  c.free_surface.detect = false;
+  const double speed = 0.01;
+  FluidConfig c = vapour_channel(rows);
   c.top.tangential_velocity_m_s = speed;
-  c.threads = 1;
-  FluidSolver s(c);
   const double h = c.domain.y_max - c.domain.y_min;
-  FluidCheckpoint cp = s.checkpoint();
-  for (std::size_t i = 0; i < cp.particles.size(); ++i)
-    if (cp.particles.kind[i] == Kind::fluid) cp.particles.u[i] = speed * cp.particles.y[i] / h;
-  s.restore(cp);
+  FluidSolver s = started(c, [&](ParticleSet& p, std::size_t i) { p.u[i] = speed * p.y[i] / h; });
   const double tau = h * h * c.vapour.density_kg_m3 / c.vapour.viscosity_Pa_s;
   while (s.time_s() < 2.0 * tau) s.step(std::min(s.max_dt(), 2.0 * tau - s.time_s() + 1e-15));
   double worst = 0.0;
