@@ -35,6 +35,12 @@ if(BOILCHT_BUILD_BENCH)
   boilcht_warnings(bench_fluid_tradeoff)
   add_test(NAME bench_mps_tradeoff COMMAND bench_fluid_tradeoff)
   set_tests_properties(bench_mps_tradeoff PROPERTIES LABELS bench ENVIRONMENT OMP_NUM_THREADS=1)
+  # A step with phase change against the same step without (20k particles, one thread).
+  add_executable(bench_phase_change bench_phase_change.cpp)
+  target_link_libraries(bench_phase_change PRIVATE boilcht_fluid_internal)
+  boilcht_warnings(bench_phase_change)
+  add_test(NAME bench_mps_phase_change COMMAND bench_phase_change)
+  set_tests_properties(bench_mps_phase_change PROPERTIES LABELS bench ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 # Static steam bubble (issue [two-phase], Laplace law).
