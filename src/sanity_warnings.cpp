@@ -30,7 +30,7 @@ std::vector<std::string> SanityWarnings::heater(double t_s, const heater::Heater
   return out;
 }
 
-std::vector<std::string> SanityWarnings::fluid(double t_s, const fluid::ParticleSet& p) {
+std::vector<std::string> SanityWarnings::fluid(double t_s, const fluid::ParticleSet& p, bool phase_change) {
   namespace water = fluid::water;
   std::vector<std::string> out;
   const double t_sat = water::kSaturation1atm.temperature_K;
@@ -63,20 +63,19 @@ std::vector<std::string> SanityWarnings::fluid(double t_s, const fluid::Particle
     vapour_warned_ = vapour_out;
     return out;
   }
-  if (!liquid_warned_ && liquid_out) {
-    liquid_warned_ = true;
-    out.push_back(fmt::format("liquid particles span {:.6g}–{:.6g} K at t = {:.6g} s, outside the liquid water table "
-                              "({:.6g} K to saturation, {:.6g} K, at 1 atm): their properties stay the scene's "
-                              "constants and no phase change happens",
-                              liquid_lo, liquid_hi, t_s, liquid_min, t_sat));
-  }
-  if (!vapour_warned_ && vapour_out) {
-    vapour_warned_ = true;
-    out.push_back(fmt::format("vapour particles span {:.6g}–{:.6g} K at t = {:.6g} s, outside the steam table "
-                              "(saturation, {:.6g} K, to {:.6g} K, at 1 atm): their properties stay the scene's "
-                              "constants and no condensation happens",
-                              vapour_lo, vapour_hi, t_s, t_sat, vapour_max));
-  }
+  // Once per phase; without [fluid.phase_change] nothing turns the out-of-table particles either.
+  const auto report = [&](bool& warned, bool is_out, const char* phase, double lo, double hi, const std::string& table,
+                          const char* no_change) {
+    if (warned || !is_out) return;
+    warned = true;
+    out.push_back(fmt::format("{} particles span {:.6g}–{:.6g} K at t = {:.6g} s, outside the {}: their "
+                              "properties stay the scene's constants{}",
+                              phase, lo, hi, t_s, table, phase_change ? "" : no_change));
+  };
+  report(liquid_warned_, liquid_out, "liquid", liquid_lo, liquid_hi,
+         fmt::format("liquid water table ({:.6g} K to saturation, {:.6g} K, at 1 atm)", liquid_min, t_sat), " and no phase change happens");
+  report(vapour_warned_, vapour_out, "vapour", vapour_lo, vapour_hi,
+         fmt::format("steam table (saturation, {:.6g} K, to {:.6g} K, at 1 atm)", t_sat, vapour_max), " and no condensation happens");
   return out;
 }
 

@@ -19,7 +19,8 @@ class SanityWarnings {
   explicit SanityWarnings(std::vector<double> layer_melting_K) : layer_melting_K_(std::move(layer_melting_K)) {}
   // The new warnings at output time t (empty: none).
   std::vector<std::string> heater(double t_s, const heater::HeaterSolver& h);
-  std::vector<std::string> fluid(double t_s, const fluid::ParticleSet& p);
+  // phase_change: [fluid.phase_change] is enabled (the message then does not say that nothing changes phase).
+  std::vector<std::string> fluid(double t_s, const fluid::ParticleSet& p, bool phase_change);
 
  private:
   std::vector<double> layer_melting_K_;

@@ -537,7 +537,7 @@ class Run {
     }
     series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
     warn(heater_ ? sanity_.heater(t, *heater_) : std::vector<std::string>{});
-    warn(fluid_ ? sanity_.fluid(t, fluid_->particles()) : std::vector<std::string>{});
+    warn(fluid_ ? sanity_.fluid(t, fluid_->particles(), has_phase_change_) : std::vector<std::string>{});
   }
 
   int stop_signal() const { return options_.stop ? options_.stop->received() : 0; }

@@ -35,8 +35,8 @@ void FluidSolver::Impl::populate() {
   search();  // timed as t_neighbours
   const double t0 = now();
   const PopulationChange change = population.apply(ps, neighbours, periodicity);
-  stats.particles_inserted = change.inserted;
-  stats.particles_merged = change.merged;
+  stats.particles_inserted += change.inserted;  // after phase change's, in the same step
+  stats.particles_merged += change.merged;
   if (change.inserted + change.merged > 0) {
     remap(wall_heat, population.origin());  // solids first: their entries keep their index
     ale.follow_population(population.origin());

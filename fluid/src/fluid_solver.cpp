@@ -128,8 +128,8 @@ void FluidSolver::Impl::make_vapour_particles() {
   if (!phase_change) return;
   const double t0 = now();
   if (evaporation.make_vapour_particles(ps, neighbours, periodicity, interface_normals, cfg.spacing_m)) {
-    stats.vapour_particles_made = evaporation.created();
-    stats.vapour_particles_condensed = evaporation.removed();
+    stats.particles_inserted += evaporation.created();
+    stats.particles_merged += evaporation.removed();
     remap(wall_heat, evaporation.origin());  // solids first: their entries keep their index
     if (ale.motion() != Motion::lagrangian) ale.follow_population(evaporation.origin());
     size_work_arrays();

@@ -2,8 +2,7 @@
 // without, at about 20,000 fluid particles on one thread ([phase-change] Performance). A Stefan
 // vapour layer (ΔT = 10 K, Δr = 20 µm) 160 columns wide, 25 vapour rows under 100 liquid rows;
 // 5 steps to settle, then 60 timed. Prints ms a step, particle-steps per second and the time split
-// of the last step. Measured (25 Dec 2026, idle 2-core VM): 41.1 / 41.4 ms a step with phase change,
-// 38.6 / 38.9 ms without (+6.4 %), 4.85e5 particle-steps/s with it.
+// of the last step (figures in cases/README.md, [fluid.phase_change]).
 #include <chrono>
 #include <cstdio>
 

@@ -48,9 +48,8 @@ struct StefanVapourLayer {
     c.liquid = water::kSaturation1atm.liquid;
     c.vapour = water::kSaturation1atm.vapour;
     c.phase_change.enabled = true;
-    // A vapour layer at rest under liquid with a free surface is unstable with the default γ = 0.2
-    // even without phase change (the layer's breathing mode grows until a particle leaves the
-    // domain within 400 steps; stable at 0.05, measured on this set-up): [rest-stability].
+    // The resting layer is unstable at the default γ = 0.2, with or without phase change
+    // (cases/README.md, [fluid.phase_change]; issue [rest-stability]).
     c.pressure.source_relaxation = 0.05;
     const double width = columns * spacing, delta0 = vapour_rows * spacing;
     c.domain = {0.0, 0.0, width, (vapour_rows + liquid_rows + growth_rows) * spacing};

@@ -16,6 +16,7 @@ namespace {
 struct StefanRun {
   double delta_change, delta_error, flux_error, mass_drift, energy_error;
   int steps;
+  std::size_t vapour_particles_added;  // by splits, less those merged
 };
 
 StefanRun run_stefan(double superheat, double spacing, int vapour_rows, double growth) {
@@ -23,6 +24,13 @@ StefanRun run_stefan(double superheat, double spacing, int vapour_rows, double g
   FluidConfig c = s.config(spacing, 8, vapour_rows, 8, static_cast<int>(std::ceil(std::abs(growth) * vapour_rows)) + 4);
   c.bottom.temperature_K = s.t_sat_K + superheat;  // below T_sat: the layer condenses
   FluidSolver f(c);
+  const auto vapour_particles = [&f] {
+    const ParticleSet& p = f.particles();
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) k += p.kind[i] == Kind::fluid && p.phase[i] == Phase::vapour;
+    return k;
+  };
+  const std::size_t vapour0 = vapour_particles();
   const double width = 8 * spacing;
   const double t0 = s.time_of_thickness_s(vapour_rows * spacing);
   const double t_end = s.time_of_thickness_s((1.0 + std::abs(growth)) * vapour_rows * spacing);
@@ -54,10 +62,11 @@ StefanRun run_stefan(double superheat, double spacing, int vapour_rows, double g
   r.mass_drift = (f.fluid_mass_kg_m() - m0) / m0;
   r.energy_error = (f.enthalpy_J_m() - e0 - wall) / wall;
   r.steps = steps;
+  r.vapour_particles_added = vapour_particles() - vapour0;
   std::printf("Stefan dT = %g K, dr = %.3g m, delta %.4e m (exact %.4e, %+.3f %%), wall flux %+.3f %%, "
-              "mass %.2e, energy %.2e of the wall heat, %d steps, vapour particles %zu\n",
+              "mass %.2e, energy %.2e of the wall heat, %d steps, vapour particles made %zu\n",
               superheat, spacing, delta, exact, 100 * r.delta_error, 100 * r.flux_error, r.mass_drift,
-              r.energy_error, steps, static_cast<std::size_t>(f.vapour_summary().area_m2 / (spacing * spacing)));
+              r.energy_error, steps, r.vapour_particles_added);
   return r;
 }
 
@@ -80,6 +89,17 @@ TEST(PhaseChange, StefanVapourLayerGrowsAsTheSimilaritySolution) {
 TEST(PhaseChange, VapourLayerOnASubcooledWallCondenses) {
   const StefanRun r = run_stefan(-10.0, 2.0e-5, 5, 0.02);
   EXPECT_LT(r.delta_change, -1e-3);
+  EXPECT_LT(std::abs(r.mass_drift), 1e-12);
+  EXPECT_LT(std::abs(r.energy_error), 1e-6);
+}
+
+// On to 1.3 δ₀ (about 6,300 steps): the front row grows to twice the lattice area and splits, every
+// column in the same step (8 new vapour particles); the layer keeps the similarity solution's
+// thickness within 1 % through it, with mass and energy conserved as before.
+TEST(PhaseChange, StefanVapourLayerThroughItsFirstRowOfSplits) {
+  const StefanRun r = run_stefan(10.0, 2.0e-5, 5, 0.3);
+  EXPECT_EQ(r.vapour_particles_added, 8u);
+  EXPECT_LT(std::abs(r.delta_error), 0.01);
   EXPECT_LT(std::abs(r.mass_drift), 1e-12);
   EXPECT_LT(std::abs(r.energy_error), 1e-6);
 }

@@ -29,7 +29,6 @@ double Evaporation::transfer(ParticleSet& ps, const Cloud& lap, double k_lap, st
   const std::size_t n = ps.size();
   source_.assign(n, 0.0);
   dm_.assign(n, 0.0);
-  receiver_.assign(n, -1);
   growing_.assign(n, 0);
   std::fill(ps.mass_flux.begin(), ps.mass_flux.end(), 0.0);
   auto fluid = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };
@@ -37,25 +36,19 @@ double Evaporation::transfer(ParticleSet& ps, const Cloud& lap, double k_lap, st
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!normals.near[i] || ps.phase[i] != Phase::liquid) continue;
-    double q = 0.0, nearest = std::numeric_limits<double>::infinity();
-    std::ptrdiff_t to = -1;
+    double q = 0.0;
     for_each_pair(lap, k_lap, i, fluid, [&](const Pair& p) {
       if (ps.phase[p.j] == Phase::liquid) return;
       const Pair back{i, -p.dx, -p.dy, p.r2, p.w};
       q += interface_coefficient(ps, normals, heat_norm, i, p) * (ps.temperature[i] - t_sat_) +
            interface_coefficient(ps, normals, heat_norm, p.j, back) * (ps.temperature[p.j] - t_sat_);
-      if (p.r2 < nearest) {
-        nearest = p.r2;
-        to = static_cast<std::ptrdiff_t>(p.j);
-      }
     });
     dm_[i] = q * dt / h_fg_;
-    receiver_[i] = to;
   }
   double net = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {  // serial: receivers are shared
-    if (receiver_[i] < 0 || dm_[i] == 0.0) continue;
-    const auto r = static_cast<std::size_t>(receiver_[i]);
+  for (std::size_t i = 0; i < n; ++i) {  // serial: fronts are shared
+    if (ps.phase[i] != Phase::liquid || normals.front[i] < 0 || dm_[i] == 0.0) continue;
+    const auto r = static_cast<std::size_t>(normals.front[i]);
     const double dm = dm_[i];
     if (!(ps.mass[i] - dm > 0.0) || !(ps.mass[r] + dm > 0.0))
       throw FluidFailure("phase change: a particle would change phase whole in one step (reduce the time step)",

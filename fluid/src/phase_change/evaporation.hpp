@@ -2,7 +2,8 @@
 // variable particle size), two phases of the step:
 //   transfer (after conduction): the heat both sides conducted to the interface at T_sat in this
 //     step evaporates dm = Q Δt/h_fg (condenses when Q < 0), pair by pair across the interface;
-//     each liquid particle gives its pairs' mass to its nearest vapour particle, which grows:
+//     each liquid particle gives its pairs' mass to its front vapour particle (the nearest,
+//     InterfaceNormals::front), which grows:
 //     Δr = √(m/ρ_v). The mass crosses at T_sat (each side keeps its sensible heat), so
 //     Σ m c_p (T − T_sat) + h_fg M_vapour changes only by the wall heat. The volume source
 //     S = (dV/dt)/V of the pressure equation: +dm/(ρ_v V Δt) on the vapour particle, −dm/(ρ_l V Δt)
@@ -59,7 +60,6 @@ class Evaporation {
   bool enabled_;
   double t_sat_, h_fg_, kernel_ratio_;
   std::vector<double> source_, dm_;
-  std::vector<std::ptrdiff_t> receiver_;
   std::vector<std::uint8_t> growing_, dead_, split_;
   std::vector<std::size_t> origin_;
   std::vector<AddedPoint> new_;

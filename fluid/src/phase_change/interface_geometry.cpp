@@ -11,6 +11,7 @@ void InterfaceNormals::compute(const ParticleSet& ps, const Cloud& lap, double k
   ny.assign(n, 0.0);
   near.assign(n, 0);
   depth.assign(n, 0.0);
+  front.assign(n, -1);
   auto fluid = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };
   auto colour = [&](std::size_t j) { return ps.phase[j] == Phase::liquid ? 1.0 : 0.0; };
 #pragma omp parallel for schedule(static)
@@ -42,18 +43,19 @@ void InterfaceNormals::compute(const ParticleSet& ps, const Cloud& lap, double k
   for (std::size_t i = 0; i < n; ++i) {
     if (!near[i] || ps.phase[i] != Phase::liquid) continue;
     double nearest = std::numeric_limits<double>::infinity(), h = 0.0;
-    std::size_t front = i;
+    std::size_t f = i;
     for_each_pair(lap, k_lap, i, fluid, [&](const Pair& p) {
       if (ps.phase[p.j] == Phase::liquid || p.r2 >= nearest) return;
       nearest = p.r2;
-      front = p.j;
+      f = p.j;
       double mx = nx[i] + nx[p.j], my = ny[i] + ny[p.j];
       const double m = std::hypot(mx, my);
       h = m > 0.0 ? std::abs(p.dx * mx + p.dy * my) / m : std::sqrt(p.r2);
     });
     const double s = ps.spacing[i];
-    const double ahead = 0.5 * ps.mass[front] / (ps.density[front] * s);  // of the front particle
+    const double ahead = 0.5 * ps.mass[f] / (ps.density[f] * s);  // of the front particle
     depth[i] = std::max(h - ahead, kInterfaceFractionMin * h);
+    front[i] = static_cast<std::ptrdiff_t>(f);
   }
 }
 

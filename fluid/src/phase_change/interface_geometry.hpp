@@ -29,6 +29,7 @@ struct InterfaceNormals {
   // the liquid's spacing s and centred on it (the volume source grows the cell on both sides of
   // its particle, measured): the interface lies A_f/(2s) in front of f (s/2 on the lattice).
   std::vector<double> depth;
+  std::vector<std::ptrdiff_t> front;  // of a liquid particle near the interface: f; else −1
   // The colour C (1 liquid, 0 vapour) differentiated by the corrected gradient over the fluid
   // neighbours of each particle near the interface, normalised; then the liquid depths.
   void compute(const ParticleSet& ps, const Cloud& lap, double k_lap);

@@ -57,12 +57,11 @@ struct StepStats {
   double t_reconfiguration = 0.0, t_convection = 0.0;
   // Convection phase (motion "eulerian" / "ale"; 0 in "lagrangian"): max q = |u^a|Δt/Δr.
   double max_courant = 0.0;
-  // Points split / pairs merged by the re-configuration phase in this step ("ale"; else 0).
+  // Points split / pairs merged in this step: by the re-configuration phase ("ale") and by phase
+  // change (a grown vapour particle split, a condensed one merged into its neighbour); else 0.
   std::size_t particles_inserted = 0, particles_merged = 0;
-  // Phase change: net mass evaporated in the step (kg/m, < 0 condensing), vapour particles made
-  // from pending vapour and removed as condensed.
+  // Phase change: net mass evaporated in the step (kg/m, < 0 condensing).
   double evaporated_kg_m = 0.0;
-  std::size_t vapour_particles_made = 0, vapour_particles_condensed = 0;
 };
 
 // Everything FluidSolver::step() reads: the whole particle set (positions, velocities, the
