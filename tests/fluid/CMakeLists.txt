@@ -92,3 +92,5 @@ boilcht_fluid_test(test_correction_phase unit)
 # The pressure-equation phase alone on a small cloud.
 boilcht_fluid_test(test_pressure_equation_phase unit)
 boilcht_fluid_test(test_phase_change verification)
+boilcht_fluid_test(test_sucking_interface verification)
+target_compile_definitions(test_sucking_interface PRIVATE BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference")
