@@ -491,8 +491,11 @@ class Run {
     }
     if (fluid_) {
       const double stored = fluid_->thermal_energy_J_m() - fluid_energy0_;
+      // With phase change the heat that crosses the interface is a scale of its own: a layer fed
+      // from superheated liquid over a wall at T_sat takes in no wall heat at all.
+      const double latent = has_phase_change_ ? std::abs(fluid_->latent_heat_J_m()) : 0.0;
       const double balance = std::abs(stored - fluid_heat_in_J_m_) /
-                             std::max({std::abs(fluid_heat_in_J_m_), std::abs(stored), 1e-300});
+                             std::max({std::abs(fluid_heat_in_J_m_), std::abs(stored), latent, 1e-300});
       row.insert(row.end(), {static_cast<double>(fluid_->fluid_particle_count()), frame > 0 ? last_dt_ : 0.0,
                              static_cast<double>(fluid_->last_step().pressure_iterations),
                              fluid_->kinetic_energy_J_m(), stored, frame > 0 ? balance : 0.0,

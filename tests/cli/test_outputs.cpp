@@ -221,6 +221,20 @@ TEST(Outputs, TwoPhaseSceneWritesVapourColumnsAndInterfaceArrays) {
   EXPECT_NEAR(kappa / static_cast<double>(flagged) * radius, -1.0, 0.05);
 }
 
+// The sucking interface takes no heat through its wall (at T_sat, under vapour at T_sat): the
+// fluid's balance is then relative to the latent heat that crossed the interface, and stays at
+// round-off (it read 1, |gained − 0| over |gained|, before).
+TEST(Outputs, PhaseChangeBalanceWithoutWallHeatIsRelativeToTheLatentHeat) {
+  const auto out = scratch_dir("outputs_sucking_interface");
+  const auto r = run_boilcht(fmt::format("run '{}/sucking_interface.toml' --quiet --out '{}' --set run.end_time_s=1e-3 "
+                                         "--set run.output_interval_s=5e-4", CASES_DIR, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto csv = read_timeseries(out / "timeseries.csv");
+  const auto latent = csv.column("latent_heat_J_m");
+  ASSERT_GT(latent.back(), 0.0);
+  for (const double b : csv.column("fluid_energy_balance_rel")) EXPECT_LT(b, 1e-6);
+}
+
 TEST(Outputs, DivergingRunExitsThreeAndKeepsCompleteFrames) {
   const auto out = scratch_dir("outputs_diverge");
   // 1e300 W/m^3 growing as exp(t / 0.1 ms) overflows a double at t = 1.9 ms, the fourth frame.
