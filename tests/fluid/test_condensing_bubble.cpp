@@ -55,7 +55,7 @@ FluidConfig condensing_bubble() {
 
 // 1e-4 s (about 12 steps at the capillary limit): the vapour mass falls at every step, the total
 // mass stays to round-off and the energy to 1e-6 of the latent heat released. The run goes on to
-// stop at 0.23 ms (cases/README.md, "Condensing bubble"), so the test ends before.
+// stop at 0.18 ms (cases/README.md, "Condensing bubble"), so the test ends before.
 TEST(CondensingBubble, ShrinksAtEveryStepWithMassConserved) {
   const FluidConfig c = condensing_bubble();
   FluidSolver f(c);
