@@ -1,14 +1,15 @@
 // Test support: the 1-D Stefan problem of a vapour layer on a superheated wall (verification.md
 // §3.1, Welch & Wilson 2000): wall at y = 0 held at T_w, vapour 0 < y < δ(t) at rest, liquid above
 // at T_sat. T = T_w − ΔT erf(y/(2√(α_v t)))/erf β, δ = 2β√(α_v t), β e^{β²} erf β = Ja_v/√π.
-// The fluid: a layer periodic in x over the heated bottom wall, gravity and surface tension off
-// (a flat interface), open at the top; started at t₀ from the analytic profile, one block per row.
+// The fluid: planar_layer.hpp over the heated bottom wall; started at t₀ from the analytic
+// profile, one block per row.
 #pragma once
 
 #include <cmath>
 #include <numbers>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "planar_layer.hpp"
 
 namespace boilcht::fluid::testing {
 
@@ -40,22 +41,11 @@ struct StefanVapourLayer {
   // thickness, `liquid_rows` of saturated liquid over it, room above for the layer to grow by
   // `growth_rows`.
   FluidConfig config(double spacing, int columns, int vapour_rows, int liquid_rows, int growth_rows) const {
-    FluidConfig c;
-    c.spacing_m = spacing;
-    c.periodic_x = true;
-    c.gravity_y_m_s2 = 0.0;
-    c.surface_tension_N_m = 0.0;
-    c.liquid = water::kSaturation1atm.liquid;
-    c.vapour = water::kSaturation1atm.vapour;
-    c.phase_change.enabled = true;
+    FluidConfig c = planar_layer(spacing, columns, vapour_rows + liquid_rows + growth_rows, t_sat_K + superheat_K);
     // The resting layer is unstable at the default γ = 0.2, with or without phase change
     // (cases/README.md, [fluid.phase_change]; issue [rest-stability]).
     c.pressure.source_relaxation = 0.05;
     const double width = columns * spacing, delta0 = vapour_rows * spacing;
-    c.domain = {0.0, 0.0, width, (vapour_rows + liquid_rows + growth_rows) * spacing};
-    c.bottom.present = true;
-    c.bottom.thermal = WallThermal::temperature;
-    c.bottom.temperature_K = t_sat_K + superheat_K;
     const double t0 = time_of_thickness_s(delta0);
     for (int k = 0; k < vapour_rows; ++k) {
       FluidBlock b;

@@ -7,14 +7,15 @@
 // for any shift y_s (§3.2 has y_s = 0). Derived here from that invariance: with T_∞ < T_sat
 // (Ja < 0, β < 0) the same formulas describe a vapour layer condensing under subcooled liquid,
 // y_s chosen so that δ(t₀) is the layer the run starts from.
-// The fluid: periodic in x over the bottom wall at T_sat, gravity and surface tension off (a flat
-// interface), open at the top; started at t₀ from the analytic profile, one liquid block per row.
+// The fluid: planar_layer.hpp over the bottom wall at T_sat; started at t₀ from the analytic
+// profile, one liquid block per row.
 #pragma once
 
 #include <cmath>
 #include <numbers>
 
 #include "boilcht/fluid/fluid.hpp"
+#include "planar_layer.hpp"
 
 namespace boilcht::fluid::testing {
 
@@ -59,23 +60,12 @@ struct SuckingInterface {
   FluidConfig config(double spacing, int columns, int vapour_rows, int liquid_rows, int growth_rows, double t0) {
     const double width = columns * spacing, delta0 = vapour_rows * spacing;
     shift_m = delta0 - 2.0 * beta * std::sqrt(alpha_l * t0);
-    FluidConfig c;
-    c.spacing_m = spacing;
-    c.periodic_x = true;
-    c.gravity_y_m_s2 = 0.0;
-    c.surface_tension_N_m = 0.0;
-    c.liquid = water::kSaturation1atm.liquid;
-    c.vapour = water::kSaturation1atm.vapour;
-    c.phase_change.enabled = true;
+    FluidConfig c = planar_layer(spacing, columns, vapour_rows + liquid_rows + growth_rows, t_sat_K);
     // The resting layer is unstable at the default γ = 0.2, with or without phase change
     // (cases/README.md, [fluid.phase_change]; issue [rest-stability]); under 20–30 liquid rows also
     // at the Stefan set-up's 0.05 (the top of the liquid leaves the domain after 1.3–2.2 ms), not
     // at 0.02 or 0 (measured without phase change): the seed's eq. 12, no density correction.
     c.pressure.source_relaxation = 0.0;
-    c.domain = {0.0, 0.0, width, (vapour_rows + liquid_rows + growth_rows) * spacing};
-    c.bottom.present = true;
-    c.bottom.thermal = WallThermal::temperature;
-    c.bottom.temperature_K = t_sat_K;
     FluidBlock vapour;
     vapour.region = {0.0, 0.0, width, delta0};
     vapour.phase = Phase::vapour;
