@@ -47,6 +47,7 @@
 #include "boilcht/fluid/fluid.hpp"
 #include "sessile_bubble.hpp"
 #include "static_bubble.hpp"
+#include "stefan_problem.hpp"
 
 using namespace boilcht::fluid;
 
@@ -102,15 +103,34 @@ FluidConfig static_bubble(double ratio, double sigma, double dt_fraction = 1.0) 
   return c;
 }
 
+// The Stefan set-up of stefan_problem.hpp at rest: 5 rows of saturated steam on a bottom wall
+// under 8 rows of saturated water, open at the top, periodic in x, 8 columns, Δr = 20 µm,
+// gravity, surface tension and phase change off, everything at T_sat. The film-boiling
+// configuration without its heat: a liquid column on a vapour cushion.
+FluidConfig vapour_layer(DensityError error) {
+  const boilcht::fluid::testing::StefanVapourLayer stefan(10.0);
+  FluidConfig c = stefan.config(2.0e-5, 8, 5, 8, 3);
+  c.phase_change.enabled = false;
+  c.pressure.source_relaxation = FluidConfig{}.pressure.source_relaxation;
+  c.pressure.density_error = error;
+  c.bottom.temperature_K = stefan.t_sat_K;
+  for (FluidBlock& b : c.blocks) b.temperature_K = stefan.t_sat_K;
+  return c;
+}
+
 const char* label(const FluidConfig& c) {
+  if (!c.top.present && c.blocks.size() > 1) return "vapour layer";
   if (c.blocks.size() > 1) return "two-phase box";
   if (c.periodic_x) return "periodic layer";
   return c.top.present ? "closed box" : "tank";
 }
 
 // Largest |eigenvalue| of the linearised step map at the state reached after settle_s, stepping
-// at dt_fraction × max_dt throughout. The map acts on the fluid particles' positions and
-// Δt·velocities. Its neutral modes are defective: a divergence-free velocity persists and moves
+// at dt_fraction × max_dt throughout. The map acts on the fluid particles' positions, Δt·velocities
+// and pressures (in metres: P Δt²/(ρΔr)): the compressibility term carries P^n into the next
+// step's pressure equation, so a compressible phase's acoustic mode lives partly in P, and a
+// harness that restores P unperturbed does not see it (the vapour layer below: 1.020 a step
+// without P in the state, 1.047 with it, for the scheme of the time). Its neutral modes are defective: a divergence-free velocity persists and moves
 // the particles on, ξ' = ξ + w (a Jordan block of eigenvalue 1), so the whole state's norm grows
 // like the iteration count and its ratio tends to 1 + 1/iterations, not 1 (measured 1.0013 after
 // 600 iterations on a neutral box). Every other eigenvalue λ has a velocity part, w = (1 − 1/λ)ξ,
@@ -128,7 +148,9 @@ double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.
   std::vector<std::size_t> fluid;
   for (std::size_t i = 0; i < base.size(); ++i)
     if (base.kind[i] == Kind::fluid) fluid.push_back(i);
-  std::vector<double> d(4 * fluid.size());
+  constexpr std::size_t kPer = 5;  // x, y, Δt u, Δt v, P Δt²/(ρΔr)
+  std::vector<double> d(kPer * fluid.size());
+  auto pressure_scale = [&](std::size_t i) { return base.density[i] * c.spacing_m / (dt * dt); };
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
   for (double& e : d) e = normal(rng);
@@ -136,7 +158,7 @@ double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.
     double all = 0.0, vel = 0.0;
     for (std::size_t k = 0; k < d.size(); ++k) {
       all += d[k] * d[k];
-      if (k % 4 >= 2) vel += d[k] * d[k];
+      if (k % kPer == 2 || k % kPer == 3) vel += d[k] * d[k];
     }
     return std::pair{std::sqrt(all), std::sqrt(vel)};
   };
@@ -154,20 +176,22 @@ double largest_amplification(FluidConfig c, int iterations, double settle_s = 0.
     ParticleSet& p0 = disturbed.particles;
     for (std::size_t k = 0; k < fluid.size(); ++k) {
       const std::size_t i = fluid[k];
-      p0.x[i] += eps * d[4 * k];
-      p0.y[i] += eps * d[4 * k + 1];
-      p0.u[i] += eps * d[4 * k + 2] / dt;
-      p0.v[i] += eps * d[4 * k + 3] / dt;
+      p0.x[i] += eps * d[kPer * k];
+      p0.y[i] += eps * d[kPer * k + 1];
+      p0.u[i] += eps * d[kPer * k + 2] / dt;
+      p0.v[i] += eps * d[kPer * k + 3] / dt;
+      p0.pressure[i] += eps * d[kPer * k + 4] * pressure_scale(i);
     }
     s.restore(disturbed);
     s.step(dt);
     const ParticleSet& p = s.particles();
     for (std::size_t k = 0; k < fluid.size(); ++k) {
       const std::size_t i = fluid[k];
-      d[4 * k] = (p.x[i] - base.x[i]) / eps;
-      d[4 * k + 1] = (p.y[i] - base.y[i]) / eps;
-      d[4 * k + 2] = (p.u[i] - base.u[i]) * dt / eps;
-      d[4 * k + 3] = (p.v[i] - base.v[i]) * dt / eps;
+      d[kPer * k] = (p.x[i] - base.x[i]) / eps;
+      d[kPer * k + 1] = (p.y[i] - base.y[i]) / eps;
+      d[kPer * k + 2] = (p.u[i] - base.u[i]) * dt / eps;
+      d[kPer * k + 3] = (p.v[i] - base.v[i]) * dt / eps;
+      d[kPer * k + 4] = (p.pressure[i] - base.pressure[i]) / (eps * pressure_scale(i));
     }
     const auto [all, vel] = norms();
     state_ratio = all;
@@ -317,3 +341,47 @@ TEST_P(SessileBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
 }
 
 INSTANTIATE_TEST_SUITE_P(TimeStep, SessileBubbleAmplification, ::testing::Values(1.0, 0.5, 0.25));
+
+// The steam layer under water with an open top (vapour_layer above), run from rest: with
+// density_error = "equation_of_state" the start's imbalance (largest speed 2.8e-3 m/s after the
+// first step) decays; with the reference form the liquid column bounces on the vapour at the
+// vapour's acoustic period (about 20 steps: c_v = 472 m/s, the cushion 5 rows thick under 8 rows of
+// water), growing about 1.05 a step, and a particle leaves the domain within 300 steps. The
+// reference form's γ term reads the vapour's compression by its own pressure as an error and
+// pumps it. Asserted: the largest speed after 600 steps is below 1e-4 of that after the first
+// (measured 2.3e-10 m/s, the largest displacement 2.6e-3 Δr) and no particle has moved by more than
+// 0.01 Δr.
+TEST(LinearStability, SteamLayerUnderAnOpenTopStaysAtRestWithTheEquationOfState) {
+  FluidConfig c = vapour_layer(DensityError::equation_of_state);
+  c.threads = 1;
+  FluidSolver s(c);
+  const ParticleSet start = s.particles();
+  const double dt = s.max_dt();
+  s.step(dt);
+  const double first = largest_fluid_speed(s.particles());
+  for (int k = 1; k < 600; ++k) s.step(dt);
+  const ParticleSet& p = s.particles();
+  double moved = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid) moved = std::max(moved, std::hypot(p.x[i] - start.x[i], p.y[i] - start.y[i]));
+  std::printf("steam layer under an open top, equation of state: largest speed %.2e m/s after 1 step, %.2e after 600; "
+              "largest displacement %.2e dr\n", first, largest_fluid_speed(p), moved / c.spacing_m);
+  EXPECT_LT(largest_fluid_speed(p), 1e-4 * first);
+  EXPECT_LT(moved, 0.01 * c.spacing_m);
+}
+
+// The same layer in the power iteration (P^n in the state). NOT NEUTRAL, disabled. Measured (scratch
+// copy of this harness, 300 / 600 iterations):
+//                                         Δt ×1     ×½       ×¼
+//   reference (the default)               1.047    1.075    1.085   (the acoustic mode)
+//   equation_of_state                     1.020                      (the γ source's lattice mode)
+//   equation_of_state + divergence_potential
+//                          300 iterations 0.998    0.996    0.990
+//                          600 iterations 1.0011
+// What remains with both is the free surface's: the water alone at this Δt, open top, 1.0023 with
+// both options (1.022 in the default), a slow mode of the top row (velocity 0.3 % of its
+// displacement a step); with a top wall instead (closed channel) 0.9993.
+TEST(LinearStability, DISABLED_SteamLayerUnderAnOpenTopIsNeutral) {
+  for (const double f : {1.0, 0.5, 0.25})
+    EXPECT_LE(largest_amplification(vapour_layer(FluidConfig{}.pressure.density_error), 600, 0.0, f), 1.0 + 1e-4) << f;
+}
