@@ -7,7 +7,9 @@
 // periodic in x over a bottom wall, and the same layer in a tank with side walls (both settled
 // 0.3 s first), each at 1, ½ and ¼ of its largest time step.
 //
-// Measured (this file; 600 iterations, the velocity-part estimate of largest_amplification):
+// Measured (this file; 600 iterations, the velocity-part estimate of largest_amplification; the
+// table is from before P^n joined the perturbed state, which moved the enabled cases by < 1e-4:
+// closed box 0.99935 / 0.99967 / 0.99983, periodic layer ½, ¼ 0.99982 / 0.99989, tank ¼ 0.99981):
 //   Δt fraction                      1         ½         ¼
 //   the defaults (γ on the seed kernel's n* − n⁰ at 2.1 Δr, no first moment):
 //     closed box                 1.01867   1.01877   1.01882
