@@ -280,10 +280,8 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
   f.pressure.source_density = pressure.choice("source_density", defaults.pressure.source_density);
   f.pressure.laplacian = pressure.choice("laplacian", defaults.pressure.laplacian);
   f.pressure.first_moment = pressure.choice("first_moment", defaults.pressure.first_moment);
-  f.pressure.compatibility = pressure.choice("compatibility", defaults.pressure.compatibility);
 
   const SceneTable surface = t.table("free_surface");
-  f.free_surface.detect = surface.boolean("detect", defaults.free_surface.detect);
   f.free_surface.beta = surface.real("beta", defaults.free_surface.beta, range(fluid::limits::surface_beta));
   f.free_surface.asymmetry = surface.real("asymmetry", defaults.free_surface.asymmetry, range(fluid::limits::surface_asymmetry));
   f.free_surface.asymmetry_min = surface.real("asymmetry_min", defaults.free_surface.asymmetry_min, range(fluid::limits::surface_asymmetry_min));

@@ -44,6 +44,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   free_slip_side = free_slip_sides(cfg);
   use_own_threads();
   ps = build_particles(cfg);
+  if (fills_an_enclosed_domain(cfg, ps)) cfg.free_surface.detect = false;  // no particle can be P = 0
   if (ale.motion() == Motion::ale || cfg.phase_change.enabled) put_solids_first();
   periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
   if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly

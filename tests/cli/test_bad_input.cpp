@@ -198,13 +198,16 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.pressure.laplacian", "conservative"}},
                       BadSet{"unknown_first_moment", "fluid.pressure.first_moment=\"linear\"",
                              {"fluid.pressure.first_moment", "hydrostatic"}},
-                      BadSet{"unknown_compatibility", "fluid.pressure.compatibility=\"zero_mean\"",
-                             {"fluid.pressure.compatibility", "mean_free"}},
                       BadSet{"unknown_shift_scaling", "fluid.motion=\"ale\"' --set 'fluid.ale.shift_scaling=\"speed\"",
                              {"fluid.ale.shift_scaling", "\"step\", \"flow\""}},
                       // Removed options (documented worse than the default): the keys are unknown now, and
                       // the pressure solvers that only a benchmark used are no choice.
                       BadSet{"removed_kernel", "fluid.kernel=\"seed\"", {"fluid.kernel", "unknown key"}},
+                      // Decided by the geometry now (an enclosed, filled domain detects no free surface
+                      // and takes the mean-free level): no user's choice.
+                      BadSet{"removed_compatibility", "fluid.pressure.compatibility=\"mean_free\"",
+                             {"fluid.pressure.compatibility", "unknown key"}},
+                      BadSet{"removed_detect", "fluid.free_surface.detect=false", {"fluid.free_surface.detect", "unknown key"}},
                       BadSet{"removed_pressure_source", "fluid.pressure.source=\"mixed\"", {"fluid.pressure.source", "unknown key"}},
                       BadSet{"removed_clamp_negative", "fluid.pressure.clamp_negative=false",
                              {"fluid.pressure.clamp_negative", "unknown key"}},

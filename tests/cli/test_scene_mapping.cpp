@@ -26,7 +26,7 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
        "fluid.pressure.tolerance=1e-9", "fluid.pressure.max_iterations=77", "fluid.pressure.source_relaxation=0.3",
        "fluid.pressure.wall_pressure=\"truncated\"", "fluid.pressure.density_error=\"equation_of_state\"",
        "fluid.pressure.source_density=\"divergence_potential\"",
-       "fluid.free_surface.detect=false", "fluid.free_surface.beta=0.95",
+       "fluid.free_surface.beta=0.95",
        "fluid.free_surface.asymmetry=0.3", "fluid.free_surface.asymmetry_min=0.07",
        "fluid.free_surface.beta_isolated=0.7", "fluid.collision.distance_ratio=0.4", "fluid.collision.restitution=0.3",
        "fluid.time_step.courant=0.1", "fluid.time_step.diffusion_factor=0.4", "fluid.time_step.max_s=1e-3",
@@ -36,7 +36,6 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
        "fluid.ale.shift_scaling=\"flow\"",
        "fluid.ale.wall_extension=\"slip\"",
        "fluid.pressure.laplacian=\"conservative\"", "fluid.pressure.first_moment=\"hydrostatic\"",
-       "fluid.pressure.compatibility=\"mean_free\"",
        "fluid.spacing.kind=\"graded\"", "fluid.spacing.wall=\"top\"", "fluid.spacing.spacing_max_m=1e-5",
        "fluid.spacing.growth_ratio=1.3"});
   ASSERT_TRUE(s.fluid.has_value());
@@ -67,7 +66,6 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.pressure.wall_pressure, WallPressure::truncated);
   EXPECT_EQ(f.pressure.density_error, DensityError::equation_of_state);
   EXPECT_EQ(f.pressure.source_density, boilcht::fluid::SourceDensity::divergence_potential);
-  EXPECT_FALSE(f.free_surface.detect);
   EXPECT_EQ(f.free_surface.beta, 0.95);
   EXPECT_EQ(f.free_surface.asymmetry, 0.3);
   EXPECT_EQ(f.free_surface.asymmetry_min, 0.07);
@@ -93,7 +91,6 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.ale.wall_extension, WallExtension::slip);
   EXPECT_EQ(f.pressure.laplacian, PressureLaplacian::conservative);
   EXPECT_EQ(f.pressure.first_moment, FirstMoment::hydrostatic);
-  EXPECT_EQ(f.pressure.compatibility, Compatibility::mean_free);
   EXPECT_EQ(f.spacing_field.kind, SpacingLayout::graded);
   EXPECT_EQ(f.spacing_field.wall, GradedFrom::top);
   EXPECT_EQ(f.spacing_field.spacing_max_m, 1e-5);
@@ -164,7 +161,6 @@ TEST(SceneMapping, TwoPhaseKeysReachFluidConfig) {
   EXPECT_EQ(f.blocks[0].radius_m, 4e-4);
   EXPECT_EQ(f.blocks[1].phase, boilcht::fluid::Phase::liquid);
   EXPECT_EQ(f.blocks[1].shape, boilcht::fluid::FluidBlock::Shape::rectangle);
-  EXPECT_FALSE(f.free_surface.detect);
 }
 
 // Without the key there is no wall-adhesion condition (FluidConfig's 0), and a circle may be cut

@@ -1,6 +1,9 @@
 // The free-surface phase (lagrangian/free_surface.hpp).
 #include "lagrangian/free_surface.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace boilcht::fluid {
 
 std::size_t detect_free_surface(ParticleSet& ps, const FreeSurfaceInputs& in, std::span<std::uint8_t> attached) {
@@ -52,6 +55,19 @@ std::size_t detect_free_surface(ParticleSet& ps, const FreeSurfaceInputs& in, st
     count += s ? 1 : 0;
   }
   return count;
+}
+
+bool fills_an_enclosed_domain(const FluidConfig& c, const ParticleSet& ps) {
+  const bool enclosed = c.bottom.present && c.top.present && (c.periodic_x || (c.left.present && c.right.present));
+  if (!enclosed) return false;
+  double area = 0.0, smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    area += ps.spacing[i] * ps.spacing[i];
+    smallest = std::min(smallest, ps.spacing[i] * ps.spacing[i]);
+  }
+  const double domain = (c.domain.x_max - c.domain.x_min) * (c.domain.y_max - c.domain.y_min);
+  return area > domain - 0.5 * smallest;
 }
 
 }  // namespace boilcht::fluid

@@ -12,6 +12,11 @@
 
 namespace boilcht::fluid {
 
+// True where no free surface can exist: walls (or periodicity) on every side and the fluid
+// particles tiling the domain to within half the smallest particle's area. The solver then detects
+// no free surface and the pressure level is the mean-free one (FluidConfig::pressure.compatibility).
+bool fills_an_enclosed_domain(const FluidConfig& c, const ParticleSet& ps);
+
 struct FreeSurfaceInputs {
   const Cloud& nd;                     // number-density pairs at r* (weights stored or not)
   double k_nd;                         // their radius ratio

@@ -109,7 +109,7 @@ struct FluidConfig {
     WallPressure wall_pressure = WallPressure::neumann;
     PressureLaplacian laplacian = PressureLaplacian::pair_average;
     FirstMoment first_moment = FirstMoment::none;
-    Compatibility compatibility = Compatibility::none;
+    Compatibility compatibility = Compatibility::mean_free;  // acts only where no particle is P = 0
   } pressure;
 
   // Free surface ([fluid.free_surface]): a fluid particle is on it where n_i < β n⁰ and its
