@@ -4,6 +4,7 @@
 # population), water properties; the solver (fluid_solver*.cpp and its checks) calls them in order.
 add_library(boilcht_fluid
   src/properties/water_properties.cpp
+  src/properties/vapour_properties.cpp
   src/particles/setup.cpp
   src/particles/spacing_field.cpp
   src/particles/neighbour_search.cpp

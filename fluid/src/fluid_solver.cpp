@@ -57,6 +57,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   wall_heat.assign(n, 0.0);
   size_work_arrays();
   find_phases();
+  follow_vapour_temperature();
   search();
   compute_number_density();
   detect_free_surface();
@@ -144,10 +145,23 @@ double FluidSolver::Impl::vapour_mass() const {
   return m;
 }
 
+void FluidSolver::Impl::follow_vapour_temperature() {
+  if (!two_phase || cfg.vapour_properties != VapourProperties::iapws) return;
+  const double t0 = now();
+  const std::ptrdiff_t beyond = boilcht::fluid::follow_vapour_temperature(ps);
+  if (beyond >= 0) {
+    const auto b = static_cast<std::size_t>(beyond);
+    throw FluidFailure("a vapour particle at " + std::to_string(ps.temperature[b]) + " K is beyond the steam table (" +
+                           std::to_string(water::vapour_table_range().max_K) + " K) of [fluid.vapour] properties = \"iapws\"",
+                       beyond, ps.x[b], ps.y[b], time);
+  }
+  stats.t_operators += now() - t0;
+}
+
 void FluidSolver::Impl::conduct_heat(double dt) {
   const double t0 = now();
   const InterfaceCondition interface{phase_change ? &interface_normals : nullptr, evaporation.saturation_temperature_K()};
-  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt, interface);
+  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt, interface, time);
   stats.t_operators += now() - t0;
 }
 
@@ -230,6 +244,7 @@ void FluidSolver::Impl::step(double dt) {
   check_time_step(dt);
   stats = StepStats{};
   stats.dt_s = dt;
+  follow_vapour_temperature();      // "iapws": k, c_p, μ of the vapour at T^n
   search();                         // neighbours at r^n
   compute_number_density(false);    // pair lists, 2d/(λ n) at r^n (n itself is read at r* only)
   detect_interface();               // two phases: interface particles at r^n
@@ -326,20 +341,26 @@ double FluidSolver::enthalpy_J_m() const {
   const Impl& m = *impl_;
   if (!m.evaporation.enabled()) return 0.0;
   const ParticleSet& p = m.ps;
-  const double t_sat = m.evaporation.saturation_temperature_K();
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::fluid) e += p.mass[i] * p.specific_heat[i] * (p.temperature[i] - t_sat);
+    if (p.kind[i] == Kind::fluid) e += p.mass[i] * m.evaporation.sensible_heat_J_kg(p, i);
   return e + m.evaporation.latent_heat_J_kg() * m.vapour_mass();
 }
 
 double FluidSolver::thermal_energy_J_m() const {
   if (impl_->evaporation.enabled()) return enthalpy_J_m();
   const ParticleSet& p = impl_->ps;
+  const bool follows = impl_->cfg.vapour_properties == VapourProperties::iapws;
+  // A vapour particle whose c_p follows T holds c_p,sat T_sat + H(T) per kg (the same at T_sat).
+  const water::Saturation& sat = water::kSaturation1atm;
   double e = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::fluid)
-      e += p.density[i] * p.specific_heat[i] * p.spacing[i] * p.spacing[i] * p.temperature[i];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const double m = p.density[i] * p.spacing[i] * p.spacing[i];
+    e += follows && p.phase[i] == Phase::vapour
+             ? m * (sat.vapour.specific_heat_J_kgK * sat.temperature_K + water::vapour_sensible_enthalpy(p.temperature[i]))
+             : m * p.specific_heat[i] * p.temperature[i];
+  }
   return e;
 }
 

@@ -33,6 +33,7 @@
 #include "particles/wall_mirror.hpp"
 #include "phase_change/evaporation.hpp"
 #include "phase_change/interface_geometry.hpp"
+#include "properties/vapour_properties.hpp"
 #include "wall_clock.hpp"
 
 namespace boilcht::fluid {
@@ -83,7 +84,7 @@ struct FluidSolver::Impl {
   PointPopulation population{cfg};  // point insertion and merging of phase R ("ale")
   ViscousPrediction prediction;
   CapillaryCurvature curvature;
-  Conduction conduction;
+  Conduction conduction{cfg.vapour_properties};
   Collisions collisions;
   PressureEquation pressure_equation{cfg.pressure};
   PressureCorrection correction;
@@ -147,6 +148,8 @@ struct FluidSolver::Impl {
   void evaporate(double dt);
   void make_vapour_particles();
   double vapour_mass() const;  // Σ m over the vapour particles, kg/m
+  // properties/vapour_properties.hpp, a phase of its own (the call in fluid_solver.cpp)
+  void follow_vapour_temperature();
   // state_check.cpp
   void check_state() const;
   // time_step_limits.cpp

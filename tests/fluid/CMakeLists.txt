@@ -79,6 +79,8 @@ target_compile_definitions(test_water_properties PRIVATE
 
 # Solids take the fluid partner's conductivity and viscosity: steady conduction across a vapour film.
 boilcht_fluid_test(test_wall_conduction verification)
+# Vapour properties that follow temperature: steady conduction across a superheated steam film.
+boilcht_fluid_test(test_vapour_properties verification)
 
 # The key intervals shared by the solver and the scene loader.
 boilcht_fluid_test(test_config_limits unit)

@@ -3,7 +3,9 @@
 // thermodynamic identities the saturation row must satisfy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -122,4 +124,43 @@ TEST(WaterProperties, OutsideTheTablesIsAnError) {
   EXPECT_THROW(water::steam_at(std::nan("")), std::out_of_range);
   EXPECT_EQ(water::liquid_table_range().min_K, 280.0);
   EXPECT_EQ(water::steam_table_range().max_K, 800.0);
+}
+
+// The vapour whose properties follow T ([fluid.vapour] properties = "iapws"): the saturated row at
+// T_sat, the superheated rows above, the saturated values below T_sat, an error past 800 K.
+TEST(WaterProperties, VapourTableRunsFromSaturationThroughTheSteamRows) {
+  const water::Saturation& s = water::kSaturation1atm;
+  const PhaseProperties at_sat = water::vapour_at(s.temperature_K);
+  EXPECT_EQ(at_sat.conductivity_W_mK, s.vapour.conductivity_W_mK);
+  EXPECT_EQ(at_sat.specific_heat_J_kgK, s.vapour.specific_heat_J_kgK);
+  EXPECT_EQ(water::vapour_at(s.temperature_K - 0.01).viscosity_Pa_s, s.vapour.viscosity_Pa_s);
+  for (const auto& r : read_csv("steam_1atm_superheated.csv")) expect_row(water::vapour_at(num(r, "T_K")), r, 1e-14);
+  EXPECT_EQ(water::vapour_table_range().min_K, s.temperature_K);
+  EXPECT_THROW(water::vapour_at(800.5), std::out_of_range);
+  EXPECT_THROW(water::vapour_at(std::nan("")), std::out_of_range);
+  EXPECT_THROW(water::vapour_sensible_enthalpy(801.0), std::out_of_range);
+  EXPECT_THROW(water::vapour_temperature_at_enthalpy(1e7), std::out_of_range);
+}
+
+// H(T) = ∫ c_p dT of the interpolated c_p against the table's own enthalpy h (IAPWS-IF97): the
+// difference of the rise from 373.15 K, relative to that rise, is 4.5e-4 at 380 K (c_p bends most
+// there: the trapezoid's error over the first row), 4.3e-5 at 800 K; the inverse returns T to 1e-12 K.
+TEST(WaterProperties, VapourSensibleEnthalpyIntegratesTheTablesSpecificHeat) {
+  const double h0 = water::vapour_sensible_enthalpy(373.15);
+  double h_table0 = 0.0, worst = 0.0;
+  for (const auto& r : read_csv("steam_1atm_superheated.csv")) {
+    const double t = num(r, "T_K");
+    if (t == 373.15) h_table0 = num(r, "h");
+    if (t < 380.0) continue;
+    const double rise = num(r, "h") - h_table0;
+    worst = std::max(worst, std::abs(water::vapour_sensible_enthalpy(t) - h0 - rise) / rise);
+  }
+  std::printf("largest |H - (h - h(373.15 K))| / (h - h(373.15 K)) = %.2e\n", worst);
+  EXPECT_LT(worst, 5e-4);
+  EXPECT_EQ(water::vapour_sensible_enthalpy(water::kSaturation1atm.temperature_K), 0.0);
+  for (double t = 370.0; t <= 800.0; t += 3.7)
+    EXPECT_NEAR(water::vapour_temperature_at_enthalpy(water::vapour_sensible_enthalpy(t)), t, 1e-12 * t) << t;
+  // dH/dT = c_p (central difference inside a row interval).
+  EXPECT_NEAR((water::vapour_sensible_enthalpy(555.001) - water::vapour_sensible_enthalpy(554.999)) / 0.002,
+              water::vapour_at(555.0).specific_heat_J_kgK, 1e-5 * water::vapour_at(555.0).specific_heat_J_kgK);
 }

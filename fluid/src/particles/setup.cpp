@@ -118,6 +118,17 @@ void validate(const FluidConfig& c) {
   for (const WallSide* s : {&c.bottom, &c.top, &c.left, &c.right})
     require(!s->present || s->thermal == WallThermal::adiabatic || positive_finite(s->temperature_K),
             "wall temperature must be > 0 K");
+  // Properties that follow T exist up to the steam table's end; a vapour block or a held wall
+  // beyond it would stop the run at its first step.
+  if (c.vapour_properties == VapourProperties::iapws) {
+    const double t_max = water::vapour_table_range().max_K;
+    for (const auto& b : c.blocks)
+      require(b.phase != Phase::vapour || b.temperature_K <= t_max,
+              "a vapour block above " + std::to_string(t_max) + " K, the steam table's end (vapour_properties iapws)");
+    for (const WallSide* s : {&c.bottom, &c.top, &c.left, &c.right})
+      require(!s->present || s->thermal == WallThermal::adiabatic || s->temperature_K <= t_max,
+              "a wall above " + std::to_string(t_max) + " K, the steam table's end (vapour_properties iapws)");
+  }
 }
 
 int wall_layers(double max_ratio) { return static_cast<int>(std::floor(max_ratio - 0.25)) + 1; }

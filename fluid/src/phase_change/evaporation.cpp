@@ -9,20 +9,21 @@
 namespace boilcht::fluid {
 
 Evaporation::Evaporation(const FluidConfig& c)
-    : enabled_(c.phase_change.enabled), t_sat_(c.phase_change.saturation_temperature_K),
-      h_fg_(c.phase_change.latent_heat_J_kg), kernel_ratio_(std::max(c.re_number_density, c.re_laplacian)) {}
+    : enabled_(c.phase_change.enabled), vapour_enthalpy_(c.vapour_properties == VapourProperties::iapws),
+      t_sat_(c.phase_change.saturation_temperature_K), h_fg_(c.phase_change.latent_heat_J_kg),
+      kernel_ratio_(std::max(c.re_number_density, c.re_laplacian)),
+      h_sat_(vapour_enthalpy_ ? water::vapour_sensible_enthalpy(t_sat_) : 0.0) {}
 
-namespace {
-// Adds dm (> 0 or < 0) of the other phase's mass at T_sat to particle i, keeping its sensible heat
-// m c_p (T − T_sat) and its density: its area follows its mass.
-void exchange_mass(ParticleSet& ps, std::size_t i, double dm, double t_sat, double kernel_ratio) {
+void Evaporation::exchange_mass(ParticleSet& ps, std::size_t i, double dm) const {
   const double m = ps.mass[i];
-  ps.temperature[i] = t_sat + (ps.temperature[i] - t_sat) * (m / (m + dm));
+  if (vapour_enthalpy_ && ps.phase[i] == Phase::vapour)
+    ps.temperature[i] = temperature_of(sensible_heat_J_kg(ps, i) * (m / (m + dm)));
+  else
+    ps.temperature[i] = t_sat_ + (ps.temperature[i] - t_sat_) * (m / (m + dm));
   ps.mass[i] = m + dm;
   ps.spacing[i] = std::sqrt(ps.mass[i] / ps.density[i]);
-  ps.effective_radius[i] = kernel_ratio * ps.spacing[i];
+  ps.effective_radius[i] = kernel_ratio_ * ps.spacing[i];
 }
-}  // namespace
 
 double Evaporation::transfer(ParticleSet& ps, const Cloud& lap, double k_lap, std::span<const double> heat_norm,
                              const InterfaceNormals& normals, double dt, double time_s) {
@@ -55,8 +56,8 @@ double Evaporation::transfer(ParticleSet& ps, const Cloud& lap, double k_lap, st
                          static_cast<std::ptrdiff_t>(i), ps.x[i], ps.y[i], time_s);
     source_[i] -= dm / (ps.mass[i] * dt);  // dV/V = dm/m at the particle's density
     source_[r] += dm / (ps.mass[r] * dt);
-    exchange_mass(ps, i, -dm, t_sat_, kernel_ratio_);
-    exchange_mass(ps, r, dm, t_sat_, kernel_ratio_);
+    exchange_mass(ps, i, -dm);
+    exchange_mass(ps, r, dm);
     ps.mass_flux[i] = dm / (dt * ps.spacing[i]);  // per unit of the liquid particle's share of the interface
     growing_[i] = growing_[r] = 1;
     net += dm;
@@ -120,8 +121,10 @@ bool Evaporation::make_vapour_particles(ParticleSet& ps, const NeighbourList& nl
       const double mi = ps.mass[i], mj = ps.mass[j], m = mi + mj;
       ps.u[j] = (mi * ps.u[i] + mj * ps.u[j]) / m;
       ps.v[j] = (mi * ps.v[i] + mj * ps.v[j]) / m;
-      ps.temperature[j] = (mi * ps.specific_heat[i] * ps.temperature[i] + mj * ps.specific_heat[j] * ps.temperature[j]) /
-                          (m * ps.specific_heat[j]);
+      ps.temperature[j] =
+          vapour_enthalpy_ ? temperature_of((mi * sensible_heat_J_kg(ps, i) + mj * sensible_heat_J_kg(ps, j)) / m)
+                           : (mi * ps.specific_heat[i] * ps.temperature[i] + mj * ps.specific_heat[j] * ps.temperature[j]) /
+                                 (m * ps.specific_heat[j]);
       ps.mass[j] = m;
       ps.spacing[j] = std::sqrt(m / ps.density[j]);
       ps.effective_radius[j] = kernel_ratio_ * ps.spacing[j];

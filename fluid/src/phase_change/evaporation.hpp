@@ -36,6 +36,12 @@ class Evaporation {
   bool enabled() const { return enabled_; }
   double saturation_temperature_K() const { return t_sat_; }
   double latent_heat_J_kg() const { return h_fg_; }
+  // Sensible heat of fluid particle i over T_sat, J/kg: c_p (T − T_sat), or H(T) − H(T_sat) for a
+  // vapour particle whose properties follow T (properties/vapour_properties.hpp).
+  double sensible_heat_J_kg(const ParticleSet& ps, std::size_t i) const {
+    if (vapour_enthalpy_ && ps.phase[i] == Phase::vapour) return water::vapour_sensible_enthalpy(ps.temperature[i]) - h_sat_;
+    return ps.specific_heat[i] * (ps.temperature[i] - t_sat_);
+  }
 
   // Phase transfer, at T^{n+1}; the same pairs and interface coefficients as the conduction.
   // Returns the net mass evaporated in the step, kg/m.
@@ -57,8 +63,17 @@ class Evaporation {
   std::size_t removed() const { return removed_; }
 
  private:
+  // The temperature of a vapour particle whose sensible heat is e J/kg, "iapws" (the inverse of
+  // sensible_heat_J_kg).
+  double temperature_of(double e) const { return water::vapour_temperature_at_enthalpy(e + h_sat_); }
+  // Adds dm (> 0 or < 0) of the other phase's mass at T_sat to particle i, keeping its sensible
+  // heat m e and its density: its area follows its mass.
+  void exchange_mass(ParticleSet& ps, std::size_t i, double dm) const;
+
   bool enabled_;
+  bool vapour_enthalpy_;  // VapourProperties::iapws
   double t_sat_, h_fg_, kernel_ratio_;
+  double h_sat_;          // H(T_sat) of the vapour table, J/kg (0 at 1 atm's T_sat)
   std::vector<double> source_, dm_;
   std::vector<std::uint8_t> growing_, dead_, split_;
   std::vector<std::size_t> origin_;

@@ -97,6 +97,35 @@ constexpr std::array<std::pair<double, double>, 12> kExpansion = {{
     {370.0, 0.0007340884046173889},
 }};
 
+// vapour_at's table: the saturated vapour (IAPWS-95) at T_sat, then the superheated rows.
+constexpr std::array<Row, kSteam.size() + 1> kVapour = [] {
+  std::array<Row, kSteam.size() + 1> t{};
+  const PhaseProperties& v = kSaturation1atm.vapour;
+  t[0] = Row{kSaturation1atm.temperature_K, v.density_kg_m3, v.specific_heat_J_kgK, v.conductivity_W_mK, v.viscosity_Pa_s};
+  for (std::size_t k = 0; k < kSteam.size(); ++k) t[k + 1] = kSteam[k];
+  return t;
+}();
+// H = ∫_{T_sat}^{T} c_p dT at kVapour's rows (the trapezoid rule is exact for the linear c_p).
+constexpr std::array<double, kVapour.size()> kVapourEnthalpy = [] {
+  std::array<double, kVapour.size()> h{};
+  for (std::size_t k = 1; k < kVapour.size(); ++k)
+    h[k] = h[k - 1] + 0.5 * (kVapour[k - 1].specific_heat_J_kgK + kVapour[k].specific_heat_J_kgK) *
+                          (kVapour[k].T_K - kVapour[k - 1].T_K);
+  return h;
+}();
+
+[[noreturn]] void beyond_vapour_table(double t) {
+  throw std::out_of_range("the vapour table of water at 1 atm ends at " + std::to_string(kVapour.back().T_K) +
+                          " K (shared/reference/steam_1atm_superheated.csv), not " + std::to_string(t) + " K");
+}
+
+// The interval [k, k + 1] of kVapour holding T ≥ T_sat.
+std::size_t vapour_interval(double t) {
+  if (!(t <= kVapour.back().T_K)) beyond_vapour_table(t);
+  const auto hi = std::upper_bound(kVapour.begin() + 1, kVapour.end() - 1, t, [](double v, const Row& r) { return v < r.T_K; });
+  return static_cast<std::size_t>(hi - kVapour.begin()) - 1;
+}
+
 template <std::size_t N>
 PhaseProperties interpolate(const std::array<Row, N>& table, double t, double sound_speed, const char* what) {
   if (!(t >= table.front().T_K && t <= table.back().T_K))
@@ -138,7 +167,41 @@ PhaseProperties steam_at(double temperature_K) {
   return interpolate(kSteam, temperature_K, kSteamSoundSpeed_m_s, "the steam");
 }
 
+PhaseProperties vapour_at(double temperature_K) {
+  if (temperature_K < kVapour.front().T_K) return kSaturation1atm.vapour;
+  if (!(temperature_K <= kVapour.back().T_K)) beyond_vapour_table(temperature_K);
+  return interpolate(kVapour, temperature_K, kSteamSoundSpeed_m_s, "the vapour");
+}
+
+double vapour_sensible_enthalpy(double temperature_K) {
+  const Row& sat = kVapour.front();
+  if (temperature_K < sat.T_K) return sat.specific_heat_J_kgK * (temperature_K - sat.T_K);
+  const std::size_t k = vapour_interval(temperature_K);
+  const Row &a = kVapour[k], &b = kVapour[k + 1];
+  const double s = temperature_K - a.T_K;
+  const double slope = (b.specific_heat_J_kgK - a.specific_heat_J_kgK) / (b.T_K - a.T_K);
+  return kVapourEnthalpy[k] + s * (a.specific_heat_J_kgK + 0.5 * slope * s);
+}
+
+double vapour_temperature_at_enthalpy(double enthalpy_J_kg) {
+  const Row& sat = kVapour.front();
+  if (enthalpy_J_kg < 0.0) return sat.T_K + enthalpy_J_kg / sat.specific_heat_J_kgK;
+  if (!(enthalpy_J_kg <= kVapourEnthalpy.back()))
+    throw std::out_of_range("the vapour table of water at 1 atm ends at " + std::to_string(kVapour.back().T_K) +
+                            " K, H = " + std::to_string(kVapourEnthalpy.back()) + " J/kg, not H = " +
+                            std::to_string(enthalpy_J_kg) + " J/kg");
+  const auto hi = std::upper_bound(kVapourEnthalpy.begin() + 1, kVapourEnthalpy.end() - 1, enthalpy_J_kg);
+  const auto k = static_cast<std::size_t>(hi - kVapourEnthalpy.begin()) - 1;
+  const Row &a = kVapour[k], &b = kVapour[k + 1];
+  // ½ c_p' s² + c_p,a s = ΔH, the root that stays finite as c_p' → 0.
+  const double dh = enthalpy_J_kg - kVapourEnthalpy[k];
+  const double slope = (b.specific_heat_J_kgK - a.specific_heat_J_kgK) / (b.T_K - a.T_K);
+  const double cp = a.specific_heat_J_kgK;
+  return a.T_K + 2.0 * dh / (cp + std::sqrt(cp * cp + 2.0 * slope * dh));
+}
+
 TableRange liquid_table_range() { return {kLiquid.front().T_K, kLiquid.back().T_K}; }
 TableRange steam_table_range() { return {kSteam.front().T_K, kSteam.back().T_K}; }
+TableRange vapour_table_range() { return {kVapour.front().T_K, kVapour.back().T_K}; }
 
 }  // namespace boilcht::fluid::water

@@ -78,6 +78,9 @@ struct FluidConfig {
   // Physics.
   PhaseProperties liquid = water::liquid_at(293.15);
   PhaseProperties vapour = water::kSaturation1atm.vapour;  // used by blocks of Phase::vapour
+  // "iapws": k, c_p, μ of each vapour particle at its T (water::vapour_at), its T moved with its
+  // enthalpy; `vapour` then gives only ρ and the sound speed ([fluid.vapour] properties).
+  VapourProperties vapour_properties = VapourProperties::constant;
   // Surface tension (seed eq. 14), applied as the pressure jump σκ across liquid–vapour pairs.
   double surface_tension_N_m = water::kSaturation1atm.surface_tension_N_m;
   // Static contact angle through the liquid, degrees; 0 = no adhesion condition, else in

@@ -48,6 +48,9 @@ enum class ShiftScaling { step, flow };
 // Velocity of wall and dummy particles in the convection phase: the wall's own image, or the
 // tangential component extended evenly.
 enum class WallExtension { mirror, slip };
+// Vapour properties ([fluid.vapour] properties): the scene's constants (saturated steam unless
+// given), or each vapour particle's k, c_p and μ at its temperature from the IAPWS steam table.
+enum class VapourProperties { constant, iapws };
 
 constexpr auto choices(KernelType) {
   return std::array{NamedChoice<KernelType>{"seed", KernelType::seed}, NamedChoice<KernelType>{"wendland", KernelType::wendland}};
@@ -105,6 +108,10 @@ constexpr auto choices(ShiftScaling) {
 constexpr auto choices(WallExtension) {
   return std::array{NamedChoice<WallExtension>{"mirror", WallExtension::mirror},
                     NamedChoice<WallExtension>{"slip", WallExtension::slip}};
+}
+constexpr auto choices(VapourProperties) {
+  return std::array{NamedChoice<VapourProperties>{"constant", VapourProperties::constant},
+                    NamedChoice<VapourProperties>{"iapws", VapourProperties::iapws}};
 }
 
 // The scene name of a choice.

@@ -59,11 +59,26 @@ double liquid_expansion_at(double temperature_K);
 // Superheated steam at 1 atm and T (linear interpolation; std::out_of_range outside 373.15–800 K).
 PhaseProperties steam_at(double temperature_K);
 
+// Steam at 1 atm from saturation to the superheated table's end, for vapour particles whose
+// properties follow their temperature ([fluid.vapour] properties = "iapws"): the saturated row
+// (kSaturation1atm.vapour, IAPWS-95) at T_sat, then the rows of steam_at (IAPWS-IF97), interpolated as steam_at
+// (linear in T, μ in log μ). Below T_sat (vapour a few mK under it next to an
+// interface held there, or condensing) the saturated values; std::out_of_range above 800 K or NaN.
+PhaseProperties vapour_at(double temperature_K);
+// Sensible enthalpy of that vapour, H(T) = ∫_{T_sat}^{T} c_p dT of its c_p (piecewise linear, so H
+// is exact for it and the conduction's energy closes to round-off), J/kg; c_p,sat (T − T_sat)
+// below T_sat. Its rise from 373.15 K is the table's h(T) − h(373.15 K) to 4.5e-4 of it or better
+// (test_water_properties). std::out_of_range as vapour_at.
+double vapour_sensible_enthalpy(double temperature_K);
+// The temperature of a given H (the inverse of vapour_sensible_enthalpy), K.
+double vapour_temperature_at_enthalpy(double enthalpy_J_kg);
+
 struct TableRange {
   double min_K, max_K;
 };
 TableRange liquid_table_range();
 TableRange steam_table_range();
+TableRange vapour_table_range();  // T_sat to the steam table's end: where vapour_at interpolates
 
 }  // namespace water
 }  // namespace boilcht::fluid
