@@ -30,7 +30,8 @@ std::vector<std::string> SanityWarnings::heater(double t_s, const heater::Heater
   return out;
 }
 
-std::vector<std::string> SanityWarnings::fluid(double t_s, const fluid::ParticleSet& p, bool phase_change) {
+std::vector<std::string> SanityWarnings::fluid(double t_s, const fluid::ParticleSet& p, bool phase_change,
+                                               bool vapour_follows_T) {
   namespace water = fluid::water;
   std::vector<std::string> out;
   const double t_sat = water::kSaturation1atm.temperature_K;
@@ -65,17 +66,20 @@ std::vector<std::string> SanityWarnings::fluid(double t_s, const fluid::Particle
   }
   // Once per phase; without [fluid.phase_change] nothing turns the out-of-table particles either.
   const auto report = [&](bool& warned, bool is_out, const char* phase, double lo, double hi, const std::string& table,
-                          const char* no_change) {
+                          const char* held, const char* no_change) {
     if (warned || !is_out) return;
     warned = true;
     out.push_back(fmt::format("{} particles span {:.6g}–{:.6g} K at t = {:.6g} s, outside the {}: their "
-                              "properties stay the scene's constants{}",
-                              phase, lo, hi, t_s, table, phase_change ? "" : no_change));
+                              "properties {}{}",
+                              phase, lo, hi, t_s, table, held, phase_change ? "" : no_change));
   };
+  const char* constants = "stay the scene's constants";
   report(liquid_warned_, liquid_out, "liquid", liquid_lo, liquid_hi,
-         fmt::format("liquid water table ({:.6g} K to saturation, {:.6g} K, at 1 atm)", liquid_min, t_sat), " and no phase change happens");
+         fmt::format("liquid water table ({:.6g} K to saturation, {:.6g} K, at 1 atm)", liquid_min, t_sat), constants,
+         " and no phase change happens");
   report(vapour_warned_, vapour_out, "vapour", vapour_lo, vapour_hi,
-         fmt::format("steam table (saturation, {:.6g} K, to {:.6g} K, at 1 atm)", t_sat, vapour_max), " and no condensation happens");
+         fmt::format("steam table (saturation, {:.6g} K, to {:.6g} K, at 1 atm)", t_sat, vapour_max),
+         vapour_follows_T ? "are saturated steam's below saturation" : constants, " and no condensation happens");
   return out;
 }
 

@@ -19,8 +19,9 @@ class SanityWarnings {
   explicit SanityWarnings(std::vector<double> layer_melting_K) : layer_melting_K_(std::move(layer_melting_K)) {}
   // The new warnings at output time t (empty: none).
   std::vector<std::string> heater(double t_s, const heater::HeaterSolver& h);
-  // phase_change: [fluid.phase_change] is enabled (the message then does not say that nothing changes phase).
-  std::vector<std::string> fluid(double t_s, const fluid::ParticleSet& p, bool phase_change);
+  // phase_change: [fluid.phase_change] is enabled (the message then does not say that nothing changes phase);
+  // vapour_follows_T: [fluid.vapour] properties = "iapws" (vapour below saturation takes saturated steam's).
+  std::vector<std::string> fluid(double t_s, const fluid::ParticleSet& p, bool phase_change, bool vapour_follows_T = false);
 
  private:
   std::vector<double> layer_melting_K_;

@@ -234,8 +234,35 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
   const bool two_phase =
       std::any_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.phase == fluid::Phase::vapour; });
   if (two_phase) {
-    // Saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv).
-    f.vapour = read_phase(t.table("vapour"), defaults.vapour);
+    // Saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv);
+    // "iapws": k, c_p and μ at each particle's temperature from the steam table instead.
+    const SceneTable vapour = t.table("vapour");
+    f.vapour_properties = vapour.choice("properties", defaults.vapour_properties);
+    if (f.vapour_properties == fluid::VapourProperties::iapws) {
+      for (const char* key : {"conductivity_W_mK", "specific_heat_J_kgK", "viscosity_Pa_s"})
+        if (vapour.optional_real(key, Range{}))
+          vapour.fail(key, "is taken from the steam table at each particle's temperature with properties = \"iapws\": "
+                           "leave it out, or use properties = \"constant\"");
+      f.vapour.density_kg_m3 = vapour.real("density_kg_m3", defaults.vapour.density_kg_m3, Range::positive());
+      f.vapour.sound_speed_m_s = vapour.real("sound_speed_m_s", defaults.vapour.sound_speed_m_s, Range::positive());
+      // The table ends at 800 K: a vapour block or a held wall beyond it would stop the run at once.
+      const double t_max = fluid::water::vapour_table_range().max_K;
+      const auto beyond = [&](const SceneTable& table, const char* what, double temperature) {
+        table.fail("temperature_K", fmt::format("{} at {} K is beyond the steam table's {} K of "
+                                                "[fluid.vapour] properties = \"iapws\"", what, temperature, t_max));
+      };
+      for (std::size_t k = 0; k < f.blocks.size(); ++k)
+        if (f.blocks[k].phase == fluid::Phase::vapour && f.blocks[k].temperature_K > t_max)
+          beyond(blocks[k], "a vapour block", f.blocks[k].temperature_K);
+      const std::pair<const char*, const fluid::WallSide*> sides[] = {
+          {"bottom", &f.bottom}, {"top", &f.top}, {"left", &f.left}, {"right", &f.right}};
+      for (const auto& [name, side] : sides)
+        if (side->present && side->thermal == fluid::WallThermal::temperature && side->temperature_K > t_max &&
+            !(bottom_coupled && side == &f.bottom))
+          beyond(t.table(name), "the wall", side->temperature_K);
+    } else {
+      f.vapour = read_phase(vapour, defaults.vapour);
+    }
     f.surface_tension_N_m = t.real("surface_tension_N_m", defaults.surface_tension_N_m, Range::non_negative());
     // Absent: no wall-adhesion condition (and absent from the resolved scene). Given: θ through
     // the liquid, strictly inside (0, 180) (Brackbill wall adhesion, method.md §4).

@@ -152,6 +152,7 @@ class Run {
           has_vapour_ = has_vapour_ || b->phase == fluid::Phase::vapour;
         }
         has_phase_change_ = config.phase_change.enabled;
+        vapour_follows_T_ = config.vapour_properties == fluid::VapourProperties::iapws;
         row_vapour_mass_kg_m_ = fluid_->vapour_mass_kg_m();
       }
       if (options.restart) resume_from_checkpoint();
@@ -537,7 +538,7 @@ class Run {
     }
     series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
     warn(heater_ ? sanity_.heater(t, *heater_) : std::vector<std::string>{});
-    warn(fluid_ ? sanity_.fluid(t, fluid_->particles(), has_phase_change_) : std::vector<std::string>{});
+    warn(fluid_ ? sanity_.fluid(t, fluid_->particles(), has_phase_change_, vapour_follows_T_) : std::vector<std::string>{});
   }
 
   int stop_signal() const { return options_.stop ? options_.stop->received() : 0; }
@@ -896,6 +897,7 @@ class Run {
   // A scene with a block of vapour: the timeseries carries the vapour columns.
   bool has_vapour_ = false;
   bool has_phase_change_ = false;             // [fluid.phase_change] enabled
+  bool vapour_follows_T_ = false;             // [fluid.vapour] properties = "iapws"
   double row_vapour_mass_kg_m_ = 0.0, row_time_s_ = 0.0;  // at the last timeseries row
 };
 

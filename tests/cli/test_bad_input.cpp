@@ -334,6 +334,29 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.phase_change.latent_heat_J_kg", "not used"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
 
+// Vapour properties that follow temperature ([fluid.vapour] properties), on the same scene.
+class BadVapourProperties : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadVapourProperties, ExitsTwoNamingTheKey) {
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/stefan_vapour_layer.toml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadVapourProperties,
+    ::testing::Values(BadSet{"unknown_name", "fluid.vapour.properties=\"steam\"",
+                             {"fluid.vapour.properties", "unknown choice \"steam\"", "\"constant\", \"iapws\""}},
+                      BadSet{"not_text", "fluid.vapour.properties=1", {"fluid.vapour.properties", "must be a string"}},
+                      BadSet{"conductivity_with_iapws",
+                             "fluid.vapour.properties=\"iapws\"' --set 'fluid.vapour.conductivity_W_mK=0.03",
+                             {"fluid.vapour.conductivity_W_mK", "steam table"}},
+                      BadSet{"vapour_block_beyond_table",
+                             "fluid.vapour.properties=\"iapws\"' --set 'fluid.blocks[0].temperature_K=900",
+                             {"fluid.blocks[0].temperature_K", "beyond the steam table's 800 K"}},
+                      BadSet{"wall_beyond_table",
+                             "fluid.vapour.properties=\"iapws\"' --set 'fluid.bottom.temperature_K=850",
+                             {"fluid.bottom.temperature_K", "beyond the steam table's 800 K"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
 // A misspelt table is reported on its own line with the name it was meant to have (not as a
 // missing key of the table it should have been).
 TEST(BadInputFile, MisspeltTableIsNamedWithASuggestion) {

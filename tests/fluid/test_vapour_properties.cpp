@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "advance_to.hpp"
@@ -272,4 +273,29 @@ TEST(VapourProperties, SuddenlyHeatedSteamFollowsTheSimilaritySolution) {
               constant.heat_ratio, physics);
   EXPECT_NEAR(constant.heat_ratio / physics, 1.0, 3e-3);  // its resolution error, −2.2e-3 at 0.05 mm
   EXPECT_LT(physics, 0.8);
+}
+
+// Outside the table: below T_sat (vapour a little under the interface's T_sat) the saturated
+// values; beyond 800 K the run stops, naming the particle and the table.
+TEST(VapourProperties, BelowSaturationSaturatedValuesBeyondTheTableAFailure) {
+  FluidConfig c = steam_film(4, VapourProperties::iapws);
+  c.bottom.temperature_K = c.top.temperature_K = kCold;
+  FluidSolver s(c);
+  FluidCheckpoint cp = s.checkpoint();
+  std::size_t first = 0;
+  while (cp.particles.kind[first] != Kind::fluid) ++first;
+  cp.particles.temperature[first] = kCold - 0.5;
+  s.restore(cp);
+  s.step(1e-7);
+  EXPECT_EQ(s.particles().conductivity[first], water::kSaturation1atm.vapour.conductivity_W_mK);
+  EXPECT_EQ(s.particles().specific_heat[first], water::kSaturation1atm.vapour.specific_heat_J_kgK);
+  cp.particles.temperature[first] = 850.0;
+  s.restore(cp);
+  try {
+    s.step(1e-7);
+    ADD_FAILURE() << "a vapour particle at 850 K ran";
+  } catch (const FluidFailure& e) {
+    EXPECT_EQ(e.particle(), static_cast<std::ptrdiff_t>(first));
+    EXPECT_NE(std::string(e.what()).find("beyond the steam table (800"), std::string::npos) << e.what();
+  }
 }
