@@ -41,6 +41,12 @@ if(BOILCHT_BUILD_BENCH)
   boilcht_warnings(bench_phase_change)
   add_test(NAME bench_mps_phase_change COMMAND bench_phase_change)
   set_tests_properties(bench_mps_phase_change PROPERTIES LABELS bench ENVIRONMENT OMP_NUM_THREADS=1)
+  # Vapour properties that follow temperature against constant ones (20k particles, one thread).
+  add_executable(bench_vapour_properties bench_vapour_properties.cpp)
+  target_link_libraries(bench_vapour_properties PRIVATE boilcht_fluid_internal)
+  boilcht_warnings(bench_vapour_properties)
+  add_test(NAME bench_mps_vapour_properties COMMAND bench_vapour_properties)
+  set_tests_properties(bench_mps_vapour_properties PROPERTIES LABELS bench ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 # Static steam bubble (issue [two-phase], Laplace law).
