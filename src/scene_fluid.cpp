@@ -235,15 +235,14 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
       std::any_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.phase == fluid::Phase::vapour; });
   if (two_phase) {
     // Saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv);
-    // "iapws": k, c_p and μ at each particle's temperature from the steam table instead.
+    // "iapws": k, c_p, μ and ρ at each particle's temperature from the steam table instead.
     const SceneTable vapour = t.table("vapour");
     f.vapour_properties = vapour.choice("properties", defaults.vapour_properties);
     if (f.vapour_properties == fluid::VapourProperties::iapws) {
-      for (const char* key : {"conductivity_W_mK", "specific_heat_J_kgK", "viscosity_Pa_s"})
+      for (const char* key : {"density_kg_m3", "conductivity_W_mK", "specific_heat_J_kgK", "viscosity_Pa_s"})
         if (vapour.optional_real(key, Range{}))
           vapour.fail(key, "is taken from the steam table at each particle's temperature with properties = \"iapws\": "
                            "leave it out, or use properties = \"constant\"");
-      f.vapour.density_kg_m3 = vapour.real("density_kg_m3", defaults.vapour.density_kg_m3, Range::positive());
       f.vapour.sound_speed_m_s = vapour.real("sound_speed_m_s", defaults.vapour.sound_speed_m_s, Range::positive());
       // The table ends at 800 K: a vapour block or a held wall beyond it would stop the run at once.
       const double t_max = fluid::water::vapour_table_range().max_K;
@@ -328,6 +327,11 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
 
   // Computing-point motion (method.md §3 steps R and C); the [fluid.ale] keys only where they act.
   f.motion = t.choice("motion", defaults.motion);
+  // The convection phase carries T between points but not mass: a point whose T it changed would
+  // expand as if heated.
+  if (f.motion != fluid::Motion::lagrangian && f.vapour_properties == fluid::VapourProperties::iapws)
+    t.fail("motion", "only \"lagrangian\" with [fluid.vapour] properties = \"iapws\" (the convection phase carries "
+                     "temperature but not mass, so a convected point would expand as if heated)");
   if (f.motion != fluid::Motion::lagrangian) {
     const SceneTable ale = t.table("ale");
     f.ale.max_courant = ale.real("max_courant", defaults.ale.max_courant, range(fluid::limits::mafl_max_courant));

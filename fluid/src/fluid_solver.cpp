@@ -4,6 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -44,6 +46,8 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   free_slip_side = free_slip_sides(cfg);
   use_own_threads();
   ps = build_particles(cfg);
+  vapour_follows_T = cfg.vapour_properties == VapourProperties::iapws;
+  if (vapour_follows_T) check_vapour_table(boilcht::fluid::follow_vapour_temperature(ps, nullptr));
   if (ale.motion() == Motion::ale || cfg.phase_change.enabled) put_solids_first();
   periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
   if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly
@@ -57,7 +61,6 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   wall_heat.assign(n, 0.0);
   size_work_arrays();
   find_phases();
-  follow_vapour_temperature();
   search();
   compute_number_density();
   detect_free_surface();
@@ -145,16 +148,30 @@ double FluidSolver::Impl::vapour_mass() const {
   return m;
 }
 
-void FluidSolver::Impl::follow_vapour_temperature() {
-  if (!two_phase || cfg.vapour_properties != VapourProperties::iapws) return;
+void FluidSolver::Impl::check_vapour_table(std::ptrdiff_t beyond) const {
+  if (beyond < 0) return;
+  const auto b = static_cast<std::size_t>(beyond);
+  throw FluidFailure(fmt::format("a vapour particle at {:g} K is beyond the steam table ({:g} K) of [fluid.vapour] "
+                                 "properties = \"iapws\"", ps.temperature[b], water::vapour_table_range().max_K),
+                     beyond, ps.x[b], ps.y[b], time);
+}
+
+void FluidSolver::Impl::follow_vapour_temperature(double dt) {
+  if (!two_phase || !vapour_follows_T) return;
   const double t0 = now();
-  const std::ptrdiff_t beyond = boilcht::fluid::follow_vapour_temperature(ps);
-  if (beyond >= 0) {
-    const auto b = static_cast<std::size_t>(beyond);
-    throw FluidFailure("a vapour particle at " + std::to_string(ps.temperature[b]) + " K is beyond the steam table (" +
-                           std::to_string(water::vapour_table_range().max_K) + " K) of [fluid.vapour] properties = \"iapws\"",
-                       beyond, ps.x[b], ps.y[b], time);
+  const std::size_t n = ps.size();
+  volume_source.assign(n, 0.0);
+  volume_changed.assign(n, 0);
+  if (phase_change) {  // the evaporated volume first: a particle may both grow and expand
+    const auto s = evaporation.volume_source();
+    const auto g = evaporation.growing();
+    std::copy(s.begin(), s.end(), volume_source.begin());
+    std::copy(g.begin(), g.end(), volume_changed.begin());
   }
+  const VapourExpansion expansion{volume_source, volume_changed, dt, std::max(cfg.re_number_density, cfg.re_laplacian)};
+  check_vapour_table(boilcht::fluid::follow_vapour_temperature(ps, &expansion));
+  for (std::size_t i = 0; i < n; ++i)
+    if (volume_changed[i]) search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
   stats.t_operators += now() - t0;
 }
 
@@ -172,7 +189,10 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   PressureEquationInputs in{c_nd, c_lap, k_nd, k_lap, potential ? potential_n0 : lat_src.n0,
                             potential ? potential_scale : lat_src.n0, source_density, norm, heat_norm,
                             u_star, v_star, gx(), gy(), jump};
-  if (phase_change) {
+  if (two_phase && vapour_follows_T) {
+    in.volume_source = volume_source;
+    in.source_only = volume_changed;
+  } else if (phase_change) {
     in.volume_source = evaporation.volume_source();
     in.source_only = evaporation.growing();
   }
@@ -244,13 +264,13 @@ void FluidSolver::Impl::step(double dt) {
   check_time_step(dt);
   stats = StepStats{};
   stats.dt_s = dt;
-  follow_vapour_temperature();      // "iapws": k, c_p, μ of the vapour at T^n
   search();                         // neighbours at r^n
   compute_number_density(false);    // pair lists, 2d/(λ n) at r^n (n itself is read at r* only)
   detect_interface();               // two phases: interface particles at r^n
   find_interface_normals();         // phase change: where the interface lies between particles
   conduct_heat(dt);                 // T^{n+1}, wall heat; the interface held at T_sat
   evaporate(dt);                    // phase change: mass across the interface, the volume source
+  follow_vapour_temperature(dt);    // "iapws": k, c_p, μ, ρ of the vapour at T^{n+1}; its expansion
   capillary_curvature();            // two phases: κ at r^n for the capillary jump
   predict(dt);                      // u*, r*
   if (ale.motion() != Motion::lagrangian) mirror_wall_velocity();
@@ -356,10 +376,9 @@ double FluidSolver::thermal_energy_J_m() const {
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
-    const double m = p.density[i] * p.spacing[i] * p.spacing[i];
     e += follows && p.phase[i] == Phase::vapour
-             ? m * (sat.vapour.specific_heat_J_kgK * sat.temperature_K + water::vapour_sensible_enthalpy(p.temperature[i]))
-             : m * p.specific_heat[i] * p.temperature[i];
+             ? p.mass[i] * (sat.vapour.specific_heat_J_kgK * sat.temperature_K + water::vapour_sensible_enthalpy(p.temperature[i]))
+             : p.density[i] * p.specific_heat[i] * p.spacing[i] * p.spacing[i] * p.temperature[i];
   }
   return e;
 }

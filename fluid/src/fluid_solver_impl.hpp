@@ -91,6 +91,11 @@ struct FluidSolver::Impl {
   InterfaceNormals interface_normals;  // phase change: the interface's position between particles
   Evaporation evaporation{cfg};
   bool phase_change = false;  // enabled and two phases present (this step)
+  bool vapour_follows_T = false;  // VapourProperties::iapws
+  // "iapws": the volume source of the pressure equation (the phase change's and the vapour's
+  // expansion) and the particles whose area changed in the step (no γ correction there).
+  std::vector<double> volume_source;
+  std::vector<std::uint8_t> volume_changed;
   double initial_vapour_mass = 0.0;  // kg/m: what has evaporated since t = 0 is the rest
 
   explicit Impl(const FluidConfig& c);
@@ -149,7 +154,8 @@ struct FluidSolver::Impl {
   void make_vapour_particles();
   double vapour_mass() const;  // Σ m over the vapour particles, kg/m
   // properties/vapour_properties.hpp, a phase of its own (the call in fluid_solver.cpp)
-  void follow_vapour_temperature();
+  void follow_vapour_temperature(double dt);
+  void check_vapour_table(std::ptrdiff_t beyond) const;  // FluidFailure naming a particle past it
   // state_check.cpp
   void check_state() const;
   // time_step_limits.cpp

@@ -34,10 +34,14 @@ double FluidSolver::Impl::capillary_limit() const {
 double FluidSolver::Impl::max_dt() const {
   const std::size_t n = ps.size();
   double umax = 0.0, drmin = std::numeric_limits<double>::infinity(), nu = 0.0, alpha = 0.0;
-  double mu_v = cfg.vapour.viscosity_Pa_s;  // the largest vapour μ ("iapws": at the hottest particle)
+  // The largest vapour μ and the smallest vapour ρ ("iapws": at the hottest particle).
+  double mu_v = cfg.vapour.viscosity_Pa_s, rho_v = cfg.vapour.density_kg_m3;
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
-    if (ps.phase[i] == Phase::vapour) mu_v = std::max(mu_v, ps.viscosity[i]);
+    if (ps.phase[i] == Phase::vapour) {
+      mu_v = std::max(mu_v, ps.viscosity[i]);
+      rho_v = std::min(rho_v, ps.density[i]);
+    }
     umax = std::max(umax, std::hypot(ps.u[i], ps.v[i]));
     drmin = std::min(drmin, ps.spacing[i]);
     nu = std::max(nu, ps.viscosity[i] / ps.density[i]);
@@ -50,7 +54,7 @@ double FluidSolver::Impl::max_dt() const {
   // t = 0.025 on the phases' own limit (case 2, 40 per unit).
   if (two_phase)
     nu = std::max(nu, harmonic_mean(cfg.liquid.viscosity_Pa_s, mu_v) /
-                          std::min(cfg.liquid.density_kg_m3, cfg.vapour.density_kg_m3));
+                          std::min(cfg.liquid.density_kg_m3, rho_v));
   double dt = std::min(cfg.time_step.max_s, capillary_limit());
   if (umax > 0.0) dt = std::min(dt, cfg.time_step.courant * drmin / umax);
   if (umax > 0.0 && ale.motion() != Motion::lagrangian)  // MAFL q ≤ mafl_max_courant for u^a = u

@@ -5,7 +5,8 @@
 // particle vapour (the most the table look-ups and the enthalpy update can cost). Each case runs
 // constant / iapws three times over (5 steps to settle, 40 timed) so that a loaded machine shows in
 // the spread; prints the process CPU time a step (one thread: the step's own cost, less disturbed
-// by other work on the machine than the wall clock) and the stable Δt of each.
+// by other work on the machine than the wall clock) and the stable Δt of each (figures in
+// cases/README.md, [fluid.vapour] properties).
 #include <cstdio>
 #include <ctime>
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "boilcht/fluid/fluid.hpp"
 #include "particles/wall_mirror.hpp"
 #include "properties/vapour_properties.hpp"
@@ -83,20 +85,21 @@ void Conduction::step(ParticleSet& ps, const Cloud& lap, double k_lap, std::span
       if (normals && across_interface(ps, i, p.j)) a += interface_coefficient(ps, *normals, heat_norm, i, p);
       else q += pair_heat_rate(ps, per, heat_norm, wall_k, i, p.j, p.w);
     });
-    const double mass = ps.density[i] * ps.spacing[i] * ps.spacing[i];
     if (vapour_enthalpy_ && ps.phase[i] == Phase::vapour) {
-      t_new_[i] = vapour_temperature_after(ps.temperature[i], dt * q / mass, dt * a / mass, t_sat);
+      const double m = ps.mass[i];
+      t_new_[i] = vapour_temperature_after(ps.temperature[i], dt * q / m, dt * a / m, t_sat);
       if (std::isnan(t_new_[i])) beyond = std::max(beyond, static_cast<std::ptrdiff_t>(i));
       continue;
     }
-    const double cap = mass * ps.specific_heat[i];
+    const double cap = ps.density[i] * ps.specific_heat[i] * ps.spacing[i] * ps.spacing[i];
     t_new_[i] = a > 0.0 ? (ps.temperature[i] + dt * (q + a * t_sat) / cap) / (1.0 + dt * a / cap)
                         : ps.temperature[i] + dt * q / cap;
   }
   if (beyond >= 0) {
     const auto b = static_cast<std::size_t>(beyond);
-    throw FluidFailure("a vapour particle would pass " + std::to_string(water::vapour_table_range().max_K) +
-                           " K, the end of the steam table of [fluid.vapour] properties = \"iapws\"",
+    throw FluidFailure(fmt::format("a vapour particle at {:g} K would pass {:g} K, the end of the steam table of "
+                                   "[fluid.vapour] properties = \"iapws\"",
+                                   ps.temperature[b], water::vapour_table_range().max_K),
                        beyond, ps.x[b], ps.y[b], time_s);
   }
   // Solid side of the same pair flows (exact accounting, one writer per solid particle).

@@ -121,6 +121,8 @@ void validate(const FluidConfig& c) {
   // Properties that follow T exist up to the steam table's end; a vapour block or a held wall
   // beyond it would stop the run at its first step.
   if (c.vapour_properties == VapourProperties::iapws) {
+    require(c.motion == Motion::lagrangian, "vapour_properties iapws needs motion lagrangian (the convection phase "
+                                            "carries temperature but not mass)");
     const double t_max = water::vapour_table_range().max_K;
     for (const auto& b : c.blocks)
       require(b.phase != Phase::vapour || b.temperature_K <= t_max,

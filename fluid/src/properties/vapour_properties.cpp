@@ -7,7 +7,7 @@
 
 namespace boilcht::fluid {
 
-std::ptrdiff_t follow_vapour_temperature(ParticleSet& ps) {
+std::ptrdiff_t follow_vapour_temperature(ParticleSet& ps, const VapourExpansion* expansion) {
   const double t_max = water::vapour_table_range().max_K;
   std::ptrdiff_t beyond = -1;
   const std::size_t n = ps.size();
@@ -22,12 +22,24 @@ std::ptrdiff_t follow_vapour_temperature(ParticleSet& ps) {
     ps.conductivity[i] = p.conductivity_W_mK;
     ps.specific_heat[i] = p.specific_heat_J_kgK;
     ps.viscosity[i] = p.viscosity_Pa_s;
+    if (!expansion) {
+      ps.density[i] = p.density_kg_m3;
+      ps.mass[i] = p.density_kg_m3 * ps.spacing[i] * ps.spacing[i];
+      continue;
+    }
+    if (p.density_kg_m3 == ps.density[i]) continue;
+    expansion->volume_source[i] += (ps.density[i] / p.density_kg_m3 - 1.0) / expansion->dt_s;
+    expansion->changed[i] = 1;
+    ps.density[i] = p.density_kg_m3;
+    ps.spacing[i] = std::sqrt(ps.mass[i] / p.density_kg_m3);
+    ps.effective_radius[i] = expansion->kernel_ratio * ps.spacing[i];
   }
   return beyond;
 }
 
 double vapour_temperature_after(double t, double e, double b, double t_s) {
   const water::TableRange range = water::vapour_table_range();
+  if (!(t <= range.max_K)) return std::nan("");
   const double h_max = water::vapour_sensible_enthalpy(range.max_K);
   const double target = water::vapour_sensible_enthalpy(t) + e;  // H(T') + b T' = target + b T_s
   if (b == 0.0) return target <= h_max ? water::vapour_temperature_at_enthalpy(target) : std::nan("");

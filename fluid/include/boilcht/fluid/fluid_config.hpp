@@ -78,8 +78,9 @@ struct FluidConfig {
   // Physics.
   PhaseProperties liquid = water::liquid_at(293.15);
   PhaseProperties vapour = water::kSaturation1atm.vapour;  // used by blocks of Phase::vapour
-  // "iapws": k, c_p, μ of each vapour particle at its T (water::vapour_at), its T moved with its
-  // enthalpy; `vapour` then gives only ρ and the sound speed ([fluid.vapour] properties).
+  // "iapws": k, c_p, μ, ρ of each vapour particle at its T (water::vapour_at), its T moved with its
+  // enthalpy, its area m/ρ with its density; `vapour` then gives the sound speed, and its ρ only
+  // the phase-change and capillary time-step limits ([fluid.vapour] properties).
   VapourProperties vapour_properties = VapourProperties::constant;
   // Surface tension (seed eq. 14), applied as the pressure jump σκ across liquid–vapour pairs.
   double surface_tension_N_m = water::kSaturation1atm.surface_tension_N_m;

@@ -49,7 +49,7 @@ enum class ShiftScaling { step, flow };
 // tangential component extended evenly.
 enum class WallExtension { mirror, slip };
 // Vapour properties ([fluid.vapour] properties): the scene's constants (saturated steam unless
-// given), or each vapour particle's k, c_p and μ at its temperature from the IAPWS steam table.
+// given), or each vapour particle's k, c_p, μ and ρ at its temperature from the IAPWS steam table.
 enum class VapourProperties { constant, iapws };
 
 constexpr auto choices(KernelType) {
