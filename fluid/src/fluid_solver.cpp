@@ -407,6 +407,8 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
     m.size_work_arrays();
     if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points
+  } else if (m.vapour_follows_T) {  // the checkpoint's vapour particles have their own expanded radii
+    for (std::size_t i = 0; i < nc; ++i) m.search_radius[i] = m.ps.effective_radius[i] + m.skin_ratio * m.ps.spacing[i];
   }
   // Leave the solver as the constructor / a completed step does: neighbours, n_i and the free
   // surface of the restored positions (step() recomputes them anyway before reading them).
