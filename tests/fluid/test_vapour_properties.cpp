@@ -389,3 +389,37 @@ TEST(VapourProperties, BelowSaturationSaturatedValuesBeyondTheTableAFailure) {
   }
 }
 
+
+// A restored run repeats the original bit for bit: the checkpoint's vapour particles carry their
+// expanded spacings, and a fresh solver searches their neighbours as far as they reach.
+TEST(VapourProperties, RestoredExpandingRunRepeatsBitForBit) {
+  FluidConfig c = boilcht::fluid::testing::periodic_channel(1.0e-4, 8, 30);
+  c.blocks.front().region.y_max = 1.0e-3;
+  c.blocks.front().phase = Phase::vapour;
+  c.blocks.front().temperature_K = kCold;
+  c.top.present = false;
+  c.gravity_y_m_s2 = -9.80665;
+  c.pressure.source_relaxation = 0.05;
+  c.threads = 1;
+  c.vapour_properties = VapourProperties::iapws;
+  c.bottom.thermal = WallThermal::temperature;
+  c.bottom.temperature_K = kCold;
+  FluidSolver a(c);
+  while (a.time_s() < 0.05) {  // the wall ramped to T_h over 50 ms, as the column above
+    for (std::size_t i = 0; i < a.particles().size(); ++i)
+      if (a.particles().side[i] == Side::bottom && a.particles().wall_thermal[i] == WallThermal::temperature)
+        a.set_wall_temperature(i, kCold + (kHot - kCold) * std::min(1.0, a.time_s() / 0.05));
+    a.step(a.max_dt());
+  }
+  const FluidCheckpoint cp = a.checkpoint();
+  // Expanded past the search radius of the lattice spacing, (3.1 + 0.5) Δr: r_e = 3.1 Δr_i > 3.6 Δr.
+  EXPECT_GT(*std::max_element(cp.particles.spacing.begin(), cp.particles.spacing.end()), 1.2e-4);
+  FluidSolver b(c);
+  b.restore(cp);
+  for (int k = 0; k < 50; ++k) {
+    a.step(2.5e-6);
+    b.step(2.5e-6);
+  }
+  EXPECT_EQ(a.particles().y, b.particles().y);
+  EXPECT_EQ(a.particles().temperature, b.particles().temperature);
+}
