@@ -284,8 +284,8 @@ struct ColumnRun {
 
 // The same column in the fluid: `rows` particles of H₀/rows, 8 columns periodic in x, an open top
 // held by gravity (a gas against vacuum has nothing else to stop it; without it the top row,
-// free of pressure, flew off), the bottom wall's temperature ramped by the test.
-ColumnRun column_in_the_fluid(int rows, double ramp_s, double t_end, const ColumnState& ref) {
+// free of pressure, flew off), the bottom wall at T_sat until ramp_to advances it.
+FluidConfig steam_column(int rows) {
   const double h0 = 1.0e-3, dr = h0 / rows;
   FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 8, 3 * rows);
   c.blocks.front().region.y_max = h0;
@@ -298,8 +298,12 @@ ColumnRun column_in_the_fluid(int rows, double ramp_s, double t_end, const Colum
   c.vapour_properties = VapourProperties::iapws;
   c.bottom.thermal = WallThermal::temperature;
   c.bottom.temperature_K = kCold;
-  FluidSolver s(c);
-  const double m0 = s.fluid_mass_kg_m(), e0 = s.thermal_energy_J_m();
+  return c;
+}
+
+// Steps s to t_end with its own stable step, the bottom wall rising linearly from T_sat to T_h
+// over ramp_s (its value at each step's middle).
+void ramp_to(FluidSolver& s, double ramp_s, double t_end) {
   while (s.time_s() < t_end - 1e-12) {
     const double dt = std::min(s.max_dt(), t_end - s.time_s());
     const double tw = kCold + (kHot - kCold) * std::min(1.0, (s.time_s() + 0.5 * dt) / ramp_s);
@@ -308,6 +312,13 @@ ColumnRun column_in_the_fluid(int rows, double ramp_s, double t_end, const Colum
         s.set_wall_temperature(i, tw);
     s.step(dt);
   }
+}
+
+ColumnRun column_in_the_fluid(int rows, double ramp_s, double t_end, const ColumnState& ref) {
+  const FluidConfig c = steam_column(rows);
+  FluidSolver s(c);
+  const double m0 = s.fluid_mass_kg_m(), e0 = s.thermal_energy_J_m();
+  ramp_to(s, ramp_s, t_end);
   const ParticleSet& p = s.particles();
   const double width = c.domain.x_max - c.domain.x_min;
   double top = 0.0, heat = 0.0, top_count = 0.0;
@@ -393,24 +404,9 @@ TEST(VapourProperties, BelowSaturationSaturatedValuesBeyondTheTableAFailure) {
 // A restored run repeats the original bit for bit: the checkpoint's vapour particles carry their
 // expanded spacings, and a fresh solver searches their neighbours as far as they reach.
 TEST(VapourProperties, RestoredExpandingRunRepeatsBitForBit) {
-  FluidConfig c = boilcht::fluid::testing::periodic_channel(1.0e-4, 8, 30);
-  c.blocks.front().region.y_max = 1.0e-3;
-  c.blocks.front().phase = Phase::vapour;
-  c.blocks.front().temperature_K = kCold;
-  c.top.present = false;
-  c.gravity_y_m_s2 = -9.80665;
-  c.pressure.source_relaxation = 0.05;
-  c.threads = 1;
-  c.vapour_properties = VapourProperties::iapws;
-  c.bottom.thermal = WallThermal::temperature;
-  c.bottom.temperature_K = kCold;
+  const FluidConfig c = steam_column(10);
   FluidSolver a(c);
-  while (a.time_s() < 0.05) {  // the wall ramped to T_h over 50 ms, as the column above
-    for (std::size_t i = 0; i < a.particles().size(); ++i)
-      if (a.particles().side[i] == Side::bottom && a.particles().wall_thermal[i] == WallThermal::temperature)
-        a.set_wall_temperature(i, kCold + (kHot - kCold) * std::min(1.0, a.time_s() / 0.05));
-    a.step(a.max_dt());
-  }
+  ramp_to(a, 0.05, 0.05);  // as the column above, to the end of its ramp
   const FluidCheckpoint cp = a.checkpoint();
   // Expanded past the search radius of the lattice spacing, (3.1 + 0.5) Δr: r_e = 3.1 Δr_i > 3.6 Δr.
   EXPECT_GT(*std::max_element(cp.particles.spacing.begin(), cp.particles.spacing.end()), 1.2e-4);
