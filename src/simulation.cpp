@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -326,7 +327,9 @@ class Run {
     // share what remains") changed Δt by up to 2× twice per frame; the γ (n* − n⁰)/(n⁰Δt²) source
     // makes the pressure scale as 1/Δt², so each short step kicked the column (hydrostatic scene:
     // KE 0.034 J/m at 1.3 s, against 2e-4 J/m at constant Δt).
-    const double dt_max = fluid_->max_dt();
+    const fluid::StableStep stable = fluid_->stable_step();
+    const double dt_max = stable.dt_s;
+    ++fluid_cost_.limit_steps[static_cast<std::size_t>(stable.limit)];
     if (first_dt_ == 0.0) first_dt_ = dt_max;
     if (dt_max < scene_.fluid_dt_floor_ratio * first_dt_) throw collapsed_step(t, dt_max);
     if (!(dt_max * options_.max_steps >= scene_.run.end_time_s)) {
@@ -798,6 +801,13 @@ class Run {
                             f.neighbours_s, f.operators_s, f.assembly_s, f.solve_s,
                             static_cast<double>(f.iterations) / std::max<long>(1, windows_), f.reconfiguration_s,
                             f.convection_s, output_s_));
+      std::string limits;
+      for (std::size_t k = 0; k < f.limit_steps.size(); ++k)
+        if (f.limit_steps[k] > 0)
+          limits += fmt::format("{}{} {}", limits.empty() ? "" : ", ",
+                                fluid::name_of(static_cast<fluid::TimeStepLimit>(k)), f.limit_steps[k]);
+      log_.line(fmt::format("fluid time-step limits (steps each set, this invocation): {}",
+                            limits.empty() ? "none" : limits));
     }
     if (scheme_) {
       log_.line(fmt::format("coupling: {} windows, iterations mean {:.3f} max {}, largest accepted wall-temperature "
@@ -882,6 +892,7 @@ class Run {
     double neighbours_s = 0.0, operators_s = 0.0, assembly_s = 0.0, solve_s = 0.0, particle_steps = 0.0;
     double reconfiguration_s = 0.0, convection_s = 0.0;
     long iterations = 0;
+    std::array<long, fluid::kTimeStepLimits> limit_steps{};  // windows each limit set, this invocation
     void add(const fluid::StepStats& st, std::size_t particles) {
       neighbours_s += st.t_neighbours;
       operators_s += st.t_operators;

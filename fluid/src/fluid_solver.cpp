@@ -293,7 +293,8 @@ FluidSolver::~FluidSolver() = default;
 FluidSolver::FluidSolver(FluidSolver&&) noexcept = default;
 FluidSolver& FluidSolver::operator=(FluidSolver&&) noexcept = default;
 
-double FluidSolver::max_dt() const { return impl_->max_dt(); }
+double FluidSolver::max_dt() const { return impl_->stable_step().dt_s; }
+StableStep FluidSolver::stable_step() const { return impl_->stable_step(); }
 void FluidSolver::step(double dt) { impl_->step(dt); }
 double FluidSolver::time_s() const { return impl_->time; }
 const ParticleSet& FluidSolver::particles() const { return impl_->ps; }

@@ -161,7 +161,7 @@ struct FluidSolver::Impl {
   // time_step_limits.cpp
   void check_time_step(double dt) const;
   double capillary_limit() const;
-  double max_dt() const;
+  StableStep stable_step() const;
 
   // Shared by several phases (capillary jump: pressure equation and correction; wall mirror:
   // conduction, prediction, convection).

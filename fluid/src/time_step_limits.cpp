@@ -31,7 +31,7 @@ double FluidSolver::Impl::capillary_limit() const {
   return capillary_time_step(cfg.liquid.density_kg_m3, cfg.vapour.density_kg_m3, drmin, cfg.surface_tension_N_m);
 }
 
-double FluidSolver::Impl::max_dt() const {
+StableStep FluidSolver::Impl::stable_step() const {
   const std::size_t n = ps.size();
   double umax = 0.0, drmin = std::numeric_limits<double>::infinity(), nu = 0.0, alpha = 0.0;
   // The largest vapour μ and the smallest vapour ρ ("iapws": at the hottest particle).
@@ -47,7 +47,7 @@ double FluidSolver::Impl::max_dt() const {
     nu = std::max(nu, ps.viscosity[i] / ps.density[i]);
     alpha = std::max(alpha, ps.conductivity[i] / (ps.density[i] * ps.specific_heat[i]));
   }
-  if (!std::isfinite(drmin)) return cfg.time_step.max_s;
+  if (!std::isfinite(drmin)) return {cfg.time_step.max_s, TimeStepLimit::max_step};
   // Across the interface the viscous pair coefficient is the harmonic mean of the two phases and
   // it acts on the lighter particle: ν = 2μ_lμ_v/(μ_l + μ_v)/ρ_v exceeds both phases' own ν
   // (Hysing case 2: 0.198 against 0.1; case 1: 0.0182 against 0.01), and the run blew up at
@@ -55,24 +55,42 @@ double FluidSolver::Impl::max_dt() const {
   if (two_phase)
     nu = std::max(nu, harmonic_mean(cfg.liquid.viscosity_Pa_s, mu_v) /
                           std::min(cfg.liquid.density_kg_m3, rho_v));
-  double dt = std::min(cfg.time_step.max_s, capillary_limit());
-  if (umax > 0.0) dt = std::min(dt, cfg.time_step.courant * drmin / umax);
+  StableStep st{cfg.time_step.max_s, TimeStepLimit::max_step};
+  auto bound = [&st](double dt, TimeStepLimit limit) {
+    if (dt < st.dt_s) st = {dt, limit};
+  };
+  bound(capillary_limit(), TimeStepLimit::capillary);
+  if (umax > 0.0) bound(cfg.time_step.courant * drmin / umax, TimeStepLimit::convective);
   if (umax > 0.0 && ale.motion() != Motion::lagrangian)  // MAFL q ≤ mafl_max_courant for u^a = u
-    dt = std::min(dt, cfg.ale.max_courant * drmin / umax);
+    bound(cfg.ale.max_courant * drmin / umax, TimeStepLimit::mafl_courant);
   const double g = std::hypot(gx(), gy());
-  if (g > 0.0) dt = std::min(dt, cfg.time_step.courant * std::sqrt(drmin / g));
+  if (g > 0.0) bound(cfg.time_step.courant * std::sqrt(drmin / g), TimeStepLimit::gravity);
   const double lam_min = lat_lap.lambda0 * drmin * drmin;
-  if (nu > 0.0) dt = std::min(dt, cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * nu));
-  if (alpha > 0.0) dt = std::min(dt, cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * alpha));
+  if (nu > 0.0) bound(cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * nu), TimeStepLimit::viscous);
+  if (alpha > 0.0) bound(cfg.time_step.diffusion_factor * lam_min / (2.0 * kDim * alpha), TimeStepLimit::thermal);
   // Phase change: the interface moves through the vapour at |ṁ″|/ρ_v; at most C_u Δr a step (the
   // last step's mass flux, method.md §7).
   if (phase_change) {
     double flux = 0.0;
     for (std::size_t i = 0; i < n; ++i)
       if (ps.kind[i] == Kind::fluid) flux = std::max(flux, std::abs(ps.mass_flux[i]));
-    if (flux > 0.0) dt = std::min(dt, cfg.time_step.courant * drmin * cfg.vapour.density_kg_m3 / flux);
+    if (flux > 0.0) bound(cfg.time_step.courant * drmin * cfg.vapour.density_kg_m3 / flux, TimeStepLimit::phase_change);
   }
-  return dt;
+  return st;
+}
+
+std::string_view name_of(TimeStepLimit limit) {
+  switch (limit) {
+    case TimeStepLimit::max_step: return "time_step.max_s";
+    case TimeStepLimit::capillary: return "capillary";
+    case TimeStepLimit::convective: return "convective Courant";
+    case TimeStepLimit::mafl_courant: return "MAFL Courant";
+    case TimeStepLimit::gravity: return "gravity";
+    case TimeStepLimit::viscous: return "viscous";
+    case TimeStepLimit::thermal: return "thermal";
+    case TimeStepLimit::phase_change: return "phase change";
+  }
+  return "unknown";
 }
 
 }  // namespace boilcht::fluid

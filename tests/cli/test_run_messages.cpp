@@ -71,6 +71,20 @@ TEST(RunMessages, QuietRunPrintsNothing) {
   EXPECT_TRUE(r.output.empty()) << r.output;
 }
 
+// run.log counts the fluid steps each time-step limit set: the Stefan layer's step is the
+// cross-phase viscous limit on the vapour (tests/fluid/test_time_step_limits.cpp), every step.
+TEST(RunMessages, RunLogNamesTheTimeStepLimitOfEveryStep) {
+  const auto out = scratch_dir("step_limits") / "out";
+  const auto r = run_boilcht(fmt::format("run '{}/stefan_vapour_layer.toml' --quiet --set run.end_time_s=3e-4 --set run.output_interval_s=1e-4 --out '{}'",
+                                         CASES_DIR, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string log = read_text(out / "run.log");
+  const std::regex line(R"(fluid: (\d+) steps[^\n]*\n(?:[^\n]*\n)*fluid time-step limits \(steps each set, this invocation\): viscous (\d+)\n)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, line)) << log;
+  EXPECT_EQ(m[1].str(), m[2].str());
+}
+
 // Sanity warnings (not errors): the run goes on to exit 0, and says so on stderr and in run.log.
 // The default scene's film peaks at 443.7 K; a melting point of 400 K given on its layer is
 // passed at 18.5 ms (the first frame above it).

@@ -87,6 +87,8 @@ target_compile_definitions(test_water_properties PRIVATE
 boilcht_fluid_test(test_wall_conduction verification)
 # Vapour properties that follow temperature: steady conduction across a superheated steam film.
 boilcht_fluid_test(test_vapour_properties verification)
+# The stable step names the limit that sets it, and follows that limit's scaling.
+boilcht_fluid_test(test_time_step_limits unit)
 
 # The key intervals shared by the solver and the scene loader.
 boilcht_fluid_test(test_config_limits unit)

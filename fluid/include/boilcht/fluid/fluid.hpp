@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "boilcht/fluid/fluid_config.hpp"
@@ -79,6 +80,18 @@ struct FluidCheckpoint {
   std::shared_ptr<const void> pressure_solver_state;
 };
 
+// The limit that sets the stable step (method.md §7): time_step.max_s, the capillary limit
+// (Brackbill et al. 1992), the convective Courant number, the MAFL Courant number, gravity, the
+// viscous and thermal diffusion numbers, the interface's travel per step under phase change.
+enum class TimeStepLimit { max_step, capillary, convective, mafl_courant, gravity, viscous, thermal, phase_change };
+inline constexpr std::size_t kTimeStepLimits = 8;
+std::string_view name_of(TimeStepLimit limit);
+
+struct StableStep {
+  double dt_s;
+  TimeStepLimit limit;
+};
+
 class FluidSolver {
  public:
   explicit FluidSolver(const FluidConfig& config);
@@ -90,6 +103,8 @@ class FluidSolver {
 
   // Largest stable step from the current state (CFL, gravity, viscous and thermal limits).
   double max_dt() const;
+  // The same step and the limit that sets it.
+  StableStep stable_step() const;
   // Advance by dt (<= max_dt()): neighbours → conduction → predictor → pressure → correction.
   // Throws FluidFailure; the state is then that of the failed step (for a post-mortem frame).
   void step(double dt);
