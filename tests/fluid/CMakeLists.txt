@@ -47,6 +47,7 @@ endif()
 boilcht_fluid_test(test_static_bubble verification)
 # The pressure level of a closed domain (pressure_compatibility).
 boilcht_fluid_test(test_pressure_level verification)
+boilcht_fluid_test(test_steam_cushion verification)
 boilcht_fluid_test(test_linear_stability verification)
 boilcht_fluid_test(test_von_neumann unit)
 boilcht_fluid_test(test_oscillating_drop verification)
