@@ -347,11 +347,12 @@ TEST(FluidVerification, DISABLED_DamBreakFrontMartinMoyce) {
 // +19.6 %); the evidence that the gap is a lag of the experiment, its gate opening, which the
 // simulation does not model.
 namespace {
-// `scheme` sets the motion and options on the default tank; `label` names them in the print.
+// `scheme` sets the motion and options on the default tank; `label` names them in the print; the
+// Martin–Moyce points up to T = t_max.
 void expect_martin_moyce_with_one_lag(const char* label, const std::vector<int>& resolutions,
-                                      const std::function<void(FluidConfig&)>& scheme) {
+                                      const std::function<void(FluidConfig&)>& scheme, double t_max = 3.0) {
   namespace dam = boilcht::fluid::testing;
-  const std::vector<FrontPoint> ref = martin_moyce(3.0);
+  const std::vector<FrontPoint> ref = martin_moyce(t_max);
   std::vector<dam::TimeShift> shifts;
   for (const int per_a : resolutions) {
     FluidConfig c = dam::dam_break_tank(0.05, per_a);
@@ -391,16 +392,27 @@ TEST(FluidVerification, AleDamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
 }
 
 // The same in ALE with the convection phase's slip wall extension (FluidConfig::ale.wall_extension
-// "slip": the remap adds no wall friction of its own), up to a/Δr = 40, where the default fails.
-// Measured: 3.6 % (ΔT 0.215), 2.9 % (0.260), 2.8 % (0.275) at a/Δr = 10 / 20 / 40 (scratch
-// copies: 3.2 % at 16, 3.0 % at 30, 3.9 % at 36). With the default "mirror" the wall row of the
+// "slip": the remap adds no wall friction of its own), up to a/Δr = 40, where the default fails,
+// over the Martin–Moyce points to T = 2.6 (8 of 9). The last, T = 2.95 (the simulated T ≈ 2.69,
+// with the lag), is not a resolved comparison at a/Δr = 40: there the simulated fronts of
+// variants that differ only by a term of order P/(ρc²) ~ 5e-7 agree to 0.003 a up to T = 2.0, then
+// split into two branches 0.05–0.06 a (2–2.5 Δr) apart by T = 2.6, and that point alone moves the
+// worst error (scratch copies of this test, a/Δr = 40, all 9 points: 2.81 % with density_error
+// "reference", 2.80 % with the liquid's c = 1481 instead of 1482, 2.71 % with c = 1353, 3.78 % with
+// c = 1623, 3.54 % with "equation_of_state", the default; a/Δr = 10 and 20 read 3.55 % and 2.85 %
+// in all five). Measured to T = 2.6, the same in all five: 3.23 % (ΔT 0.220), 2.85 % (0.260),
+// 2.71 % (0.275) at a/Δr = 10 / 20 / 40 (all 9 points, "reference", scratch copies read 3.2 % at
+// a/Δr = 16, 3.0 % at 30, 3.9 % at 36). With the default "mirror" the wall row of the
 // surge moves at a quarter of Lagrangian MPS's speed at T = 0.6 (a/Δr = 40), the tip breaks
 // into spray and the front, set by it, is 10.0 % off.
 TEST(FluidVerification, AleDamBreakWithSlipWallExtensionIsMartinMoyceDelayedUpToTheFinest) {
-  expect_martin_moyce_with_one_lag("ale, slip wall extension", {10, 20, 40}, [](FluidConfig& c) {
-    c.motion = Motion::ale;
-    c.ale.wall_extension = WallExtension::slip;
-  });
+  expect_martin_moyce_with_one_lag(
+      "ale, slip wall extension", {10, 20, 40},
+      [](FluidConfig& c) {
+        c.motion = Motion::ale;
+        c.ale.wall_extension = WallExtension::slip;
+      },
+      2.6);
 }
 
 // The same front against the one Koshizuka & Oka computed with the original MPS method for the
