@@ -1,7 +1,7 @@
 // Particle quality of a dam break (Martin & Moyce 1952 geometry, a = 57.15 mm, Δr = a/20, to
 // T = t sqrt(2g/a) = 3), for the ALE particle-quality test (issue 5, method.md §3 step R, §8
 // "particle clustering"): after every step, the smallest fluid–fluid distance over the target
-// spacing, and the number density of every fluid point off the free surface, area-weighted,
+// spacing (of all pairs, and of the pairs off the free surface), and the number density of every fluid point off the free surface, area-weighted,
 // n_i = Σ_j (Δr_j/Δr_t)² w(r_ij) (the solver's kernel, radius re_number_density Δr_t, wall and
 // dummy particles included), against the solver's lattice n⁰: on points of one size it is eq. 7;
 // a split pair of children (Δr_t/√2 each) counts as the one point it replaced, so the measure
@@ -41,6 +41,8 @@ struct QualityTrace {
   double t_reached = 0.0;       // T = t sqrt(2g/a) at the end (or at the failure)
   std::string failure;          // empty when the run reached T = 3
   double min_distance = std::numeric_limits<double>::infinity();  // min over the run, / Δr_t
+  // The same over the pairs of which neither point is on the free surface.
+  double min_distance_bulk = std::numeric_limits<double>::infinity();
   double nd_low = 0.0, nd_high = 0.0;  // min / max over the run of n_i/n⁰ − 1 (off the surface)
   double nd_rms_max = 0.0;      // largest over the run of the RMS of n_i/n⁰ − 1 over a step's points
   double nd_rms_sum = 0.0;      // sum over the samples of that RMS (its mean: / samples)
@@ -76,6 +78,8 @@ inline void sample(const FluidSolver& s, const FluidConfig& c, NeighbourList& nl
         q.min_at_y = ps.y[i] / kDamA;
         q.min_on_surface = ps.free_surface[i] != 0 || ps.free_surface[j] != 0;
       }
+      if (ps.kind[j] == Kind::fluid && ps.free_surface[i] == 0 && ps.free_surface[j] == 0 && j != i)
+        q.min_distance_bulk = std::min(q.min_distance_bulk, r / dr);
       const double area = (ps.spacing[j] / dr) * (ps.spacing[j] / dr);
       if (j != i) n += area * kernel(r, re);  // method.md §2, eq. 7 area-weighted
     }
@@ -116,9 +120,9 @@ inline QualityTrace dam_break_quality(const FluidConfig& c) {
   }
   q.t_reached = s.time_s() * scale;
   q.mass_change = std::abs(s.fluid_mass_kg_m() - mass0) / mass0;
-  std::printf("dam break, motion %s: reached T = %.3f%s; min distance %.4f Δr_t, n/n0 - 1 in [%.3f, %.3f] off the "
+  std::printf("dam break, motion %s: reached T = %.3f%s; min distance %.4f Δr_t (%.4f off the surface), n/n0 - 1 in [%.3f, %.3f] off the "
               "surface, RMS at most %.4f (mean %.4f); %zu inserted, %zu merged, mass change %.2e\n",
-              std::string(name_of(c.motion)).c_str(), q.t_reached, q.failure.empty() ? "" : (" (" + q.failure + ")").c_str(), q.min_distance,
+              std::string(name_of(c.motion)).c_str(), q.t_reached, q.failure.empty() ? "" : (" (" + q.failure + ")").c_str(), q.min_distance, q.min_distance_bulk,
               q.nd_low, q.nd_high, q.nd_rms_max, q.samples ? q.nd_rms_sum / static_cast<double>(q.samples) : 0.0, q.inserted, q.merged, q.mass_change);
   const double sc = std::sqrt(2.0 * 9.80665 / kDamA);
   std::printf("  smallest distance at T = %.3f, (x, y)/a = (%.2f, %.2f)%s; largest n at T = %.3f, (x, y)/a = (%.2f, %.2f)\n",

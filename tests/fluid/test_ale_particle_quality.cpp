@@ -32,7 +32,8 @@ dam::QualityTrace AleParticleQuality::lag_, AleParticleQuality::ale_, AleParticl
 
 void expect_better_than_lagrangian(const dam::QualityTrace& ale, const dam::QualityTrace& lag) {
   EXPECT_TRUE(ale.failure.empty()) << ale.failure;
-  EXPECT_GT(ale.min_distance, 0.5);
+  EXPECT_GT(ale.min_distance_bulk, 0.5);
+  EXPECT_GT(ale.min_distance_bulk, lag.min_distance_bulk);
   EXPECT_LT(ale.nd_rms_max, lag.nd_rms_max);
   EXPECT_LT(ale.mass_change, 1e-12);
 }
@@ -53,10 +54,23 @@ TEST_F(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
   EXPECT_EQ(ale_fixed_count_.inserted + ale_fixed_count_.merged, 0u);
 }
 
-// The issue's particle-quality target: ALE keeps the smallest distance above 0.5 Δr_t and the
-// spread of the area-weighted n/n⁰ − 1 (its RMS over the points off the free surface, largest
-// over the run; dam_break_quality.hpp) below that of Lagrangian MPS, whose spread grows as the
-// points cluster. Measured (OMP_NUM_THREADS=1, session 17, surface_shift "none"):
+// The issue's particle-quality target: ALE keeps the smallest distance above 0.5 Δr_t, and above
+// Lagrangian MPS's, and the spread of the area-weighted n/n⁰ − 1 (its RMS over the points off the
+// free surface, largest over the run; dam_break_quality.hpp) below that of Lagrangian MPS, whose
+// spread grows as the points cluster. The distance is that of the pairs off the free surface: in
+// both motions the smallest of all pairs is a free-surface pair of the splash, at the collision
+// model's distance (distance_ratio 0.5) to within 0.002 in every variant below, so that "above
+// 0.5" of it was a coin toss. Measured (scratch copies of this test, 1 thread; the liquid's c
+// changed only where given, a change of O(P/(ρc²)) in the pressure equation, as the form is):
+//   smallest distance / Δr_t of all pairs (off the surface); RMS at most
+//                          density_error "reference"     "equation_of_state" (default)
+//   lagrangian             0.5001 (0.5055); 0.0222       0.5000 (0.5054); 0.0222
+//   ale, population        0.5010 (0.5181); 0.0143       0.5004 (0.5864); 0.0181
+//   ale, population off    0.5010 (0.5181); 0.0135       0.4996 (0.5798); 0.0121
+//     c = 1353 (not 1482)  0.5002 (0.5369); 0.0183
+//     c = 1623             0.5016 (0.5551); 0.0127       0.5004 (0.5680); 0.0138
+//   ale, slip extension    0.5006 (0.5173); 0.0132       0.5011 (0.5246); 0.0132
+// Earlier figures, of all pairs (OMP_NUM_THREADS=1, session 17, surface_shift "none", "reference"):
 //   lagrangian:           min 0.5001 Δr_t (the collision model's distance), RMS at most 0.0222
 //                         (mean 0.0134; 0.003 at T = 0.1, 0.022 at T = 1.7), extremes [-0.191, 0.140]
 //   ale, default population (1 split): min 0.5010, RMS at most 0.0143 (mean 0.0098),
