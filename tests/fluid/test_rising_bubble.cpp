@@ -184,6 +184,20 @@ SteamRise steam_rise() {
 // 12 passes. With "none" (the default compatibility) it completed but the bubble grew: Voronoi
 // area +4.5 % at 12.5 ms, +8.0 % at 25 ms, +6.1 % at 50 ms (the closed box's level integrates the
 // net source of the pressure equation and the vapour absorbs it: test_pressure_level.cpp).
+// NOT ROBUST in either density_error form (scratch copy of this test, 1 thread, the liquid's c
+// 1541 … 1545 m/s instead of 1543, whose physical effect is ~1e-10): "reference" stops at 46.4 ms
+// with c = 1542, "equation_of_state" (the default) at 38.0 ms with c = 1543, this set-up, and the
+// eight other runs complete (area within 0.455 %, centroid 6.12–6.17 mm). At 38.0 ms ("particle
+// left the domain", through the left wall): from t ≈ 36.5 ms vapour particles at the bubble's rear
+// (x ≈ 1.3–1.5 mm, y ≈ 3.5–3.9 mm, centroid (1.98, 4.7) mm), with 1–2 vapour and 10–12 liquid
+// neighbours, move at 0.3–1.25 m/s (the bubble at ≈ 0.08 m/s), their n/n⁰ − 1 swinging
+// −0.27 … +0.13, while the vapour's mean density error stays −0.009 and its mean pressure 0 (held
+// by "mean_free") and the liquid's mean pressure swings −370 … +115 Pa from step to step (σ/R =
+// 59 Pa); at 37.9 ms one of them goes from 1.1 to 24 m/s in a step, and within five steps the
+// pressures reach 1e4–1e6 Pa. The EOS term there, P/(ρ_v c_v²) ≤ 2e-4, is three orders below the
+// particle's own density error: a vapour particle caught in the water, as in the Lagrangian
+// history above, not the form. The run at c = 1542 ("reference") stops the same way at the
+// bubble's rear (a vapour particle at 1000–8500 Pa, 46.1–46.3 ms).
 TEST(RisingSteamBubble, StableFor50msWithAreaWithinOnePercent) {
   SteamRise r;
   ASSERT_NO_THROW(r = steam_rise());
