@@ -42,8 +42,10 @@ struct StefanVapourLayer {
   // `growth_rows`.
   FluidConfig config(double spacing, int columns, int vapour_rows, int liquid_rows, int growth_rows) const {
     FluidConfig c = planar_layer(spacing, columns, vapour_rows + liquid_rows + growth_rows, t_sat_K + superheat_K);
-    // The resting layer is unstable at the default γ = 0.2, with or without phase change
-    // (cases/README.md, [fluid.phase_change]; issue [rest-stability]).
+    // γ = 0.2 (the default) with phase change: the wall flux +4.2 % at 1.1 δ₀ and a particle leaves
+    // the domain at 9.6 ms before the first row of splits (test_phase_change.cpp, measured with
+    // density_error "equation_of_state"; without phase change the layer at rest decays at 0.2:
+    // test_steam_cushion.cpp). cases/README.md, [fluid.phase_change]; issue [rest-stability].
     c.pressure.source_relaxation = 0.05;
     const double width = columns * spacing, delta0 = vapour_rows * spacing;
     const double t0 = time_of_thickness_s(delta0);
