@@ -4,6 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -44,6 +46,9 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   free_slip_side = free_slip_sides(cfg);
   use_own_threads();
   ps = build_particles(cfg);
+  if (fills_an_enclosed_domain(cfg, ps)) cfg.free_surface.detect = false;  // no particle can be P = 0
+  vapour_follows_T = cfg.vapour_properties == VapourProperties::iapws;
+  if (vapour_follows_T) check_vapour_table(boilcht::fluid::follow_vapour_temperature(ps, nullptr));
   if (ale.motion() == Motion::ale || cfg.phase_change.enabled) put_solids_first();
   periodicity = {cfg.periodic_x, cfg.domain.x_min, cfg.domain.x_max - cfg.domain.x_min};
   if (cfg.periodic_x)  // whole number of spacings (validated): use the lattice length exactly
@@ -144,10 +149,37 @@ double FluidSolver::Impl::vapour_mass() const {
   return m;
 }
 
+void FluidSolver::Impl::check_vapour_table(std::ptrdiff_t beyond) const {
+  if (beyond < 0) return;
+  const auto b = static_cast<std::size_t>(beyond);
+  throw FluidFailure(fmt::format("a vapour particle at {:g} K is beyond the steam table ({:g} K) of [fluid.vapour] "
+                                 "properties = \"iapws\"", ps.temperature[b], water::vapour_table_range().max_K),
+                     beyond, ps.x[b], ps.y[b], time);
+}
+
+void FluidSolver::Impl::follow_vapour_temperature(double dt) {
+  if (!two_phase || !vapour_follows_T) return;
+  const double t0 = now();
+  const std::size_t n = ps.size();
+  volume_source.assign(n, 0.0);
+  volume_changed.assign(n, 0);
+  if (phase_change) {  // the evaporated volume first: a particle may both grow and expand
+    const auto s = evaporation.volume_source();
+    const auto g = evaporation.growing();
+    std::copy(s.begin(), s.end(), volume_source.begin());
+    std::copy(g.begin(), g.end(), volume_changed.begin());
+  }
+  const VapourExpansion expansion{volume_source, volume_changed, dt, std::max(cfg.re_number_density, cfg.re_laplacian)};
+  check_vapour_table(boilcht::fluid::follow_vapour_temperature(ps, &expansion));
+  for (std::size_t i = 0; i < n; ++i)
+    if (volume_changed[i]) search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
+  stats.t_operators += now() - t0;
+}
+
 void FluidSolver::Impl::conduct_heat(double dt) {
   const double t0 = now();
   const InterfaceCondition interface{phase_change ? &interface_normals : nullptr, evaporation.saturation_temperature_K()};
-  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt, interface);
+  conduction.step(ps, cloud(lap_pairs), k_lap, heat_norm, wall_heat, dt, interface, time);
   stats.t_operators += now() - t0;
 }
 
@@ -158,7 +190,10 @@ void FluidSolver::Impl::solve_pressure(double dt) {
   PressureEquationInputs in{c_nd, c_lap, k_nd, k_lap, potential ? potential_n0 : lat_src.n0,
                             potential ? potential_scale : lat_src.n0, source_density, norm, heat_norm,
                             u_star, v_star, gx(), gy(), jump};
-  if (phase_change) {
+  if (two_phase && vapour_follows_T) {
+    in.volume_source = volume_source;
+    in.source_only = volume_changed;
+  } else if (phase_change) {
     in.volume_source = evaporation.volume_source();
     in.source_only = evaporation.growing();
   }
@@ -236,6 +271,7 @@ void FluidSolver::Impl::step(double dt) {
   find_interface_normals();         // phase change: where the interface lies between particles
   conduct_heat(dt);                 // T^{n+1}, wall heat; the interface held at T_sat
   evaporate(dt);                    // phase change: mass across the interface, the volume source
+  follow_vapour_temperature(dt);    // "iapws": k, c_p, μ, ρ of the vapour at T^{n+1}; its expansion
   capillary_curvature();            // two phases: κ at r^n for the capillary jump
   predict(dt);                      // u*, r*
   if (ale.motion() != Motion::lagrangian) mirror_wall_velocity();
@@ -326,20 +362,25 @@ double FluidSolver::enthalpy_J_m() const {
   const Impl& m = *impl_;
   if (!m.evaporation.enabled()) return 0.0;
   const ParticleSet& p = m.ps;
-  const double t_sat = m.evaporation.saturation_temperature_K();
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::fluid) e += p.mass[i] * p.specific_heat[i] * (p.temperature[i] - t_sat);
+    if (p.kind[i] == Kind::fluid) e += p.mass[i] * m.evaporation.sensible_heat_J_kg(p, i);
   return e + m.evaporation.latent_heat_J_kg() * m.vapour_mass();
 }
 
 double FluidSolver::thermal_energy_J_m() const {
   if (impl_->evaporation.enabled()) return enthalpy_J_m();
   const ParticleSet& p = impl_->ps;
+  const bool follows = impl_->cfg.vapour_properties == VapourProperties::iapws;
+  // A vapour particle whose c_p follows T holds c_p,sat T_sat + H(T) per kg (the same at T_sat).
+  const water::Saturation& sat = water::kSaturation1atm;
   double e = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::fluid)
-      e += p.density[i] * p.specific_heat[i] * p.spacing[i] * p.spacing[i] * p.temperature[i];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    e += follows && p.phase[i] == Phase::vapour
+             ? p.mass[i] * (sat.vapour.specific_heat_J_kgK * sat.temperature_K + water::vapour_sensible_enthalpy(p.temperature[i]))
+             : p.density[i] * p.specific_heat[i] * p.spacing[i] * p.spacing[i] * p.temperature[i];
+  }
   return e;
 }
 
@@ -367,6 +408,8 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
     m.size_work_arrays();
     if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points
+  } else if (m.vapour_follows_T) {  // the checkpoint's vapour particles have their own expanded radii
+    for (std::size_t i = 0; i < nc; ++i) m.search_radius[i] = m.ps.effective_radius[i] + m.skin_ratio * m.ps.spacing[i];
   }
   // Leave the solver as the constructor / a completed step does: neighbours, n_i and the free
   // surface of the restored positions (step() recomputes them anyway before reading them).

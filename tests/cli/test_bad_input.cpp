@@ -198,13 +198,16 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.pressure.laplacian", "conservative"}},
                       BadSet{"unknown_first_moment", "fluid.pressure.first_moment=\"linear\"",
                              {"fluid.pressure.first_moment", "hydrostatic"}},
-                      BadSet{"unknown_compatibility", "fluid.pressure.compatibility=\"zero_mean\"",
-                             {"fluid.pressure.compatibility", "mean_free"}},
                       BadSet{"unknown_shift_scaling", "fluid.motion=\"ale\"' --set 'fluid.ale.shift_scaling=\"speed\"",
                              {"fluid.ale.shift_scaling", "\"step\", \"flow\""}},
                       // Removed options (documented worse than the default): the keys are unknown now, and
                       // the pressure solvers that only a benchmark used are no choice.
                       BadSet{"removed_kernel", "fluid.kernel=\"seed\"", {"fluid.kernel", "unknown key"}},
+                      // Decided by the geometry now (an enclosed, filled domain detects no free surface
+                      // and takes the mean-free level): no user's choice.
+                      BadSet{"removed_compatibility", "fluid.pressure.compatibility=\"mean_free\"",
+                             {"fluid.pressure.compatibility", "unknown key"}},
+                      BadSet{"removed_detect", "fluid.free_surface.detect=false", {"fluid.free_surface.detect", "unknown key"}},
                       BadSet{"removed_pressure_source", "fluid.pressure.source=\"mixed\"", {"fluid.pressure.source", "unknown key"}},
                       BadSet{"removed_clamp_negative", "fluid.pressure.clamp_negative=false",
                              {"fluid.pressure.clamp_negative", "unknown key"}},
@@ -332,6 +335,33 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSet{"latent_heat_with_phase_change_off",
                              "fluid.phase_change.enabled=false' --set 'fluid.phase_change.latent_heat_J_kg=2e6",
                              {"fluid.phase_change.latent_heat_J_kg", "not used"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
+// Vapour properties that follow temperature ([fluid.vapour] properties), on the same scene.
+class BadVapourProperties : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadVapourProperties, ExitsTwoNamingTheKey) {
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/stefan_vapour_layer.toml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadVapourProperties,
+    ::testing::Values(BadSet{"unknown_name", "fluid.vapour.properties=\"steam\"",
+                             {"fluid.vapour.properties", "unknown choice \"steam\"", "\"constant\", \"iapws\""}},
+                      BadSet{"not_text", "fluid.vapour.properties=1", {"fluid.vapour.properties", "must be a string"}},
+                      BadSet{"ale_with_iapws", "fluid.vapour.properties=\"iapws\"' --set 'fluid.motion=\"ale\"",
+                             {"fluid.motion", "only \"lagrangian\""}},
+                      BadSet{"density_with_iapws", "fluid.vapour.properties=\"iapws\"' --set 'fluid.vapour.density_kg_m3=0.5",
+                             {"fluid.vapour.density_kg_m3", "steam table"}},
+                      BadSet{"conductivity_with_iapws",
+                             "fluid.vapour.properties=\"iapws\"' --set 'fluid.vapour.conductivity_W_mK=0.03",
+                             {"fluid.vapour.conductivity_W_mK", "steam table"}},
+                      BadSet{"vapour_block_beyond_table",
+                             "fluid.vapour.properties=\"iapws\"' --set 'fluid.blocks[0].temperature_K=900",
+                             {"fluid.blocks[0].temperature_K", "beyond the steam table's 800 K"}},
+                      BadSet{"wall_beyond_table",
+                             "fluid.vapour.properties=\"iapws\"' --set 'fluid.bottom.temperature_K=850",
+                             {"fluid.bottom.temperature_K", "beyond the steam table's 800 K"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
 
 // A misspelt table is reported on its own line with the name it was meant to have (not as a

@@ -78,6 +78,10 @@ struct FluidConfig {
   // Physics.
   PhaseProperties liquid = water::liquid_at(293.15);
   PhaseProperties vapour = water::kSaturation1atm.vapour;  // used by blocks of Phase::vapour
+  // "iapws": k, c_p, μ, ρ of each vapour particle at its T (water::vapour_at), its T moved with its
+  // enthalpy, its area m/ρ with its density; `vapour` then gives the sound speed, and its ρ only
+  // the phase-change and capillary time-step limits ([fluid.vapour] properties).
+  VapourProperties vapour_properties = VapourProperties::constant;
   // Surface tension (seed eq. 14), applied as the pressure jump σκ across liquid–vapour pairs.
   double surface_tension_N_m = water::kSaturation1atm.surface_tension_N_m;
   // Static contact angle through the liquid, degrees; 0 = no adhesion condition, else in
@@ -112,7 +116,7 @@ struct FluidConfig {
     WallPressure wall_pressure = WallPressure::neumann;
     PressureLaplacian laplacian = PressureLaplacian::pair_average;
     FirstMoment first_moment = FirstMoment::none;
-    Compatibility compatibility = Compatibility::none;
+    Compatibility compatibility = Compatibility::mean_free;  // acts only where no particle is P = 0
   } pressure;
 
   // Free surface ([fluid.free_surface]): a fluid particle is on it where n_i < β n⁰ and its
