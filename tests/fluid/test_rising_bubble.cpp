@@ -197,7 +197,8 @@ SteamRise steam_rise() {
 // pressures reach 1e4–1e6 Pa. The EOS term there, P/(ρ_v c_v²) ≤ 2e-4, is three orders below the
 // particle's own density error: a vapour particle caught in the water, as in the Lagrangian
 // history above, not the form. The run at c = 1542 ("reference") stops the same way at the
-// bubble's rear (a vapour particle at 1000–8500 Pa, 46.1–46.3 ms).
+// bubble's rear (a vapour particle at 1000–8500 Pa, 46.1–46.3 ms). With half the capillary Δt
+// both forms complete at c = 1543 (area within 0.247 %, centroid 6.09 mm in both).
 TEST(RisingSteamBubble, StableFor50msWithAreaWithinOnePercent) {
   SteamRise r;
   ASSERT_NO_THROW(r = steam_rise());
