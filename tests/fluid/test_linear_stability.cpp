@@ -375,7 +375,7 @@ TEST(LinearStability, SteamLayerUnderAnOpenTopStaysAtRestWithTheEquationOfState)
 // The same layer in the power iteration (P^n in the state). NOT NEUTRAL, disabled. Measured (scratch
 // copy of this harness, 300 / 600 iterations):
 //                                         Δt ×1     ×½       ×¼
-//   reference (the default)               1.047    1.075    1.085   (the acoustic mode)
+//   reference (the former default)        1.047    1.075    1.085   (the acoustic mode)
 //   equation_of_state                     1.020                      (the γ source's lattice mode)
 //   equation_of_state + divergence_potential
 //                          300 iterations 0.998    0.996    0.990
