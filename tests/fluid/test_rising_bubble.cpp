@@ -139,6 +139,9 @@ SteamRise steam_rise() {
   // ALE, population off, as the scene: the bulk points shifted along the concentration gradient.
   c.motion = Motion::ale;
   c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
+  // Half the capillary limit (1.79e-5 s), as the scene: at the limit itself the set-up is on the
+  // edge of stability in either density_error form (below).
+  c.time_step.max_s = 0.5 * FluidSolver(c).stable_step().dt_s;
   FluidSolver s(c);
   SteamRise r;
   r.v0 = s.vapour_summary();
@@ -198,7 +201,8 @@ SteamRise steam_rise() {
 // particle's own density error: a vapour particle caught in the water, as in the Lagrangian
 // history above, not the form. The run at c = 1542 ("reference") stops the same way at the
 // bubble's rear (a vapour particle at 1000–8500 Pa, 46.1–46.3 ms). With half the capillary Δt
-// both forms complete at c = 1543 (area within 0.247 %, centroid 6.09 mm in both).
+// both forms complete at c = 1543 (area within 0.247 %, centroid 6.09 mm in both), so the test
+// (and the scene) step at half the capillary Δt.
 TEST(RisingSteamBubble, StableFor50msWithAreaWithinOnePercent) {
   SteamRise r;
   ASSERT_NO_THROW(r = steam_rise());
