@@ -66,7 +66,7 @@ FluidSolver::Impl::Impl(const FluidConfig& c)
   compute_number_density();
   detect_free_surface();
   detect_interface();
-  initial_vapour_mass = vapour_mass();
+  initial_vapour_mass = phase_mass(Phase::vapour);
 }
 
 // Work arrays of the particle count, and the search radii r_e,i + skin Δr_i (at construction,
@@ -79,8 +79,7 @@ void FluidSolver::Impl::size_work_arrays() {
   wall_heat.resize(n, 0.0);
   attached.assign(n, 0);
   jump_phase = ps.phase;
-  for (std::size_t i = 0; i < n; ++i)
-    search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
+  for (std::size_t i = 0; i < n; ++i) update_search_radius(i);
 }
 
 // "ale": solid particles ahead of the fluid ones (stable order within each), so that inserting
@@ -142,10 +141,10 @@ void FluidSolver::Impl::make_vapour_particles() {
   stats.t_operators += now() - t0;
 }
 
-double FluidSolver::Impl::vapour_mass() const {
+double FluidSolver::Impl::phase_mass(Phase phase) const {
   double m = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::vapour) m += ps.mass[i];
+    if (ps.kind[i] == Kind::fluid && ps.phase[i] == phase) m += ps.mass[i];
   return m;
 }
 
@@ -172,7 +171,7 @@ void FluidSolver::Impl::follow_vapour_temperature(double dt) {
   const VapourExpansion expansion{volume_source, volume_changed, dt, std::max(cfg.re_number_density, cfg.re_laplacian)};
   check_vapour_table(boilcht::fluid::follow_vapour_temperature(ps, &expansion));
   for (std::size_t i = 0; i < n; ++i)
-    if (volume_changed[i]) search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i];
+    if (volume_changed[i]) update_search_radius(i);
   stats.t_operators += now() - t0;
 }
 
@@ -344,19 +343,13 @@ double FluidSolver::fluid_mass_kg_m() const {
   return m;
 }
 
-double FluidSolver::vapour_mass_kg_m() const { return impl_->vapour_mass(); }
+double FluidSolver::vapour_mass_kg_m() const { return impl_->phase_mass(Phase::vapour); }
 
-double FluidSolver::liquid_mass_kg_m() const {
-  const ParticleSet& p = impl_->ps;
-  double m = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::fluid && p.phase[i] == Phase::liquid) m += p.mass[i];
-  return m;
-}
+double FluidSolver::liquid_mass_kg_m() const { return impl_->phase_mass(Phase::liquid); }
 
 double FluidSolver::latent_heat_J_m() const {
   if (!impl_->evaporation.enabled()) return 0.0;
-  return impl_->evaporation.latent_heat_J_kg() * (impl_->vapour_mass() - impl_->initial_vapour_mass);
+  return impl_->evaporation.latent_heat_J_kg() * (impl_->phase_mass(Phase::vapour) - impl_->initial_vapour_mass);
 }
 
 double FluidSolver::enthalpy_J_m() const {
@@ -366,7 +359,7 @@ double FluidSolver::enthalpy_J_m() const {
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.kind[i] == Kind::fluid) e += p.mass[i] * m.evaporation.sensible_heat_J_kg(p, i);
-  return e + m.evaporation.latent_heat_J_kg() * m.vapour_mass();
+  return e + m.evaporation.latent_heat_J_kg() * m.phase_mass(Phase::vapour);
 }
 
 double FluidSolver::thermal_energy_J_m() const {
@@ -410,7 +403,7 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
     m.size_work_arrays();
     if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points
   } else if (m.vapour_follows_T) {  // the checkpoint's vapour particles have their own expanded radii
-    for (std::size_t i = 0; i < nc; ++i) m.search_radius[i] = m.ps.effective_radius[i] + m.skin_ratio * m.ps.spacing[i];
+    for (std::size_t i = 0; i < nc; ++i) m.update_search_radius(i);
   }
   // Leave the solver as the constructor / a completed step does: neighbours, n_i and the free
   // surface of the restored positions (step() recomputes them anyway before reading them).

@@ -102,6 +102,8 @@ struct FluidSolver::Impl {
 
   // Set-up and bookkeeping (fluid_solver.cpp).
   void size_work_arrays();
+  // r_e,i + skin Δr_i: particle i's search radius, after its spacing changed.
+  void update_search_radius(std::size_t i) { search_radius[i] = ps.effective_radius[i] + skin_ratio * ps.spacing[i]; }
   void put_solids_first();
   void find_phases();
   void step(double dt);
@@ -152,7 +154,7 @@ struct FluidSolver::Impl {
   void find_interface_normals();
   void evaporate(double dt);
   void make_vapour_particles();
-  double vapour_mass() const;  // Σ m over the vapour particles, kg/m
+  double phase_mass(Phase phase) const;  // Σ m over the fluid particles of that phase, kg/m
   // properties/vapour_properties.hpp, a phase of its own (the call in fluid_solver.cpp)
   void follow_vapour_temperature(double dt);
   void check_vapour_table(std::ptrdiff_t beyond) const;  // FluidFailure naming a particle past it

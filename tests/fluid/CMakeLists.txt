@@ -87,6 +87,8 @@ target_compile_definitions(test_water_properties PRIVATE
 boilcht_fluid_test(test_wall_conduction verification)
 # Vapour properties that follow temperature: steady conduction across a superheated steam film.
 boilcht_fluid_test(test_vapour_properties verification)
+# A filled, enclosed domain has no free surface and the mean-free level (the geometry decides).
+boilcht_fluid_test(test_enclosed_domain unit)
 # The stable step names the limit that sets it, and follows that limit's scaling.
 boilcht_fluid_test(test_time_step_limits unit)
 

@@ -16,7 +16,6 @@ inline FluidConfig hysing_bubble(int test_case, int per_unit) {
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.left.kind = c.right.kind = WallKind::free_slip;  // Hysing: free-slip vertical walls
   c.gravity_y_m_s2 = -0.98;
-  c.free_surface.detect = false;  // the box is full: no P = 0 particle
   c.threads = 1;
   c.liquid.density_kg_m3 = 1000.0;
   c.liquid.viscosity_Pa_s = 10.0;

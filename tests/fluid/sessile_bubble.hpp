@@ -21,7 +21,6 @@ inline FluidConfig sessile_bubble_config(double vapour_density, double theta_deg
   c.liquid = water::kSaturation1atm.liquid;
   c.liquid.viscosity_Pa_s *= 100.0;
   c.vapour.density_kg_m3 = vapour_density;
-  c.free_surface.detect = false;  // the box is full
   c.spacing_m = dr;
   c.threads = 1;
   c.contact_angle_deg = theta_deg;

@@ -37,7 +37,6 @@ inline FluidConfig static_bubble_config(double density_ratio, int per_radius, Co
   // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv).
   c.liquid = water::kSaturation1atm.liquid;
   c.vapour.density_kg_m3 = c.liquid.density_kg_m3 / density_ratio;
-  c.free_surface.detect = false;  // the box is full: no P = 0 particle anywhere
   c.spacing_m = radius / per_radius;
   c.threads = 1;
   c.pressure.compatibility = compatibility;

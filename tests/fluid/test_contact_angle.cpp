@@ -35,9 +35,9 @@
 // row's height (κ d / sin θ, surface_tension.hpp, WallAdhesion) removes that bias. Measured (same
 // runs): ratio 100, R0/Δr = 10: 45.62° (sd 0.55°), 119.72° (0.37°); ratio 1603.5, R0/Δr = 10:
 // 43.19° (0.22°, |u|max 0.22 m/s), 119.05° (0.61°); R0/Δr = 15 (steps 1600–2000): 44.03° (0.01°),
-// 120.25° (0.01°). With the mean-free pressure level that the closed, full box now gets from its
-// geometry (free_surface.hpp, fills_an_enclosed_domain; before, these boxes ran without it):
-// 46.67° (0.20°), 119.61° (0.51°); 45.66° (0.32°), 119.31° (0.67°); 44.53° (0.06°), 119.96° (0.28°).
+// 120.25° (0.01°), without the mean-free pressure level; with it (the closed, full box gets it
+// from its geometry: free_surface.hpp, fills_an_enclosed_domain), the same cases: 46.67° (0.20°),
+// 119.61° (0.51°); 45.66° (0.32°), 119.31° (0.67°); 44.53° (0.06°), 119.96° (0.28°).
 // The tolerance is the 2° (5° before). Before the turn, with κ = −∇·n̂:
 // 41.38°, 117.69°, 117.68° and 41.51° (R0/Δr = 15). The candidate κ from a least-squares parabola through
 // the band's interface points (commit 2ab4692, removed) fails here: it reads positions, so the

@@ -8,8 +8,8 @@
 // 0.3 s first), each at 1, ½ and ¼ of its largest time step.
 //
 // Measured (this file; 600 iterations, the velocity-part estimate of largest_amplification; the
-// table is from before P^n joined the perturbed state, which moved the enabled cases by < 1e-4:
-// closed box 0.99935 / 0.99967 / 0.99983, periodic layer ½, ¼ 0.99982 / 0.99989, tank ¼ 0.99981):
+// enabled cases with P^n in the state: closed box 0.99935 / 0.99967 / 0.99983, periodic layer ½, ¼
+// 0.99982 / 0.99989, tank ¼ 0.99981; the table without it):
 //   Δt fraction                      1         ½         ¼
 //   the defaults (γ on the seed kernel's n* − n⁰ at 2.1 Δr, no first moment):
 //     closed box                 1.01867   1.01877   1.01882
@@ -132,7 +132,7 @@ const char* label(const FluidConfig& c) {
 // and pressures (in metres: P Δt²/(ρΔr)): the compressibility term carries P^n into the next
 // step's pressure equation, so a compressible phase's acoustic mode lives partly in P, and a
 // harness that restores P unperturbed does not see it (the vapour layer below: 1.020 a step
-// without P in the state, 1.047 with it, for the scheme of the time). Its neutral modes are defective: a divergence-free velocity persists and moves
+// without P in the state, 1.047 with it, in the "reference" density-error form). Its neutral modes are defective: a divergence-free velocity persists and moves
 // the particles on, ξ' = ξ + w (a Jordan block of eigenvalue 1), so the whole state's norm grows
 // like the iteration count and its ratio tends to 1 + 1/iterations, not 1 (measured 1.0013 after
 // 600 iterations on a neutral box). Every other eigenvalue λ has a velocity part, w = (1 − 1/λ)ξ,

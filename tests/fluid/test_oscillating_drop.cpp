@@ -28,7 +28,6 @@ TEST(OscillatingDrop, Mode2PeriodMatches2DFormula) {
   c.domain = {0.0, 0.0, side, side};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
   c.gravity_y_m_s2 = 0.0;
-  c.free_surface.detect = false;  // the box is full
   c.threads = 1;
   // Saturated water at 1 atm, IAPWS-95 (shared/reference/sat_water_1atm.csv); vapour: the
   // saturated-steam defaults.

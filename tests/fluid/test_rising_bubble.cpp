@@ -129,9 +129,7 @@ SteamRise steam_rise() {
   FluidConfig c;
   c.domain = {0.0, 0.0, 4.0 * radius, 8.0 * radius};
   c.bottom.present = c.top.present = c.left.present = c.right.present = true;
-  c.free_surface.detect = false;  // the box is full
   c.threads = 1;
-  c.pressure.compatibility = Compatibility::mean_free;  // the box is closed (the scene sets it too)
   // Saturated water and steam at 1 atm (IAPWS-95); σ: the default.
   c.liquid = water::kSaturation1atm.liquid;
   c.blocks = boilcht::fluid::testing::disc_in_box(Phase::vapour, 2.0 * radius, 2.0 * radius, radius, c.domain, t_sat);

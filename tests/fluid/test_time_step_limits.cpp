@@ -1,7 +1,9 @@
 // The fluid's stable step names the limit that sets it (FluidSolver::stable_step, method.md §7),
 // and the step follows that limit's own scaling when its parameter changes: the viscous limit
 // Δt ∝ 1/ν, the capillary limit Δt ∝ σ^(−1/2) (Brackbill et al. 1992), the convective Courant limit
-// Δt ∝ 1/|u|, and time_step.max_s itself.
+// Δt ∝ 1/|u|, the gravity limit Δt ∝ |g|^(−1/2), and time_step.max_s itself. Not exercised: the
+// MAFL Courant limit and the phase-change limit, which no set-up here makes binding (the interface's
+// speed |ṁ″|/ρ_v is the liquid's, whose convective limit binds first).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,4 +68,21 @@ TEST(TimeStepLimits, ConvectiveLimitScalesAsOneOverTheSpeedAndMaxStepCapsAll) {
   const StableStep m = stable_step_of(c);
   EXPECT_EQ(m.limit, TimeStepLimit::max_step);
   EXPECT_EQ(m.dt_s, c.time_step.max_s);
+}
+
+TEST(TimeStepLimits, GravityLimitOfARestingTankScalesAsGToTheMinusOneHalf) {
+  FluidConfig c;
+  const double dr = 5.0e-3;
+  c.domain = {0.0, 0.0, 16 * dr, 32 * dr};
+  c.bottom.present = c.left.present = c.right.present = true;
+  c.blocks.push_back({{0.0, 0.0, 16 * dr, 16 * dr}, 293.15, 0.0, 0.0});
+  c.spacing_m = dr;
+  c.threads = 1;
+  c.time_step.max_s = 1.0;
+  const StableStep a = stable_step_of(c);
+  EXPECT_EQ(a.limit, TimeStepLimit::gravity) << name_of(a.limit);
+  c.gravity_y_m_s2 *= 4.0;
+  const StableStep b = stable_step_of(c);
+  EXPECT_EQ(b.limit, TimeStepLimit::gravity);
+  EXPECT_NEAR(b.dt_s / a.dt_s, 0.5, 1e-12);
 }
