@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "static_bubble.hpp"
@@ -26,45 +27,44 @@ FluidConfig stefan_layer() {
   return c;
 }
 
+// `limit` sets the step of c, and after `change` it sets a step half as long.
+void expect_half_the_step(FluidConfig c, TimeStepLimit limit, const std::function<void(FluidConfig&)>& change) {
+  const StableStep a = stable_step_of(c);
+  EXPECT_EQ(a.limit, limit) << name_of(a.limit);
+  change(c);
+  const StableStep b = stable_step_of(c);
+  EXPECT_EQ(b.limit, limit) << name_of(b.limit);
+  EXPECT_NEAR(b.dt_s / a.dt_s, 0.5, 1e-12);
+}
+
 }  // namespace
 
 TEST(TimeStepLimits, ViscousLimitOfTheSteamLayerScalesAsOneOverTheViscosity) {
   FluidConfig c = stefan_layer();
-  const StableStep a = stable_step_of(c);
-  EXPECT_EQ(a.limit, TimeStepLimit::viscous) << name_of(a.limit);
-  EXPECT_EQ(a.dt_s, FluidSolver(c).max_dt());
-  c.liquid.viscosity_Pa_s *= 2.0;
-  c.vapour.viscosity_Pa_s *= 2.0;
-  const StableStep b = stable_step_of(c);
-  EXPECT_EQ(b.limit, TimeStepLimit::viscous);
-  EXPECT_NEAR(b.dt_s / a.dt_s, 0.5, 1e-12);
+  EXPECT_EQ(stable_step_of(c).dt_s, FluidSolver(c).max_dt());
+  expect_half_the_step(c, TimeStepLimit::viscous, [](FluidConfig& k) {
+    k.liquid.viscosity_Pa_s *= 2.0;
+    k.vapour.viscosity_Pa_s *= 2.0;
+  });
   // A hundredth of the viscosity: the vapour's thermal diffusivity sets it instead.
-  c.liquid.viscosity_Pa_s /= 200.0;
-  c.vapour.viscosity_Pa_s /= 200.0;
+  c.liquid.viscosity_Pa_s /= 100.0;
+  c.vapour.viscosity_Pa_s /= 100.0;
   EXPECT_EQ(stable_step_of(c).limit, TimeStepLimit::thermal) << name_of(stable_step_of(c).limit);
 }
 
 TEST(TimeStepLimits, CapillaryLimitOfTheStaticBubbleScalesAsSigmaToTheMinusOneHalf) {
   FluidConfig c = boilcht::fluid::testing::static_bubble_config(1603.5, 10, Compatibility::mean_free);
   c.time_step.max_s = 1.0;
-  const StableStep a = stable_step_of(c);
-  EXPECT_EQ(a.limit, TimeStepLimit::capillary) << name_of(a.limit);
-  c.surface_tension_N_m *= 4.0;
-  const StableStep b = stable_step_of(c);
-  EXPECT_EQ(b.limit, TimeStepLimit::capillary);
-  EXPECT_NEAR(b.dt_s / a.dt_s, 0.5, 1e-12);
+  expect_half_the_step(c, TimeStepLimit::capillary, [](FluidConfig& k) { k.surface_tension_N_m *= 4.0; });
 }
 
 TEST(TimeStepLimits, ConvectiveLimitScalesAsOneOverTheSpeedAndMaxStepCapsAll) {
   FluidConfig c = stefan_layer();
   for (FluidBlock& b : c.blocks) b.velocity_x_m_s = 2.0;  // a uniform stream along the periodic layer
-  const StableStep a = stable_step_of(c);
-  EXPECT_EQ(a.limit, TimeStepLimit::convective) << name_of(a.limit);
-  for (FluidBlock& b : c.blocks) b.velocity_x_m_s = 4.0;
-  const StableStep b = stable_step_of(c);
-  EXPECT_EQ(b.limit, TimeStepLimit::convective);
-  EXPECT_NEAR(b.dt_s / a.dt_s, 0.5, 1e-12);
-  c.time_step.max_s = 0.25 * b.dt_s;
+  expect_half_the_step(c, TimeStepLimit::convective, [](FluidConfig& k) {
+    for (FluidBlock& b : k.blocks) b.velocity_x_m_s = 4.0;
+  });
+  c.time_step.max_s = 0.25 * stable_step_of(c).dt_s;
   const StableStep m = stable_step_of(c);
   EXPECT_EQ(m.limit, TimeStepLimit::max_step);
   EXPECT_EQ(m.dt_s, c.time_step.max_s);
@@ -79,10 +79,5 @@ TEST(TimeStepLimits, GravityLimitOfARestingTankScalesAsGToTheMinusOneHalf) {
   c.spacing_m = dr;
   c.threads = 1;
   c.time_step.max_s = 1.0;
-  const StableStep a = stable_step_of(c);
-  EXPECT_EQ(a.limit, TimeStepLimit::gravity) << name_of(a.limit);
-  c.gravity_y_m_s2 *= 4.0;
-  const StableStep b = stable_step_of(c);
-  EXPECT_EQ(b.limit, TimeStepLimit::gravity);
-  EXPECT_NEAR(b.dt_s / a.dt_s, 0.5, 1e-12);
+  expect_half_the_step(c, TimeStepLimit::gravity, [](FluidConfig& k) { k.gravity_y_m_s2 *= 4.0; });
 }
