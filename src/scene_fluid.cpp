@@ -302,7 +302,6 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
   f.pressure.source_relaxation = pressure.real("source_relaxation", defaults.pressure.source_relaxation, range(fluid::limits::source_relaxation));
 
   f.pressure.wall_pressure = pressure.choice("wall_pressure", defaults.pressure.wall_pressure);
-  f.pressure.density_error = pressure.choice("density_error", defaults.pressure.density_error);
   f.pressure.source_density = pressure.choice("source_density", defaults.pressure.source_density);
   f.pressure.laplacian = pressure.choice("laplacian", defaults.pressure.laplacian);
   f.pressure.first_moment = pressure.choice("first_moment", defaults.pressure.first_moment);

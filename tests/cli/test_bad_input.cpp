@@ -190,8 +190,6 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.spacing.wall", "\"bottom\", \"top\""}},
                       BadSet{"unknown_laplacian_normalisation", "fluid.laplacian_normalisation=\"lattice\"",
                              {"fluid.laplacian_normalisation", "\"reference\", \"local\""}},
-                      BadSet{"unknown_density_error", "fluid.pressure.density_error=\"eos\"",
-                             {"fluid.pressure.density_error", "equation_of_state"}},
                       BadSet{"unknown_wall_pressure", "fluid.pressure.wall_pressure=\"mirror\"",
                              {"fluid.pressure.wall_pressure", "\"truncated\", \"neumann\""}},
                       BadSet{"unknown_pressure_laplacian", "fluid.pressure.laplacian=\"volume\"",
@@ -203,6 +201,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // Removed options (documented worse than the default): the keys are unknown now, and
                       // the pressure solvers that only a benchmark used are no choice.
                       BadSet{"removed_kernel", "fluid.kernel=\"seed\"", {"fluid.kernel", "unknown key"}},
+                      BadSet{"removed_density_error", "fluid.pressure.density_error=\"equation_of_state\"",
+                             {"fluid.pressure.density_error", "unknown key"}},
                       // Decided by the geometry now (an enclosed, filled domain detects no free surface
                       // and takes the mean-free level): no user's choice.
                       BadSet{"removed_compatibility", "fluid.pressure.compatibility=\"mean_free\"",

@@ -24,7 +24,7 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
        "fluid.gravity_y_m_s2=-1.5", "fluid.bottom.tangential_velocity_m_s=0.25", "fluid.top.bc=\"temperature\"",
        "fluid.top.temperature_K=310.0", "fluid.liquid.sound_speed_m_s=1200.0", "fluid.pressure.solver=\"cholmod\"",
        "fluid.pressure.tolerance=1e-9", "fluid.pressure.max_iterations=77", "fluid.pressure.source_relaxation=0.3",
-       "fluid.pressure.wall_pressure=\"truncated\"", "fluid.pressure.density_error=\"reference\"",
+       "fluid.pressure.wall_pressure=\"truncated\"",
        "fluid.pressure.source_density=\"divergence_potential\"",
        "fluid.free_surface.beta=0.95",
        "fluid.free_surface.asymmetry=0.3", "fluid.free_surface.asymmetry_min=0.07",
@@ -64,7 +64,6 @@ TEST(SceneMapping, FluidKeysReachFluidConfig) {
   EXPECT_EQ(f.pressure.max_iterations, 77);
   EXPECT_EQ(f.pressure.source_relaxation, 0.3);
   EXPECT_EQ(f.pressure.wall_pressure, WallPressure::truncated);
-  EXPECT_EQ(f.pressure.density_error, DensityError::reference);  // not the default
   EXPECT_EQ(f.pressure.source_density, boilcht::fluid::SourceDensity::divergence_potential);
   EXPECT_EQ(f.free_surface.beta, 0.95);
   EXPECT_EQ(f.free_surface.asymmetry, 0.3);

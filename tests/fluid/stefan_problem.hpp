@@ -43,8 +43,8 @@ struct StefanVapourLayer {
   FluidConfig config(double spacing, int columns, int vapour_rows, int liquid_rows, int growth_rows) const {
     FluidConfig c = planar_layer(spacing, columns, vapour_rows + liquid_rows + growth_rows, t_sat_K + superheat_K);
     // γ = 0.2 (the default) with phase change: the wall flux +4.2 % at 1.1 δ₀ and a particle leaves
-    // the domain at 9.6 ms before the first row of splits (test_phase_change.cpp, measured with
-    // density_error "equation_of_state"; without phase change the layer at rest decays at 0.2:
+    // the domain at 9.6 ms before the first row of splits (test_phase_change.cpp; without phase
+    // change the layer at rest decays at 0.2:
     // test_linear_stability.cpp). cases/README.md, [fluid.phase_change]; issue [rest-stability].
     c.pressure.source_relaxation = 0.05;
     const double width = columns * spacing, delta0 = vapour_rows * spacing;

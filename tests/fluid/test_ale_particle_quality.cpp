@@ -63,7 +63,7 @@ TEST_F(AleParticleQuality, AleDamBreakRunsThroughConservingMass) {
 // 0.5" of it was a coin toss. Measured (scratch copies of this test, 1 thread; the liquid's c
 // changed only where given, a change of O(P/(ρc²)) in the pressure equation, as the form is):
 //   smallest distance / Δr_t of all pairs (off the surface); RMS at most
-//                          density_error "reference"     "equation_of_state" (default)
+//                          retired "reference" form      density error of the EOS (default)
 //   lagrangian             0.5001 (0.5055); 0.0222       0.5000 (0.5054); 0.0222
 //   ale, population        0.5010 (0.5181); 0.0143       0.5004 (0.5864); 0.0181
 //   ale, population off    0.5010 (0.5181); 0.0135       0.4996 (0.5798); 0.0121

@@ -56,7 +56,7 @@
 // scaled by its pair-density inertia (pressure_correction.cpp) the run goes through the 800 steps
 // but settles to 35.29° (sd 3.38°, |u|max 0.053 m/s), 10° short: NOT met (with pressure
 // compatibility "mean_free" 38.61°, sd 2.52°, but then the ratio-100 45° case reads 38.72°).
-// With density_error = "equation_of_state" (FluidConfig; the γ term then leaves the vapour its
+// With the γ term correcting the deviation from the equation of state (it leaves the vapour its
 // compression by its own pressure) this case settles to 40.09° (sd 1.15°), 4.9° short, but the
 // ratio-100 45° case to 39.40° (sd 1.53°): the ≈ 5° wetting bias stays (scratch driver of this
 // set-up, 1 thread). Nor is the ratio-100 45° case steady past the averaging window: run on to

@@ -397,9 +397,9 @@ TEST(FluidVerification, AleDamBreakFrontIsMartinMoyceDelayedByAConstantLag) {
 // with the lag), is not a resolved comparison at a/Δr = 40: there the simulated fronts of
 // variants that differ only by a term of order P/(ρc²) ~ 5e-7 agree to 0.003 a up to T = 2.0, then
 // split into two branches 0.05–0.06 a (2–2.5 Δr) apart by T = 2.6, and that point alone moves the
-// worst error (scratch copies of this test, a/Δr = 40, all 9 points: 2.81 % with density_error
-// "reference", 2.80 % with the liquid's c = 1481 instead of 1482, 2.71 % with c = 1353, 3.78 % with
-// c = 1623, 3.54 % with "equation_of_state", the default; a/Δr = 10 and 20 read 3.55 % and 2.85 %
+// worst error (scratch copies of this test, a/Δr = 40, all 9 points: 2.81 % with the retired
+// density_error "reference", 2.80 % with the liquid's c = 1481 instead of 1482, 2.71 % with c = 1353, 3.78 % with
+// c = 1623, 3.54 % with the default; a/Δr = 10 and 20 read 3.55 % and 2.85 %
 // in all five). Measured to T = 2.6, the same in all five: 3.23 % (ΔT 0.220), 2.85 % (0.260),
 // 2.71 % (0.275) at a/Δr = 10 / 20 / 40 (all 9 points, "reference", scratch copies read 3.2 % at
 // a/Δr = 16, 3.0 % at 30, 3.9 % at 36). With the default "mirror" the wall row of the

@@ -109,12 +109,11 @@ FluidConfig static_bubble(double ratio, double sigma, double dt_fraction = 1.0) 
 // under 8 rows of saturated water, open at the top, periodic in x, 8 columns, Δr = 20 µm,
 // gravity, surface tension and phase change off, everything at T_sat. The film-boiling
 // configuration without its heat: a liquid column on a vapour cushion.
-FluidConfig vapour_layer(DensityError error) {
+FluidConfig vapour_layer() {
   const boilcht::fluid::testing::StefanVapourLayer stefan(10.0);
   FluidConfig c = stefan.config(2.0e-5, 8, 5, 8, 3);
   c.phase_change.enabled = false;
   c.pressure.source_relaxation = FluidConfig{}.pressure.source_relaxation;
-  c.pressure.density_error = error;
   c.bottom.temperature_K = stefan.t_sat_K;
   for (FluidBlock& b : c.blocks) b.temperature_K = stefan.t_sat_K;
   return c;
@@ -344,17 +343,15 @@ TEST_P(SessileBubbleAmplification, DISABLED_AtMostOnePlus1e4) {
 
 INSTANTIATE_TEST_SUITE_P(TimeStep, SessileBubbleAmplification, ::testing::Values(1.0, 0.5, 0.25));
 
-// The steam layer under water with an open top (vapour_layer above), run from rest: with
-// density_error = "equation_of_state" the start's imbalance (largest speed 2.8e-3 m/s after the
-// first step) decays; with the reference form the liquid column bounces on the vapour at the
-// vapour's acoustic period (about 20 steps: c_v = 472 m/s, the cushion 5 rows thick under 8 rows of
-// water), growing about 1.05 a step, and a particle leaves the domain within 300 steps. The
-// reference form's γ term reads the vapour's compression by its own pressure as an error and
-// pumps it. Asserted: the largest speed after 600 steps is below 1e-4 of that after the first
+// The steam layer under water with an open top (vapour_layer above), run from rest: the start's
+// imbalance (largest speed 2.8e-3 m/s after the first step) decays. With the γ term correcting
+// (n* − n⁰)/n⁰ (the retired "reference" form, which read the vapour's compression by its own
+// pressure as an error) the liquid column bounced on the vapour at its acoustic period (about 20
+// steps: c_v = 472 m/s), growing about 1.05 a step, and a particle left within 300 steps. Asserted: the largest speed after 600 steps is below 1e-4 of that after the first
 // (measured 2.3e-10 m/s, the largest displacement 2.6e-3 Δr) and no particle has moved by more than
 // 0.01 Δr.
 TEST(LinearStability, SteamLayerUnderAnOpenTopStaysAtRestWithTheEquationOfState) {
-  FluidConfig c = vapour_layer(DensityError::equation_of_state);
+  FluidConfig c = vapour_layer();
   c.threads = 1;
   FluidSolver s(c);
   const ParticleSet start = s.particles();
@@ -375,9 +372,8 @@ TEST(LinearStability, SteamLayerUnderAnOpenTopStaysAtRestWithTheEquationOfState)
 // The same layer in the power iteration (P^n in the state). NOT NEUTRAL, disabled. Measured (scratch
 // copy of this harness, 300 / 600 iterations):
 //                                         Δt ×1     ×½       ×¼
-//   reference (the former default)        1.047    1.075    1.085   (the acoustic mode)
-//   equation_of_state                     1.020                      (the γ source's lattice mode)
-//   equation_of_state + divergence_potential
+//   default                               1.020                      (the γ source's lattice mode)
+//   source_density = divergence_potential
 //                          300 iterations 0.998    0.996    0.990
 //                          600 iterations 1.0011
 // What remains with both is the free surface's: the water alone at this Δt, open top, 1.0023 with
@@ -385,5 +381,5 @@ TEST(LinearStability, SteamLayerUnderAnOpenTopStaysAtRestWithTheEquationOfState)
 // displacement a step); with a top wall instead (closed channel) 0.9993.
 TEST(LinearStability, DISABLED_SteamLayerUnderAnOpenTopIsNeutral) {
   for (const double f : {1.0, 0.5, 0.25})
-    EXPECT_LE(largest_amplification(vapour_layer(FluidConfig{}.pressure.density_error), 600, 0.0, f), 1.0 + 1e-4) << f;
+    EXPECT_LE(largest_amplification(vapour_layer(), 600, 0.0, f), 1.0 + 1e-4) << f;
 }

@@ -1,9 +1,8 @@
 // The pressure-equation phase alone (lagrangian/pressure_equation.hpp) on a small cloud, without
 // the solver: water at rest between two walls, periodic in x, under gravity, from P^n = P_h =
-// ρ|g|(H − y), ∇·u* = 0, at the number density of rest under P_h for the γ term's form
-// (FluidConfig::pressure.density_error): n* = n⁰ for "reference"; n* = n⁰(1 + P_h/(ρc²)) for
-// "equation_of_state", whose rest state is the fluid compressed by its own pressure (on the
-// uncompressed lattice it is at rest only at P = 0, and the level would move by γ P_h/(ρc²)).
+// ρ|g|(H − y), ∇·u* = 0, at the number density of rest under P_h, n* = n⁰(1 + P_h/(ρc²)): the γ
+// term's rest state is the fluid compressed by its own pressure (on the uncompressed lattice it is
+// at rest only at P = 0, and the level would move by γ P_h/(ρc²)).
 // P^{n+1} = P_h where the pair Laplacian of a linear field vanishes (a full support; the dummies
 // are hydrostatic ghosts).
 #include <gtest/gtest.h>
@@ -26,14 +25,13 @@ using namespace boilcht::fluid;
 namespace {
 
 // Largest |P^{n+1} − P_h| over fluid and wall particles, over ρ|g|Δr.
-double hydrostatic_error(PressureSolver kind, FirstMoment first_moment, DensityError form) {
+double hydrostatic_error(PressureSolver kind, FirstMoment first_moment) {
   const double dr = 1.0e-3, g = -9.80665, dt = 1.0e-4;
   FluidConfig c = boilcht::fluid::testing::periodic_channel(dr, 12, 16);
   c.gravity_y_m_s2 = g;
   c.free_surface.detect = false;
   c.pressure.solver = kind;
   c.pressure.first_moment = first_moment;
-  c.pressure.density_error = form;
   ParticleSet ps = build_particles(c);
   const double h = c.domain.y_max, scale = -ps.density[0] * g * dr;
   auto hydrostatic = [&](std::size_t i) { return -ps.density[i] * g * (h - ps.y[i]); };
@@ -48,10 +46,7 @@ double hydrostatic_error(PressureSolver kind, FirstMoment first_moment, DensityE
   std::vector<double> source(ps.size()), norm(ps.size()), heat_norm(ps.size());
   for (std::size_t i = 0; i < ps.size(); ++i) {
     ps.number_density[i] = number_density_at(cloud, c.re_number_density, i);
-    const double compression = form == DensityError::equation_of_state
-                                   ? nd.n0 * ps.pressure[i] / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i])
-                                   : 0.0;
-    source[i] = ps.number_density[i] + compression;
+    source[i] = ps.number_density[i] + nd.n0 * ps.pressure[i] / (ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i]);
     norm[i] = 4.0 / (lap.lambda0 * dr * dr * lap.n0);  // 2d/(λ⁰ n⁰ Δr²), the "reference" form
     heat_norm[i] = norm[i] * dr * dr;
   }
@@ -65,9 +60,8 @@ double hydrostatic_error(PressureSolver kind, FirstMoment first_moment, DensityE
   double worst = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.kind[i] != Kind::dummy) worst = std::max(worst, std::abs(ps.pressure[i] - hydrostatic(i)));
-  std::printf("%s, first moment %s, density error %s: %zu unknowns, %d iterations; largest |P - P_h| / (rho g dr) = %.2e\n",
-              std::string(name_of(kind)).c_str(), std::string(name_of(first_moment)).c_str(),
-              std::string(name_of(form)).c_str(), st.unknowns,
+  std::printf("%s, first moment %s: %zu unknowns, %d iterations; largest |P - P_h| / (rho g dr) = %.2e\n",
+              std::string(name_of(kind)).c_str(), std::string(name_of(first_moment)).c_str(), st.unknowns,
               st.iterations, worst / scale);
   return worst / scale;
 }
@@ -76,15 +70,13 @@ double hydrostatic_error(PressureSolver kind, FirstMoment first_moment, DensityE
 
 // With the first-moment correction (Σ_j a_ij r_ij ρ_i g on the right-hand side) the hydrostatic
 // field is the discrete solution to round-off: tolerance 1e-7 ρ g Δr (1e-8 of the largest
-// pressure; measured 7.6e-9 ("reference") and 8.2e-9 ("equation_of_state") with CHOLMOD, 0 with
-// AMG-CG, whose warm start already converges).
+// pressure; measured 8.2e-9 with CHOLMOD, 0 with AMG-CG, whose warm start already converges).
 // Without it (the default) the wall rows, whose support the two dummy layers do not fill to
-// 3.1 Δr, keep a first moment: measured 0.0119 ρ g Δr at the top wall row (either form); asserted
+// 3.1 Δr, keep a first moment: measured 0.0119 ρ g Δr at the top wall row; asserted
 // below 0.05.
 TEST(PressureEquationPhase, HydrostaticFieldIsTheDiscreteSolutionAtRest) {
-  for (const DensityError form : {DensityError::equation_of_state, DensityError::reference})
-    for (const PressureSolver kind : {PressureSolver::cholmod, PressureSolver::amg_cg}) {
-      EXPECT_LT(hydrostatic_error(kind, FirstMoment::hydrostatic, form), 1e-7);
-      EXPECT_LT(hydrostatic_error(kind, FirstMoment::none, form), 0.05);
-    }
+  for (const PressureSolver kind : {PressureSolver::cholmod, PressureSolver::amg_cg}) {
+    EXPECT_LT(hydrostatic_error(kind, FirstMoment::hydrostatic), 1e-7);
+    EXPECT_LT(hydrostatic_error(kind, FirstMoment::none), 0.05);
+  }
 }

@@ -77,12 +77,11 @@ namespace {
 // Water-like liquid at rest in the same full, closed 1 × 2 box (no bubble), Δt = 4.2e-4 (the
 // Hysing case 2 set-up at 40 per unit would take 9.1e-4): (πcΔt/L)² = 0.109 < γ = 0.2, so the
 // box's acoustic modes are resolved. Largest speed after 120 steps (0.05 s).
-double speed_after_resolved_acoustics(DensityError density_error) {
+double speed_after_resolved_acoustics() {
   FluidConfig c = boilcht::fluid::testing::hysing_bubble(2, 40);
   c.blocks.clear();
   c.blocks.push_back({{0.0, 0.0, 1.0, 2.0}, 293.15, 0.0, 0.0});
   c.pressure.compatibility = Compatibility::mean_free;
-  c.pressure.density_error = density_error;
   FluidSolver s(c);
   for (int k = 0; k < 120; ++k) s.step(4.2e-4);
   return boilcht::fluid::largest_fluid_speed(s.particles());
@@ -90,15 +89,12 @@ double speed_after_resolved_acoustics(DensityError density_error) {
 
 }  // namespace
 
-// FluidConfig::pressure.density_error: with the γ term correcting (n* − n⁰)/n⁰ the resting box's vertical
-// acoustic mode grows (measured: |u|max 0.36 m/s and KE 69 J/m at 0.05 s, growing ×1.7 every 10
-// steps, the largest speeds beside the side walls at mid-height); correcting the deviation from
-// the equation of state it stays at rest (measured: KE 2.5e-7 J/m). Tolerance: 1e-3 m/s, 0.4 % of
-// the case's rise velocity (0.25).
+// The γ term corrects the number density's deviation from the equation of state, so a box whose
+// Δt resolves its acoustics stays at rest (measured: KE 2.5e-7 J/m; correcting (n* − n⁰)/n⁰
+// instead, the retired "reference" form, its vertical acoustic mode grew ×1.7 every 10 steps).
+// Tolerance: 1e-3 m/s, 0.4 % of the case's rise velocity (0.25).
 TEST(PressureLevel, ClosedBoxStaysAtRestWhereDtResolvesItsAcoustics) {
-  const double eos = speed_after_resolved_acoustics(DensityError::equation_of_state);
-  const double reference = speed_after_resolved_acoustics(DensityError::reference);
-  std::printf("closed box at rest, (pi c dt/L)^2 = 0.109, gamma = 0.2, 120 steps: |u|max %.2e m/s with "
-              "density_error = \"equation_of_state\", %.2e m/s with \"reference\"\n", eos, reference);
-  EXPECT_LT(eos, 1e-3);
+  const double speed = speed_after_resolved_acoustics();
+  std::printf("closed box at rest, (pi c dt/L)^2 = 0.109, gamma = 0.2, 120 steps: |u|max %.2e m/s\n", speed);
+  EXPECT_LT(speed, 1e-3);
 }

@@ -138,7 +138,7 @@ SteamRise steam_rise() {
   c.motion = Motion::ale;
   c.ale.insert_spacing_ratio = c.ale.merge_spacing_ratio = 0.0;
   // Half the capillary limit (1.79e-5 s), as the scene: at the limit itself the set-up is on the
-  // edge of stability in either density_error form (below).
+  // edge of stability in either form of the γ term's density error (below).
   c.time_step.max_s = 0.5 * FluidSolver(c).stable_step().dt_s;
   FluidSolver s(c);
   SteamRise r;
@@ -185,7 +185,7 @@ SteamRise steam_rise() {
 // 12 passes. With "none" (the default compatibility) it completed but the bubble grew: Voronoi
 // area +4.5 % at 12.5 ms, +8.0 % at 25 ms, +6.1 % at 50 ms (the closed box's level integrates the
 // net source of the pressure equation and the vapour absorbs it: test_pressure_level.cpp).
-// NOT ROBUST in either density_error form (scratch copy of this test, 1 thread, the liquid's c
+// NOT ROBUST in either form of the γ term's density error, the present and the retired (scratch copy of this test, 1 thread, the liquid's c
 // 1541 … 1545 m/s instead of 1543, whose physical effect is ~1e-10): "reference" stops at 46.4 ms
 // with c = 1542, "equation_of_state" (the default) at 38.0 ms with c = 1543, this set-up, and the
 // eight other runs complete (area within 0.455 %, centroid 6.12–6.17 mm). At 38.0 ms ("particle

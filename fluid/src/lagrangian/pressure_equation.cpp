@@ -29,21 +29,18 @@ double bulk_modulus(const ParticleSet& ps, std::size_t i) {
   return ps.density[i] * ps.sound_speed[i] * ps.sound_speed[i];
 }
 
-// The number-density error the γ term of the source corrects (FluidConfig::pressure.density_error). With
-// "equation_of_state" a fluid compressed by its own pressure, n = n⁰(1 + P^n/(ρc²)), is not in
-// error, and the γ term no longer pumps a closed box's acoustic modes (the two forms agree as
-// c → ∞). In number-density units, n* − n⁰ or n* − n⁰(1 + P^n/(ρc²)); the source divides by the
-// scale, n⁰ (in that order, so that "reference" is bit for bit the former (n* − n⁰)/(n⁰Δt²)).
+// The number-density error the γ term of the source corrects: its deviation from the particle's
+// equation of state, so that a fluid compressed by its own pressure, n = n⁰(1 + P^n/(ρc²)), is not
+// in error and the γ term does not pump a closed box's or a steam cushion's acoustic modes. In
+// number-density units, n* − n⁰(1 + P^n/(ρc²)); the source divides by the scale, n⁰.
 // With source_density = "divergence_potential" the error is d (n_W − n_W⁰)/n⁰ (scale n⁰/d): n_W sums
 // the divergence potential W of kernel.hpp, whose slope −w/r is the divergence's pair weight, so
 // that a displacement ξ changes it by exactly −⟨∇·ξ⟩ of eq. 8 on the lattice, at every
 // wavelength. The seed kernel's n* − n⁰ answers with Σ w'(r) r̂ (ξ_j − ξ_i) instead: at 2.1 Δr
 // its r = 2Δr shell (w = 0.009, w' = −0.18/Δr) gives some grid-scale ξ the opposite sign to the
 // divergence's, and the resting lattice grows 1.9 % a step (test_linear_stability.cpp).
-double density_error(const ParticleSet& ps, const PressureEquationInputs& in, DensityError form, std::size_t i) {
-  const double dn = in.source_density[i] - in.n0_source;
-  if (form == DensityError::reference) return dn;
-  return dn - in.source_scale * ps.pressure[i] / bulk_modulus(ps, i);
+double density_error(const ParticleSet& ps, const PressureEquationInputs& in, std::size_t i) {
+  return in.source_density[i] - in.n0_source - in.source_scale * ps.pressure[i] / bulk_modulus(ps, i);
 }
 
 }  // namespace
@@ -187,7 +184,7 @@ PressureSolveStats PressureEquation::solve(ParticleSet& ps, const PressureEquati
     const double source = in.volume_source.empty() ? 0.0 : in.volume_source[i];
     const double g = !in.source_only.empty() && in.source_only[i] ? 0.0 : gamma;
     rhs_[r] = ghost + vol * (-((div_[i] - source) / dt) +
-                             g * density_error(ps, in, opt_.density_error, i) / (in.source_scale * dt * dt)) +
+                             g * density_error(ps, in, i) / (in.source_scale * dt * dt)) +
              comp * ps.pressure[i];
     sol_[r] = ps.pressure[i];  // warm start
   }

@@ -100,12 +100,10 @@ struct FluidConfig {
 
   // Pressure equation (eq. 12 + compressibility of method.md §3, [fluid.pressure]):
   //   Σ_j a_ij (P_j − P_i) − P_i/(ρc²Δt²) = ∇·u*/Δt − γ e_i/Δt² − P_i^n/(ρc²Δt²),
-  //   e_i = (n* − n⁰)/n⁰ − P_i^n/(ρc²) ("equation_of_state") or (n* − n⁰)/n⁰ ("reference")
+  //   e_i = (n* − n⁰)/n⁰ − P_i^n/(ρc²): a phase compressed by its own pressure is not in error, so
+  //   γ does not fight it (a steam layer under water would bounce on its acoustics: cases/README.md)
   struct Pressure {
     double source_relaxation = 0.2;     // γ (Tanaka & Masunaga 2010); 0 = eq. 12
-    // "equation_of_state": a phase compressed by its own pressure is not in error, so γ does not
-    // fight it (with "reference" a steam layer under water bounces on its acoustics: cases/README.md).
-    DensityError density_error = DensityError::equation_of_state;
     SourceDensity source_density = SourceDensity::number_density;
     PressureSolver solver = PressureSolver::amg_cg;
     double tolerance = 1.0e-8;          // relative residual |b − AP|/|b|

@@ -24,9 +24,6 @@ enum class GradedFrom { bottom, top };
 enum class LaplacianNormalisation { reference, local };
 // Two-phase viscous term: ⟨∇·(μ∇u)⟩ alone, or with (∇u)ᵀ·∇μ on interface particles.
 enum class ViscousStress { laplacian, full };
-// The number-density error the γ term corrects: (n* − n⁰)/n⁰, or its deviation from the
-// particle's equation of state at P^n.
-enum class DensityError { reference, equation_of_state };
 // Linear solver of the pressure equation: Hypre PCG–BoomerAMG, or CHOLMOD (exact, for tests).
 enum class PressureSolver { amg_cg, cholmod };
 // Wall rows of the pressure equation: fluid + wall neighbours only, or hydrostatic dummy ghosts.
@@ -69,10 +66,6 @@ constexpr auto choices(LaplacianNormalisation) {
 constexpr auto choices(ViscousStress) {
   return std::array{NamedChoice<ViscousStress>{"laplacian", ViscousStress::laplacian},
                     NamedChoice<ViscousStress>{"full", ViscousStress::full}};
-}
-constexpr auto choices(DensityError) {
-  return std::array{NamedChoice<DensityError>{"reference", DensityError::reference},
-                    NamedChoice<DensityError>{"equation_of_state", DensityError::equation_of_state}};
 }
 constexpr auto choices(PressureSolver) {
   return std::array{NamedChoice<PressureSolver>{"amg_cg", PressureSolver::amg_cg},
