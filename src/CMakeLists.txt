@@ -18,6 +18,7 @@ add_library(boilcht_app STATIC
   first_crossing_time.cpp
   laplace_jump.cpp
   bottom_wall_columns.cpp
+  film_release.cpp
   sanity_warnings.cpp
   run_log.cpp
   progress.cpp

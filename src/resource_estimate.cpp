@@ -31,6 +31,7 @@ double lattice_sites(double length_m, double spacing_m) { return std::ceil(lengt
 
 double block_area(const fluid::FluidBlock& b, const fluid::Rect& d) {
   if (b.shape == fluid::FluidBlock::Shape::circle) return std::numbers::pi * b.radius_m * b.radius_m;
+  if (b.shape == fluid::FluidBlock::Shape::film) return fluid::film_area_m2(b, d);
   const double w = std::min(b.region.x_max, d.x_max) - std::max(b.region.x_min, d.x_min);
   const double h = std::min(b.region.y_max, d.y_max) - std::max(b.region.y_min, d.y_min);
   return std::max(0.0, w) * std::max(0.0, h);

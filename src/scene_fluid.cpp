@@ -186,7 +186,23 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
     const fluid::Rect& d = f.domain;
     block.phase = b.text("phase", "liquid", {"liquid", "vapour"}) == "vapour" ? fluid::Phase::vapour
                                                                                : fluid::Phase::liquid;
-    if (b.text("shape", "rectangle", {"rectangle", "circle"}) == "circle") {
+    const std::string shape = b.text("shape", "rectangle", {"rectangle", "circle", "film"});
+    if (shape == "film") {
+      // The seed's eq. 15 across the whole domain width (wavelength L = the width).
+      block.shape = fluid::FluidBlock::Shape::film;
+      b.expect({"film_height_m", "film_amplitude_m"});
+      block.film_height_m = b.real("film_height_m", Range::positive());
+      block.film_amplitude_m = b.real("film_amplitude_m", Range{});
+      const double lowest = block.film_height_m + std::min(0.0, 1.125 * block.film_amplitude_m);
+      const double highest = block.film_height_m + std::max(0.0, 1.125 * block.film_amplitude_m);
+      if (lowest <= 0.5 * f.spacing_m)
+        b.fail("film_amplitude_m", fmt::format("the film's surface y_c + ε[cos(2πx/L) + sin(πx/L)] comes down to {} "
+                                               "m above the bottom, below the first row of particles (spacing_m / 2 "
+                                               "= {} m): the film would be empty there", lowest, 0.5 * f.spacing_m));
+      if (d.y_min + highest >= d.y_max)
+        b.fail("film_amplitude_m", fmt::format("the film's surface reaches y = {} m, above the domain's top y_max_m "
+                                               "= {} m", d.y_min + highest, d.y_max));
+    } else if (shape == "circle") {
       block.shape = fluid::FluidBlock::Shape::circle;
       b.expect({"centre_x_m", "centre_y_m", "radius_m"});
       block.centre_x_m = b.real("centre_x_m", Range{});
@@ -213,12 +229,12 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
     if (f.spacing_field.kind == fluid::SpacingLayout::uniform) {
       const double dr = f.spacing_m;
       const char* hint = "the block holds no particle: no site of the spacing_m lattice lies inside it";
+      // A film's surface lies above the first row everywhere (checked above): it holds sites.
       if (block.shape == fluid::FluidBlock::Shape::circle) {
         if (!site_in_circle(d, dr, block.centre_x_m, block.centre_y_m, block.radius_m)) b.fail("radius_m", hint);
-      } else if (!site_between(d.x_min, d.x_max, dr, block.region.x_min, block.region.x_max)) {
-        b.fail("x_max_m", hint);
-      } else if (!site_between(d.y_min, d.y_max, dr, block.region.y_min, block.region.y_max)) {
-        b.fail("y_max_m", hint);
+      } else if (block.shape == fluid::FluidBlock::Shape::rectangle) {
+        if (!site_between(d.x_min, d.x_max, dr, block.region.x_min, block.region.x_max)) b.fail("x_max_m", hint);
+        if (!site_between(d.y_min, d.y_max, dr, block.region.y_min, block.region.y_max)) b.fail("y_max_m", hint);
       }
     }
     block.temperature_K = b.real("temperature_K", fluid::FluidBlock{}.temperature_K,

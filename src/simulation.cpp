@@ -5,6 +5,7 @@
 
 #include <boilcht/coupling/boiling_onset.hpp>
 #include <boilcht/coupling/coupling_scheme.hpp>
+#include <boilcht/coupling/film_boiling_reference.hpp>
 #include <boilcht/coupling/wall_exchanger.hpp>
 #include <boilcht/fluid/fluid.hpp>
 #include <boilcht/heater/heater.hpp>
@@ -25,6 +26,7 @@
 #include "bottom_wall_columns.hpp"
 #include "errors.hpp"
 #include "face_average.hpp"
+#include "film_release.hpp"
 #include "first_crossing_time.hpp"
 #include "laplace_jump.hpp"
 #include "output/atomic_file.hpp"
@@ -65,7 +67,9 @@ std::vector<double> output_times(const RunConfig& run) {
   return times;
 }
 
-std::vector<std::string> columns(bool heater, bool fluid, bool vapour, bool phase_change) {
+// wall_flux: a fluid alone on a bottom wall at a prescribed temperature; film: a film-boiling
+// scene (film_boiling_scene below).
+std::vector<std::string> columns(bool heater, bool fluid, bool vapour, bool phase_change, bool wall_flux, bool film) {
   std::vector<std::string> c = {"time_s",         "power_density_W_m3", "heater_T_max_K",       "heater_T_mean_K",
                                 "wall_T_mean_K",  "wall_T_max_K",       "wall_heat_flux_W_m2",  "energy_generated_J_m",
                                 "energy_stored_J_m", "energy_out_J_m",  "energy_balance_rel"};
@@ -87,6 +91,11 @@ std::vector<std::string> columns(bool heater, bool fluid, bool vapour, bool phas
     for (const char* name : {"evaporation_rate_kg_ms", "vapour_mass_kg_m", "liquid_mass_kg_m", "latent_heat_J_m"})
       c.emplace_back(name);
   }
+  if (wall_flux) c.emplace_back("fluid_wall_heat_flux_W_m2");
+  if (film) {
+    c.emplace_back("nusselt_number");
+    c.emplace_back("film_vapour_area_m2");
+  }
   if (heater && fluid) {
     for (const char* name : {"fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
                              "system_energy_balance_rel",
@@ -98,6 +107,25 @@ std::vector<std::string> columns(bool heater, bool fluid, bool vapour, bool phas
   return c;
 }
 
+// A fluid alone over a horizontal bottom wall held above saturation, with phase change, gravity
+// (along −y only) and surface tension: film boiling, compared with Berenson and Klimenko
+// (coupling/film_boiling_reference.hpp). Its reference, or none.
+std::optional<coupling::FilmBoilingReference> film_boiling_scene(const Scene& scene) {
+  if (scene.heater || !scene.fluid) return std::nullopt;
+  const fluid::FluidConfig& f = *scene.fluid;
+  const double superheat = f.bottom.temperature_K - f.phase_change.saturation_temperature_K;
+  if (!f.phase_change.enabled || !f.bottom.present || f.bottom.thermal != fluid::WallThermal::temperature ||
+      !(superheat > 0.0) || !(f.gravity_y_m_s2 < 0.0) || f.gravity_x_m_s2 != 0.0 || !(f.surface_tension_N_m > 0.0))
+    return std::nullopt;
+  try {
+    return coupling::film_boiling_reference(superheat, -f.gravity_y_m_s2);
+  } catch (const std::out_of_range&) {
+    throw InputError(fmt::format("{}: fluid.bottom.temperature_K: a film-boiling wall at {} K puts the film temperature "
+                                 "(T_w + T_sat)/2 beyond the steam table's {} K, where Berenson's and Klimenko's "
+                                 "vapour properties are read", scene.file.string(), f.bottom.temperature_K,
+                                 fluid::water::vapour_table_range().max_K));
+  }
+}
 
 // The resolved scene but its end time: a restart may run on further than the run it continues.
 std::uint64_t scene_fingerprint(const Scene& scene) {
@@ -155,6 +183,8 @@ class Run {
         has_phase_change_ = config.phase_change.enabled;
         vapour_follows_T_ = config.vapour_properties == fluid::VapourProperties::iapws;
         row_vapour_mass_kg_m_ = fluid_->vapour_mass_kg_m();
+        wall_flux_column_ = !heater_ && config.bottom.present && config.bottom.thermal == fluid::WallThermal::temperature;
+        film_ = film_boiling_scene(scene);
       }
       if (options.restart) resume_from_checkpoint();
     } catch (const heater::ConfigError& e) {
@@ -225,7 +255,8 @@ class Run {
     // After any kill, run.log says at least what was run.
     log_.flush();
 
-    std::vector<std::string> names = columns(heater_.has_value(), fluid_.has_value(), has_vapour_, has_phase_change_);
+    std::vector<std::string> names = columns(heater_.has_value(), fluid_.has_value(), has_vapour_, has_phase_change_,
+                                             wall_flux_column_, film_.has_value());
     if (wall_model_) {
       const std::vector<std::string> more = BoilingCurveRun::columns();
       names.insert(names.end(), more.begin(), more.end());
@@ -235,6 +266,7 @@ class Run {
     output::PvdCollection heater_pvd(options_.out_dir / "heater.pvd");
     output::PvdCollection fluid_pvd(options_.out_dir / "fluid.pvd");
     Progress progress(scene_.run.end_time_s, options_.quiet);
+    series_ = &series;
 
     const std::vector<double> times = output_times(scene_.run);
     double t = 0.0;
@@ -245,6 +277,8 @@ class Run {
       if (fluid_) {  // the evaporation rate of the next row counts from the restored state
         row_vapour_mass_kg_m_ = fluid_->vapour_mass_kg_m();
         row_time_s_ = t;
+        wall_row_heat_J_m_ = fluid_wall_heat_J_m_;
+        wall_row_time_s_ = t;
       }
       try {
         series.resume(frames_written);
@@ -372,12 +406,20 @@ class Run {
   // What the scene is about, for the progress line: the wall in a coupled scene, the heater's
   // peak and flux without a fluid, the largest speed in a fluid alone.
   std::string physics_now() const {
+    if (film_) {
+      const double t = fluid_->time_s();
+      const double mean = t > 0.0 ? fluid_wall_heat_J_m_ / (domain_width() * t) : 0.0;
+      return fmt::format("q_wall mean {:.4g} W/m2 ({:.3f} of Berenson)  |u| max {:.3e} m/s", mean,
+                         mean / film_->berenson_W_m2, fastest_particle().second);
+    }
     if (scheme_) return fmt::format("wall superheat {:.3g} K  q_wall {:.3e} W/m2", onset().wall_superheat_K, window_flux());
     if (heater_)
       return fmt::format("heater T max {:.1f} K  q_wall {:.3e} W/m2", heater_->max_temperature(),
                          heater_->wall_heat_flux_W_m2());
     return fmt::format("|u| max {:.3e} m/s", fastest_particle().second);
   }
+
+  double domain_width() const { return fluid_config_.domain.x_max - fluid_config_.domain.x_min; }
 
   // The fluid particle moving fastest, and its speed.
   std::pair<std::size_t, double> fastest_particle() const {
@@ -397,11 +439,12 @@ class Run {
     std::string files = "timeseries.csv";
     if (heater_) files += ", heater.pvd";
     if (fluid_) files += ", fluid.pvd";
-    if (scheme_ || wall_model_ || laplace_jump_) files += ", summary.json";
+    if (scheme_ || wall_model_ || laplace_jump_ || film_) files += ", summary.json";
     std::string results = summary_.headline();
     if (!heater_) results = fmt::format("fluid particles {}, |u| max {:.3e} m/s", fluid_->fluid_particle_count(),
                                         fastest_particle().second);
     if (laplace_jump_) results += ", " + summary_.values_text();
+    if (film_) results += ", " + physics_now();
     // Steps: the fluid's (coupling windows with a heater), or CVODE's for a heater without one.
     const std::string steps = fluid_ ? fmt::format("{} steps", windows_)
                                      : fmt::format("{} CVODE steps", heater_->statistics().steps);
@@ -518,6 +561,19 @@ class Run {
         row_vapour_mass_kg_m_ = vapour;
         row_time_s_ = t;
       }
+    }
+    if (wall_flux_column_) {
+      // Mean over the output interval, positive into the fluid (0 at t = 0).
+      const double flux = t > wall_row_time_s_
+                              ? (fluid_wall_heat_J_m_ - wall_row_heat_J_m_) / (domain_width() * (t - wall_row_time_s_))
+                              : 0.0;
+      row.push_back(flux);
+      if (film_) {
+        row.push_back(film_->nusselt(flux));
+        row.push_back(wall_vapour_area_m2(fluid_->particles(), fluid_config_.domain, fluid_config_.periodic_x));
+      }
+      wall_row_heat_J_m_ = fluid_wall_heat_J_m_;
+      wall_row_time_s_ = t;
     }
     if (heater_ && fluid_) {
       const coupling::OnsetIndicators o = onset();
@@ -693,7 +749,7 @@ class Run {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] != fluid::Kind::fluid) continue;
       for (std::size_t b = 0; b < config.blocks.size(); ++b) {
-        if (config.blocks[b].phase == p.phase[i] && contains(config.blocks[b], p.x[i], p.y[i])) {
+        if (config.blocks[b].phase == p.phase[i] && fluid::block_contains(config.blocks[b], config.domain, p.x[i], p.y[i])) {
           ++held[b];
           break;
         }
@@ -706,11 +762,6 @@ class Run {
                                      scene_.file.string(), b, config.spacing_m));
       }
     }
-  }
-
-  static bool contains(const fluid::FluidBlock& b, double x, double y) {
-    if (b.shape == fluid::FluidBlock::Shape::circle) return std::hypot(x - b.centre_x_m, y - b.centre_y_m) < b.radius_m;
-    return x > b.region.x_min && x < b.region.x_max && y > b.region.y_min && y < b.region.y_max;
   }
 
   // The fluid's stable step on its initial state, with every limit (CFL, gravity, capillary,
@@ -826,7 +877,46 @@ class Run {
     log_.flush();
   }
 
+  // summary.json of a film-boiling scene, from the timeseries' rows (a restart's included).
+  void summarise_film() {
+    const coupling::FilmBoilingReference& r = *film_;
+    const std::vector<double> time = series_->column("time_s");
+    const std::vector<double> heat = series_->column("energy_out_J_m");  // the bottom wall's, cumulative
+    const std::vector<double> film_area = series_->column("film_vapour_area_m2");
+    const std::vector<double> area = series_->column("vapour_area_m2");
+    const std::vector<double> releases = bubble_release_times(time, film_area);
+    const std::optional<CycleAverage> a = release_cycle_average(time, heat, area, releases, domain_width());
+    const double mean = a ? a->wall_heat_flux_W_m2 : nan;
+    summary_.set_list("film_release_times_s", releases);
+    summary_.set("film_release_count", static_cast<double>(releases.size()));
+    summary_.set("film_release_period_s", a ? a->period_s : nan);
+    summary_.set("film_averaging_start_s", a ? a->start_s : nan);
+    summary_.set("film_averaging_end_s", a ? a->end_s : nan);
+    summary_.set("film_cycles", a ? a->cycles : 0.0);
+    summary_.set("fluid_wall_heat_flux_cycle_mean_W_m2", mean);
+    summary_.set("nusselt_number_cycle_mean", r.nusselt(mean));
+    summary_.set("vapour_area_cycle_mean_m2", a ? a->vapour_area_m2 : nan);
+    const double end = time.empty() ? 0.0 : time.back();
+    summary_.set("end_time_s", end);
+    summary_.set("fluid_wall_heat_flux_run_mean_W_m2", end > 0.0 ? heat.back() / (domain_width() * end) : nan);
+    summary_.set("vapour_area_m2", area.empty() ? nan : area.back());
+    summary_.set("wall_superheat_K", r.wall_superheat_K);
+    summary_.set("film_temperature_K", r.film_temperature_K);
+    summary_.set("berenson_length_m", r.berenson_length_m);
+    summary_.set("berenson_heat_flux_W_m2", r.berenson_W_m2);
+    summary_.set("klimenko_heat_flux_W_m2", r.klimenko_W_m2);
+    summary_.set("nusselt_number_berenson", r.nusselt(r.berenson_W_m2));
+    summary_.set("nusselt_number_klimenko", r.nusselt(r.klimenko_W_m2));
+    summary_.set("heat_flux_to_berenson", mean / r.berenson_W_m2);
+    summary_.set("heat_flux_to_klimenko", mean / r.klimenko_W_m2);
+  }
+
   void write_summary() {
+    if (film_ && series_) {
+      summarise_film();
+      output::write_file_atomically(options_.out_dir / "summary.json", summary_.json_fluid());
+      return;
+    }
     if (laplace_jump_) {
       laplace_jump_->summarise(summary_);
       output::write_file_atomically(options_.out_dir / "summary.json", summary_.json_fluid());
@@ -913,6 +1003,10 @@ class Run {
   bool has_phase_change_ = false;             // [fluid.phase_change] enabled
   bool vapour_follows_T_ = false;             // [fluid.vapour] properties = "iapws"
   double row_vapour_mass_kg_m_ = 0.0, row_time_s_ = 0.0;  // at the last timeseries row
+  bool wall_flux_column_ = false;  // a fluid alone on a bottom wall at a prescribed temperature
+  double wall_row_heat_J_m_ = 0.0, wall_row_time_s_ = 0.0;  // fluid_wall_heat_J_m_ and t at the last row
+  std::optional<coupling::FilmBoilingReference> film_;  // a film-boiling scene's correlations
+  const output::Timeseries* series_ = nullptr;  // while execute() runs
 };
 
 }  // namespace

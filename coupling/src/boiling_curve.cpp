@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "berenson.hpp"
 #include "dual_number.hpp"
 #include "wall_water_properties.hpp"
 
@@ -154,11 +155,7 @@ S BoilingCurve::film_boiling(const S& T_w) const {
   const S rho_v = with_slope(v.density_kg_m3, slope.density_kg_m3, T_film);
   const S cp_v = with_slope(v.specific_heat_J_kgK, slope.specific_heat_J_kgK, T_film);
   const S mu_v = with_slope(v.viscosity_Pa_s, slope.viscosity_Pa_s, T_film);
-  const double rho_l = sat_.liquid.density_kg_m3;
-  const double l0 = std::sqrt(sat_.surface_tension_N_m / (kGravity_m_s2 * (rho_l - sat_.vapour.density_kg_m3)));
-  const S h_fg_modified = sat_.latent_heat_J_kg + 0.5 * cp_v * dT;
-  const S h = 0.425 * pow(k_v * k_v * k_v * rho_v * (rho_l - rho_v) * kGravity_m_s2 * h_fg_modified / (mu_v * dT * l0), 0.25);
-  return h * dT;
+  return berenson_htc(k_v, rho_v, cp_v, mu_v, dT, sat_, kGravity_m_s2) * dT;
 }
 
 double BoilingCurve::onset_flux(double dT) const {

@@ -1,6 +1,7 @@
 #include "summary.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +57,11 @@ std::string Summary::json() const {
 std::string Summary::json_fluid() const {
   std::string s = "{";
   for (const auto& [k, v] : values_) s += fmt::format("{}\n  \"{}\": {}", s.size() > 1 ? "," : "", k, number(v));
+  for (const auto& [k, list] : lists_) {
+    std::vector<std::string> items;
+    for (const double v : list) items.push_back(number(v));
+    s += fmt::format("{}\n  \"{}\": [{}]", s.size() > 1 ? "," : "", k, fmt::join(items, ", "));
+  }
   s += "\n}\n";
   return s;
 }

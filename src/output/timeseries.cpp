@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -34,6 +36,22 @@ void Timeseries::resume(std::size_t rows) {
     end = newline + 1;
   }
   text_ = old.substr(0, end);
+}
+
+std::vector<double> Timeseries::column(const std::string& name) const {
+  const auto at = std::find(columns_.begin(), columns_.end(), name);
+  if (at == columns_.end() || at - columns_.begin() >= static_cast<long>(columns_.size() - text_columns_))
+    throw std::invalid_argument(fmt::format("{}: no numeric column {}", file_.string(), name));
+  const auto index = static_cast<std::size_t>(at - columns_.begin());
+  std::vector<double> values;
+  std::istringstream rows(text_.substr(text_.find('\n') + 1));
+  for (std::string line; std::getline(rows, line);) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (std::size_t k = 0; k <= index; ++k) std::getline(cells, cell, ',');
+    values.push_back(std::strtod(cell.c_str(), nullptr));
+  }
+  return values;
 }
 
 void Timeseries::append(const std::vector<double>& row, const std::vector<std::string>& text) {

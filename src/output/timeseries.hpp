@@ -18,6 +18,9 @@ class Timeseries {
   // Restart: keeps the header and the first `rows` rows of the file a stopped run wrote (its rows
   // are the uninterrupted run's, character for character). Throws std::invalid_argument.
   void resume(std::size_t rows);
+  // The rows written so far (a restart's included) of one numeric column; std::invalid_argument
+  // when the file has no such column.
+  std::vector<double> column(const std::string& name) const;
 
  private:
   std::filesystem::path file_;

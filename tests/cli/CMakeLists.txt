@@ -13,7 +13,8 @@ endfunction()
 
 boilcht_cli_test(test_cli_input test_bad_input.cpp)
 target_sources(test_cli_input PRIVATE test_boiling_curve_cli.cpp test_resolved_scene.cpp test_collapsing_step.cpp
-               test_plot.cpp test_run_messages.cpp test_laplace_jump_summary.cpp test_cost_estimate.cpp test_readme.cpp)
+               test_plot.cpp test_run_messages.cpp test_laplace_jump_summary.cpp test_cost_estimate.cpp test_readme.cpp
+               test_film_boiling_outputs.cpp)
 
 add_executable(test_cli_outputs test_outputs.cpp)
 target_link_libraries(test_cli_outputs PRIVATE boilcht_app GTest::gtest_main fmt::fmt
@@ -54,3 +55,9 @@ boilcht_cli_test(test_cli_generative test_generative.cpp tomlplusplus::tomlplusp
 
 # Issue 27: checkpoint and --restart equal the uninterrupted run.
 boilcht_cli_test(test_cli_restart test_restart.cpp)
+
+# Film boiling's bubble releases and cycle means (src/film_release.hpp) on synthetic series.
+add_executable(test_film_release test_film_release.cpp)
+target_link_libraries(test_film_release PRIVATE boilcht_app GTest::gtest_main)
+boilcht_warnings(test_film_release)
+gtest_discover_tests(test_film_release TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)

@@ -364,6 +364,33 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.bottom.temperature_K", "beyond the steam table's 800 K"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
 
+// The seed's initial film (shape = "film") and the film-boiling reference, on the 300 K scene.
+class BadFilm : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadFilm, ExitsTwoNamingTheKey) {
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/film_boiling_300K.toml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadFilm,
+    ::testing::Values(BadSet{"negative_height", "fluid.blocks[0].film_height_m=-1e-4",
+                             {"film_boiling_300K.toml", "fluid.blocks[0].film_height_m", "> 0"}},
+                      BadSet{"height_as_text", "fluid.blocks[0].film_height_m=\"thin\"",
+                             {"fluid.blocks[0].film_height_m", "must be a number"}},
+                      BadSet{"dips_to_the_wall", "fluid.blocks[0].film_amplitude_m=-5.3e-4",
+                             {"fluid.blocks[0].film_amplitude_m", "below the first row of particles"}},
+                      BadSet{"out_through_the_top", "fluid.blocks[0].film_amplitude_m=0.03",
+                             {"fluid.blocks[0].film_amplitude_m", "above the domain's top"}},
+                      BadSet{"rectangle_edge_on_a_film", "fluid.blocks[0].y_max_m=1e-3", {"fluid.blocks[0].y_max_m"}},
+                      BadSet{"unknown_shape", "fluid.blocks[0].shape=\"wave\"",
+                             {"fluid.blocks[0].shape", "\"film\""}},
+                      BadSet{"film_keys_on_a_rectangle",
+                             "fluid.blocks[1].film_height_m=1e-3", {"fluid.blocks[1].film_height_m"}},
+                      BadSet{"film_temperature_beyond_the_table",
+                             "fluid.vapour.properties=\"constant\"' --set 'fluid.bottom.temperature_K=1300",
+                             {"fluid.bottom.temperature_K", "film temperature", "800 K"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
 // A misspelt table is reported on its own line with the name it was meant to have (not as a
 // missing key of the table it should have been).
 TEST(BadInputFile, MisspeltTableIsNamedWithASuggestion) {

@@ -64,6 +64,15 @@ TEST(RunMessages, ProgressLineOfAFluidShowsItsLargestSpeed) {
   EXPECT_TRUE(summary);
 }
 
+// A film-boiling scene shows the wall's running mean flux against Berenson's.
+TEST(RunMessages, ProgressLineOfFilmBoilingShowsTheMeanFlux) {
+  const auto [line, summary] = final_progress_line(
+      "progress_film", fmt::format("'{}/film_boiling_300K.toml' --set run.end_time_s=1e-4 --set run.output_interval_s=5e-5", CASES_DIR));
+  EXPECT_NE(line.find("(100.0%)"), std::string::npos) << line;
+  EXPECT_TRUE(std::regex_search(line, std::regex("q_wall mean [0-9.e+]+ W/m2 \\([0-9.]+ of Berenson\\)"))) << line;
+  EXPECT_TRUE(summary);
+}
+
 TEST(RunMessages, QuietRunPrintsNothing) {
   const auto out = scratch_dir("quiet") / "out";
   const auto r = run_boilcht(fmt::format("run '{}/heater_step_power.toml' --quiet --out '{}'", CASES_DIR, out.string()));

@@ -46,6 +46,16 @@ std::vector<std::string> expected_columns(const toml::table& scene) {
   }
   if (vapour && scene["fluid"]["phase_change"]["enabled"].value_or(false))
     add({"evaporation_rate_kg_ms", "vapour_mass_kg_m", "liquid_mass_kg_m", "latent_heat_J_m"});
+  // A fluid alone on a bottom wall held at a temperature: its flux over the output interval; over
+  // saturation, with phase change, gravity along −y and surface tension, film boiling's columns.
+  const bool held_bottom = !heater && fluid == "mps" && scene["fluid"]["bottom"]["bc"].value_or(std::string()) == "temperature";
+  if (held_bottom) add({"fluid_wall_heat_flux_W_m2"});
+  const double t_sat = scene["fluid"]["phase_change"]["saturation_temperature_K"].value_or(373.12429603877786);
+  if (held_bottom && vapour && scene["fluid"]["phase_change"]["enabled"].value_or(false) &&
+      scene["fluid"]["bottom"]["temperature_K"].value_or(0.0) > t_sat &&
+      scene["fluid"]["gravity_y_m_s2"].value_or(-9.80665) < 0.0 && scene["fluid"]["gravity_x_m_s2"].value_or(0.0) == 0.0 &&
+      scene["fluid"]["surface_tension_N_m"].value_or(0.0589) > 0.0)
+    add({"nusselt_number", "film_vapour_area_m2"});
   if (heater && fluid == "mps") {
     add({"fluid_wall_heat_flux_W_m2", "interface_energy_mismatch_J_m", "coupling_iterations",
          "system_energy_balance_rel", "wall_superheat_K", "thermal_layer_thickness_m", "onset_superheat_hsu_K",

@@ -65,6 +65,7 @@ boilcht_fluid_test(test_rising_bubble verification)
 # the hydrostatic layer on a spacing graded 1:4 from the bottom wall).
 boilcht_fluid_test(test_mafl_advection verification)
 boilcht_fluid_test(test_spacing_field unit)
+boilcht_fluid_test(test_film_block unit)
 boilcht_fluid_test(test_mafl_solver unit)
 boilcht_fluid_test(test_point_population unit)
 boilcht_fluid_test(test_cavity_re100 verification)

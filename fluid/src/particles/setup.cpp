@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -41,6 +42,25 @@ GradedSpacing graded_spec(const FluidConfig& c) {
   return {c.spacing_m, c.spacing_field.spacing_max_m, c.spacing_field.growth_ratio};
 }
 }  // namespace
+
+double film_surface_y(const FluidBlock& film, const Rect& domain, double x) {
+  const double phase = std::numbers::pi * (x - domain.x_min) / (domain.x_max - domain.x_min);
+  return domain.y_min + film.film_height_m + film.film_amplitude_m * (std::cos(2.0 * phase) + std::sin(phase));
+}
+
+double film_area_m2(const FluidBlock& film, const Rect& domain) {
+  return (domain.x_max - domain.x_min) * (film.film_height_m + 2.0 * film.film_amplitude_m / std::numbers::pi);
+}
+
+bool block_contains(const FluidBlock& b, const Rect& domain, double x, double y) {
+  switch (b.shape) {
+    case FluidBlock::Shape::circle: return std::hypot(x - b.centre_x_m, y - b.centre_y_m) < b.radius_m;
+    case FluidBlock::Shape::film:
+      return x > domain.x_min && x < domain.x_max && y > domain.y_min && y < film_surface_y(b, domain, x);
+    case FluidBlock::Shape::rectangle: break;
+  }
+  return x > b.region.x_min && x < b.region.x_max && y > b.region.y_min && y < b.region.y_max;
+}
 
 void validate(const FluidConfig& c) {
   const Rect& d = c.domain;
@@ -98,7 +118,13 @@ void validate(const FluidConfig& c) {
   }
   require(!c.blocks.empty(), "at least one fluid block is required");
   for (const auto& b : c.blocks) {
-    if (b.shape == FluidBlock::Shape::circle) {
+    if (b.shape == FluidBlock::Shape::film) {
+      // y_s spans [y_c, y_c + 9/8 ε] for ε ≥ 0 and [y_c + 9/8 ε, y_c] for ε < 0.
+      const double low = b.film_height_m + std::min(0.0, 1.125 * b.film_amplitude_m);
+      const double high = b.film_height_m + std::max(0.0, 1.125 * b.film_amplitude_m);
+      require(std::isfinite(low) && std::isfinite(high) && low > 0.0 && d.y_min + high < d.y_max,
+              "a film block's surface must lie inside the domain, above its bottom");
+    } else if (b.shape == FluidBlock::Shape::circle) {
       require(positive_finite(b.radius_m) && std::isfinite(b.centre_x_m) && std::isfinite(b.centre_y_m),
               "circular fluid blocks need a finite centre and a radius > 0");
       // The domain's edges may cut the disc (a bubble resting on a wall is a disc segment); the
@@ -155,12 +181,8 @@ std::size_t add_particle(ParticleSet& ps, const FluidConfig& c, double x, double
 
 // The first block that claims the site (x, y), or nullptr.
 const FluidBlock* block_at(const FluidConfig& c, double x, double y) {
-  for (const auto& b : c.blocks) {
-    const bool inside = b.shape == FluidBlock::Shape::circle
-                            ? std::hypot(x - b.centre_x_m, y - b.centre_y_m) < b.radius_m
-                            : x > b.region.x_min && x < b.region.x_max && y > b.region.y_min && y < b.region.y_max;
-    if (inside) return &b;
-  }
+  for (const auto& b : c.blocks)
+    if (block_contains(b, c.domain, x, y)) return &b;
   return nullptr;
 }
 

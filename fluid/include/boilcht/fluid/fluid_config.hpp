@@ -41,10 +41,20 @@ struct FluidBlock {
   Rect region;
   double temperature_K = 293.15;
   double velocity_x_m_s = 0.0, velocity_y_m_s = 0.0;
-  enum class Shape { rectangle, circle } shape = Shape::rectangle;
+  enum class Shape { rectangle, circle, film } shape = Shape::rectangle;
   double centre_x_m = 0.0, centre_y_m = 0.0, radius_m = 0.0;  // Shape::circle
   Phase phase = Phase::liquid;
+  // Shape::film: the domain's width from its bottom up to the seed's eq. 15 (below), y_c and ε.
+  double film_height_m = 0.0, film_amplitude_m = 0.0;
 };
+
+// The seed's initial vapour film (eq. 15, its wave number n = 1): y_s(x) = y_c + ε[cos(2πx/L) +
+// sin(πx/L)], x from the domain's left edge, L its width; the bracket lies in [0, 9/8] over [0, L].
+double film_surface_y(const FluidBlock& film, const Rect& domain, double x);
+// Its area ∫₀ᴸ (y_s − y_min) dx = L (y_c + 2ε/π), m² (per metre of depth).
+double film_area_m2(const FluidBlock& film, const Rect& domain);
+// Does the block contain (x, y)? (Its edges excluded.)
+bool block_contains(const FluidBlock& b, const Rect& domain, double x, double y);
 
 // The fluid's configuration. Every key, its range and its measured effect is documented in
 // cases/README.md under the scene key given here in brackets; the comments say why in brief.
