@@ -367,9 +367,10 @@ class Run {
     if (first_dt_ == 0.0) first_dt_ = dt_max;
     if (dt_max < scene_.fluid_dt_floor_ratio * first_dt_) throw collapsed_step(t, dt_max);
     if (!(dt_max * options_.max_steps >= scene_.run.end_time_s)) {
-      throw StepCollapse(fmt::format("the fluid's stable time step fell to {:.3e} s at t = {:.9g} s: at that step "
-                                     "the run would take more than {:.3g} steps (--max-steps)",
-                                     dt_max, t, options_.max_steps));
+      throw StepCollapse(fmt::format("the fluid's stable time step fell to {:.3e} s at t = {:.9g} s ({} limit): at "
+                                     "that step the run would take more than {:.3g} steps (--max-steps); {}",
+                                     dt_max, t, fluid::name_of(stable.limit), options_.max_steps,
+                                     fastest_particle_text()));
     }
     const double remaining = t_out - t;
     const double windows = std::ceil(remaining / dt_max * (1.0 - 1e-12));
@@ -406,17 +407,19 @@ class Run {
   // What the scene is about, for the progress line: the wall in a coupled scene, the heater's
   // peak and flux without a fluid, the largest speed in a fluid alone.
   std::string physics_now() const {
-    if (film_) {
-      const double t = fluid_->time_s();
-      const double mean = t > 0.0 ? fluid_wall_heat_J_m_ / (domain_width() * t) : 0.0;
-      return fmt::format("q_wall mean {:.4g} W/m2 ({:.3f} of Berenson)  |u| max {:.3e} m/s", mean,
-                         mean / film_->berenson_W_m2, fastest_particle().second);
-    }
+    if (film_) return fmt::format("{}  |u| max {:.3e} m/s", film_mean_flux(), fastest_particle().second);
     if (scheme_) return fmt::format("wall superheat {:.3g} K  q_wall {:.3e} W/m2", onset().wall_superheat_K, window_flux());
     if (heater_)
       return fmt::format("heater T max {:.1f} K  q_wall {:.3e} W/m2", heater_->max_temperature(),
                          heater_->wall_heat_flux_W_m2());
     return fmt::format("|u| max {:.3e} m/s", fastest_particle().second);
+  }
+
+  // Film boiling: the wall's mean flux since t = 0 against Berenson's.
+  std::string film_mean_flux() const {
+    const double t = fluid_->time_s();
+    const double mean = t > 0.0 ? fluid_wall_heat_J_m_ / (domain_width() * t) : 0.0;
+    return fmt::format("q_wall mean {:.4g} W/m2 ({:.3f} of Berenson)", mean, mean / film_->berenson_W_m2);
   }
 
   double domain_width() const { return fluid_config_.domain.x_max - fluid_config_.domain.x_min; }
@@ -444,7 +447,7 @@ class Run {
     if (!heater_) results = fmt::format("fluid particles {}, |u| max {:.3e} m/s", fluid_->fluid_particle_count(),
                                         fastest_particle().second);
     if (laplace_jump_) results += ", " + summary_.values_text();
-    if (film_) results += ", " + physics_now();
+    if (film_) results += ", " + film_mean_flux();
     // Steps: the fluid's (coupling windows with a heater), or CVODE's for a heater without one.
     const std::string steps = fluid_ ? fmt::format("{} steps", windows_)
                                      : fmt::format("{} CVODE steps", heater_->statistics().steps);
@@ -455,15 +458,18 @@ class Run {
   // The fluid's stable step fell below the floor: name the fastest particle, whose CFL limit is
   // what shrinks (the capillary, gravity and diffusion limits do not change during a run).
   RunFailure collapsed_step(double t, double dt_max) const {
+    return RunFailure(fmt::format("fluid: the time step collapsed to {:.3e} s at t = {:.9g} s, below "
+                                  "fluid.time_step.min_ratio = {:g} of the first step {:.3e} s; {}",
+                                  dt_max, t, scene_.fluid_dt_floor_ratio, first_dt_, fastest_particle_text()));
+  }
+
+  std::string fastest_particle_text() const {
     const fluid::ParticleSet& p = fluid_->particles();
     const auto [fastest, umax] = fastest_particle();
-    return RunFailure(fmt::format(
-        "fluid: the time step collapsed to {:.3e} s at t = {:.9g} s, below fluid.time_step.min_ratio = {:g} of the "
-        "first step {:.3e} s; the fastest fluid particle ({}, {}, at x = {:.6g} m, y = {:.6g} m) moves at {:.3e} m/s, "
-        "a CFL limit courant x spacing / |u| = {:.3e} s",
-        dt_max, t, scene_.fluid_dt_floor_ratio, first_dt_, fastest,
-        p.phase[fastest] == fluid::Phase::vapour ? "vapour" : "liquid", p.x[fastest], p.y[fastest], umax,
-        scene_.fluid->time_step.courant * p.spacing[fastest] / std::max(umax, 1e-300)));
+    return fmt::format("the fastest fluid particle ({}, {}, at x = {:.6g} m, y = {:.6g} m) moves at {:.3e} m/s, a CFL "
+                       "limit courant x spacing / |u| = {:.3e} s",
+                       fastest, p.phase[fastest] == fluid::Phase::vapour ? "vapour" : "liquid", p.x[fastest],
+                       p.y[fastest], umax, scene_.fluid->time_step.courant * p.spacing[fastest] / std::max(umax, 1e-300));
   }
 
   // A heater alone: the melting time found inside the advance that passed it.
