@@ -34,7 +34,7 @@ std::map<std::string, std::pair<std::string, std::string>> measured_wall_s() {
   std::map<std::string, std::pair<std::string, std::string>> out;
   std::stringstream in(read_text(std::string(CLI_TEST_DIR) + "/measured_cost.csv"));
   std::string line;
-  const std::regex row("^([a-z0-9_]+),[a-z]+,[0-9]+,[0-9]+,([0-9.]+),([0-9.]*),.*$");
+  const std::regex row("^([A-Za-z0-9_]+),[a-z]+,[0-9]+,[0-9]+,([0-9.]+),([0-9.]*),.*$");
   std::smatch m;
   while (std::getline(in, line)) {
     if (!std::regex_match(line, m, row)) continue;
@@ -46,7 +46,7 @@ std::map<std::string, std::pair<std::string, std::string>> measured_wall_s() {
 
 TEST(Readme, SceneTableIsCompleteAndItsWallTimesAreMeasured) {
   const std::string readme = read_text(README_PATH);
-  const std::regex row("\\| `cases/([a-z0-9_]+)\\.toml` \\|[^|]*\\|[^|]*\\| ([0-9.]+ s) \\| ([0-9.]+ s|not run) \\|");
+  const std::regex row("\\| `cases/([A-Za-z0-9_]+)\\.toml` \\|[^|]*\\|[^|]*\\| ([0-9.]+ s) \\| ([0-9.]+ s|not run) \\|");
   std::set<std::string> listed;
   const auto wall = measured_wall_s();
   for (auto it = std::sregex_iterator(readme.begin(), readme.end(), row); it != std::sregex_iterator(); ++it) {
