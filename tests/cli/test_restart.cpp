@@ -101,7 +101,8 @@ TEST(Restart, KilledAnyTimeAndRestartedEqualsTheUninterruptedRun) {
 
 // The dam break (AMG hierarchy kept over 8 solves), the same in ALE motion (points inserted and
 // merged), a static steam bubble (two phases, surface tension), and the conjugate contact
-// (heater + fluid through the exchanger, explicit and implicit coupling, summary.json).
+// (heater + fluid through the exchanger, explicit and implicit coupling, summary.json), and film
+// boiling (phase change, vapour properties that follow T, summary.json from the rows).
 struct FluidScene {
   std::string label, name, end_time_s, output_interval_s, checkpoint_interval_s;  // 51 frames, 12 checkpoints
   std::vector<std::string> more = {};
@@ -138,7 +139,8 @@ INSTANTIATE_TEST_SUITE_P(Restart, FluidRestart,
                                            FluidScene{"static_bubble", "static_bubble", "0.006", "1.2e-4", "4.8e-4"},
                                            FluidScene{"conjugate_explicit", "conjugate_contact", "0.01", "2e-4", "8e-4"},
                                            FluidScene{"conjugate_implicit", "conjugate_contact", "0.01", "2e-4", "8e-4",
-                                                      {"--set", "coupling.scheme=serial-implicit"}}),
+                                                      {"--set", "coupling.scheme=serial-implicit"}},
+                                           FluidScene{"film_boiling", "film_boiling_300K", "1e-3", "2e-5", "8e-5"}),
                          [](const ::testing::TestParamInfo<FluidScene>& p) { return p.param.label; });
 
 TEST(Restart, ARunMayBeContinuedPastItsEndTime) {
