@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "cli_harness.hpp"
@@ -131,8 +132,9 @@ TEST(HeaterColumnsOfAFluidAlone, DescribeItsHeatedBottomWall) {
   const double k = 0.6097396362519268, alpha = k / (996.516958272649 * 4181.038206710754), dT = 10.0, width = 5e-5;
   const auto time = csv.column("time_s"), out = csv.column("energy_out_J_m"), flux = csv.column("wall_heat_flux_W_m2");
   const auto gained = csv.column("fluid_energy_J_m");
+  const auto interval_flux = csv.column("fluid_wall_heat_flux_W_m2");
   ASSERT_EQ(time.size(), 5u);
-  double previous_error = 1.0;
+  double previous_error = 1.0, previous_interval_error = 1.0;
   for (std::size_t i = 0; i < time.size(); ++i) {
     EXPECT_EQ(csv.column("wall_T_mean_K")[i], 310.0);
     EXPECT_EQ(csv.column("wall_T_max_K")[i], 310.0);
@@ -158,6 +160,17 @@ TEST(HeaterColumnsOfAFluidAlone, DescribeItsHeatedBottomWall) {
     EXPECT_LT(error, previous_error) << "t = " << time[i];
     previous_error = error;
     EXPECT_NEAR(flux[i] / exact_flux, 1.0, time[i] >= 1e-3 ? 0.02 : 0.04) << "t = " << time[i];
+    // fluid_wall_heat_flux_W_m2: the same wall's mean over the output interval, against the exact
+    // heat that entered in it, 2 k ΔT (√t_i − √t_{i−1})/√(πα) per area. Measured −3.1 / +2.2 / +1.3 /
+    // +0.89 % over the intervals ending at 0.5 … 2 ms, falling as the layer spans more spacings.
+    const double exact_mean = 2.0 * k * dT * (std::sqrt(time[i]) - std::sqrt(time[i - 1])) /
+                              (std::sqrt(std::numbers::pi * alpha) * (time[i] - time[i - 1]));
+    const double interval_error = std::abs(interval_flux[i] / exact_mean - 1.0);
+    EXPECT_LT(interval_error, time[i - 1] >= 1e-3 ? 0.02 : 0.04) << "t = " << time[i];
+    EXPECT_LT(interval_error, previous_interval_error) << "t = " << time[i];
+    previous_interval_error = interval_error;
+    std::printf("[interval flux] t = %.4g s: %.6g W/m2, exact %.6g (%+.3f %%)\n", time[i], interval_flux[i], exact_mean,
+                100.0 * (interval_flux[i] / exact_mean - 1.0));
   }
 }
 
