@@ -85,7 +85,22 @@ constexpr double bytes_warning = 10e9;
 double fluid_diffusion_dt(const fluid::FluidConfig& f) {
   // Explicit diffusion limit of method.md §7 with the seed kernel's lattice λ = 2.38 Δr² (r_e = 3.1 Δr).
   const double alpha = f.liquid.conductivity_W_mK / (f.liquid.density_kg_m3 * f.liquid.specific_heat_J_kgK);
-  const double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
+  double nu = f.liquid.viscosity_Pa_s / f.liquid.density_kg_m3;
+  // Vapour whose properties follow T heats up to the hottest wall or block, where its μ/ρ is
+  // largest: the film-boiling scenes' vapour starts at the film temperature, and the step the
+  // run takes halves once the steam next to the wall is at the wall's (the solver's viscous limit
+  // across the interface, harmonic μ over the lighter ρ; fluid/src/time_step_limits.cpp).
+  const bool vapour = std::any_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.phase == fluid::Phase::vapour; });
+  if (vapour && f.vapour_properties == fluid::VapourProperties::iapws) {
+    double hottest = 0.0;
+    for (const auto& b : f.blocks) hottest = std::max(hottest, b.temperature_K);
+    for (const fluid::WallSide* w : {&f.bottom, &f.top, &f.left, &f.right})
+      if (w->present && w->thermal == fluid::WallThermal::temperature) hottest = std::max(hottest, w->temperature_K);
+    const fluid::water::TableRange range = fluid::water::vapour_table_range();
+    const fluid::PhaseProperties v = fluid::water::vapour_at(std::clamp(hottest, range.min_K, range.max_K));
+    const double mu = 2.0 * f.liquid.viscosity_Pa_s * v.viscosity_Pa_s / (f.liquid.viscosity_Pa_s + v.viscosity_Pa_s);
+    nu = std::max(nu, mu / v.density_kg_m3);
+  }
   return std::min(f.time_step.max_s, f.time_step.diffusion_factor * 2.38 * f.spacing_m * f.spacing_m / (4.0 * std::max(alpha, nu)));
 }
 
@@ -125,8 +140,12 @@ std::string cost_estimate(const Scene& scene, const ModuleFacts& facts) {
     // The run's step: the solver's first stable step (capillary, gravity, diffusion, max_s) and
     // the CFL limit of the speed the scene implies.
     double dt = facts.fluid_first_dt_s;
-    const double u = implied_speed(f);
     std::string limit = "the solver's first step (capillary, gravity, diffusion or time_step.max_s)";
+    if (fluid_diffusion_dt(f) < dt) {
+      dt = fluid_diffusion_dt(f);
+      limit = "the viscous limit of the vapour at the hottest wall or block";
+    }
+    const double u = implied_speed(f);
     if (u > 0.0) {
       const double cfl = (f.motion == fluid::Motion::lagrangian ? f.time_step.courant : std::min(f.time_step.courant, f.ale.max_courant)) *
                          f.spacing_m / u;
