@@ -8,7 +8,8 @@ add_library(boilcht_coupling
   src/coupling_scheme.cpp
   src/boiling_onset.cpp
   src/wall_water_properties.cpp
-  src/boiling_curve.cpp)
+  src/boiling_curve.cpp
+  src/nucleation_sites.cpp)
 add_library(boilcht::coupling ALIAS boilcht_coupling)
 target_include_directories(boilcht_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -27,6 +27,8 @@ add_library(boilcht_fluid
   src/ale/point_population.cpp
   src/phase_change/interface_geometry.cpp
   src/phase_change/evaporation.cpp
+  src/nucleation/vapour_cap.cpp
+  src/nucleation/wall_bubbles.cpp
   src/config_limits.cpp
   src/fluid_solver.cpp
   src/ale_phases.cpp

@@ -8,6 +8,7 @@ add_library(boilcht_app STATIC
   scene_reader.cpp
   scene.cpp
   scene_fluid.cpp
+  scene_nucleation.cpp
   scene_boiling_curve.cpp
   power_table_csv.cpp
   cost_estimate.cpp
@@ -15,6 +16,7 @@ add_library(boilcht_app STATIC
   stop_signal.cpp
   simulation.cpp
   boiling_curve_run.cpp
+  nucleation_run.cpp
   first_crossing_time.cpp
   laplace_jump.cpp
   bottom_wall_columns.cpp

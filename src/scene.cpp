@@ -229,6 +229,7 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
                              bottom_coupled);
     scene.fluid_dt_floor_ratio =
         fluid.table("time_step").real("min_ratio", scene.fluid_dt_floor_ratio, Range{0.0, 1.0, true, true});
+    scene.nucleation = read_nucleation(fluid.table("nucleation"), *scene.fluid);
     if (scene.heater) {
       check_heater_meets_fluid(*scene.heater, *scene.fluid, root, fluid);
       scene.coupling = read_coupling(root.table("coupling"));

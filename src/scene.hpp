@@ -3,6 +3,7 @@
 
 #include <boilcht/coupling/boiling_curve.hpp>
 #include <boilcht/coupling/coupling_scheme.hpp>
+#include <boilcht/coupling/nucleation_sites.hpp>
 #include <boilcht/fluid/fluid.hpp>
 #include <boilcht/heater/heater.hpp>
 
@@ -42,6 +43,7 @@ struct Scene {
   std::optional<fluid::FluidConfig> fluid;
   CouplingConfig coupling;          // used when both a heater and a fluid are present
   std::optional<coupling::BoilingCurveConfig> boiling_curve;  // physics.fluid = "boiling_curve"
+  std::optional<coupling::NucleationConfig> nucleation;       // [fluid.nucleation] enabled
   // heater.melting_temperature_K: the run stops (exit 3) when any heater cell reaches it.
   double heater_melting_K = std::numeric_limits<double>::infinity();
   // [[heater.layers]] melting_temperature_K, per layer (NaN: not given): a warning, not a stop,
@@ -61,6 +63,8 @@ class SceneTable;
 // coupled fluid's default width). bottom_coupled: the fluid's bottom wall is the heater's wetted face.
 fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_width_m, bool& bottom_coupled);
 CouplingConfig read_coupling(const SceneTable& t);
+// [fluid.nucleation] (scene_nucleation.cpp): nullopt unless enabled.
+std::optional<coupling::NucleationConfig> read_nucleation(const SceneTable& t, const fluid::FluidConfig& f);
 // [boiling_curve] (scene_boiling_curve.cpp), for the heater it stands on.
 coupling::BoilingCurveConfig read_boiling_curve(const SceneTable& t, const heater::HeaterConfig& heater);
 

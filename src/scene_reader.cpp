@@ -327,6 +327,21 @@ std::optional<double> SceneTable::optional_real(const std::string& key, Range ra
   return v;
 }
 
+std::optional<std::vector<double>> SceneTable::optional_reals(const std::string& key, Range range) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  const toml::array* a = n->as_array();
+  if (!a || a->empty()) reader_->fail(key_path(key), n, fmt::format("must be a non-empty array of numbers (got {})", describe(*n)));
+  std::vector<double> v;
+  toml::array resolved;
+  for (const toml::node& e : *a) {
+    v.push_back(checked_real(key, e, range));
+    resolved.push_back(v.back());
+  }
+  resolved_->insert_or_assign(key, std::move(resolved));
+  return v;
+}
+
 long SceneTable::integer(const std::string& key, Range range) const {
   const toml::node* n = node(key);
   if (!n) fail_missing(key);

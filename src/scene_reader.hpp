@@ -67,6 +67,8 @@ class SceneTable {
   // Optional with no default value: absent stays absent in the resolved scene too, so that the
   // resolved scene loads again (a default outside the key's range cannot be written back).
   std::optional<double> optional_real(const std::string& key, Range range) const;
+  // Optional array of numbers, each in range (absent stays absent, as optional_real).
+  std::optional<std::vector<double>> optional_reals(const std::string& key, Range range) const;
   long integer(const std::string& key, Range range) const;
   long integer(const std::string& key, long fallback, Range range) const;
   bool boolean(const std::string& key, bool fallback) const;

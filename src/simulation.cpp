@@ -27,6 +27,7 @@
 #include "face_average.hpp"
 #include "first_crossing_time.hpp"
 #include "laplace_jump.hpp"
+#include "nucleation_run.hpp"
 #include "output/atomic_file.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/fluid_frame.hpp"
@@ -155,6 +156,10 @@ class Run {
         has_phase_change_ = config.phase_change.enabled;
         vapour_follows_T_ = config.vapour_properties == fluid::VapourProperties::iapws;
         row_vapour_mass_kg_m_ = fluid_->vapour_mass_kg_m();
+        if (scene.nucleation) {
+          nucleation_.emplace(*scene.nucleation, config, *fluid_, bulk_temperature_K_, heater_.has_value());
+          has_vapour_ = true;  // the seed bubbles' vapour columns from the first row
+        }
       }
       if (options.restart) resume_from_checkpoint();
     } catch (const heater::ConfigError& e) {
@@ -230,8 +235,14 @@ class Run {
       const std::vector<std::string> more = BoilingCurveRun::columns();
       names.insert(names.end(), more.begin(), more.end());
     }
+    if (nucleation_) {
+      const std::vector<std::string> more = nucleation_->columns();
+      names.insert(names.end(), more.begin(), more.end());
+    }
     output::Timeseries series(options_.out_dir / "timeseries.csv", names,
-                              wall_model_ ? BoilingCurveRun::text_columns() : std::vector<std::string>{});
+                              wall_model_   ? BoilingCurveRun::text_columns()
+                              : nucleation_ ? NucleationRun::text_columns()
+                                            : std::vector<std::string>{});
     output::PvdCollection heater_pvd(options_.out_dir / "heater.pvd");
     output::PvdCollection fluid_pvd(options_.out_dir / "fluid.pvd");
     Progress progress(scene_.run.end_time_s, options_.quiet);
@@ -355,6 +366,7 @@ class Run {
       fluid_wall_heat_J_m_ += bottom_wall_heat_J_m(fluid_->particles(), fluid_->wall_heat_J_m());
     }
     fluid_heat_in_J_m_ += fluid_->total_wall_heat_J_m();
+    if (nucleation_) nucleation_->after_step(t_end, last_dt_, *fluid_);
     inserted_ += fluid_->last_step().particles_inserted;
     merged_ += fluid_->last_step().particles_merged;
     fluid_cost_.add(fluid_->last_step(), fluid_->particles().size());
@@ -452,9 +464,10 @@ class Run {
     const heater::EnergyLedger e = heater_->energy();
     const double fluid_stored = fluid_->thermal_energy_J_m() - fluid_energy0_;
     const double other_walls = fluid_heat_in_J_m_ - fluid_wall_heat_J_m_;
-    const double residual = e.generated_J_m + other_walls - e.out_bottom_J_m - e.stored_J_m - fluid_stored;
+    const double nucleation = fluid_->nucleation().enthalpy_J_m;  // the seed bubbles' source
+    const double residual = e.generated_J_m + other_walls + nucleation - e.out_bottom_J_m - e.stored_J_m - fluid_stored;
     const double scale = std::max({e.generated_J_m, std::abs(other_walls), std::abs(e.out_bottom_J_m),
-                                   std::abs(e.stored_J_m), std::abs(fluid_stored), 1e-300});
+                                   std::abs(e.stored_J_m), std::abs(fluid_stored), std::abs(nucleation), 1e-300});
     return std::abs(residual) / scale;
   }
 
@@ -498,8 +511,10 @@ class Run {
       // With phase change the heat that crosses the interface is a scale of its own: a layer fed
       // from superheated liquid over a wall at T_sat takes in no wall heat at all.
       const double latent = has_phase_change_ ? std::abs(fluid_->latent_heat_J_m()) : 0.0;
-      const double balance = std::abs(stored - fluid_heat_in_J_m_) /
-                             std::max({std::abs(fluid_heat_in_J_m_), std::abs(stored), latent, 1e-300});
+      const double nucleation = fluid_->nucleation().enthalpy_J_m;  // the seed bubbles' source
+      const double balance = std::abs(stored - fluid_heat_in_J_m_ - nucleation) /
+                             std::max({std::abs(fluid_heat_in_J_m_), std::abs(stored), latent, std::abs(nucleation),
+                                       1e-300});
       row.insert(row.end(), {static_cast<double>(fluid_->fluid_particle_count()), frame > 0 ? last_dt_ : 0.0,
                              static_cast<double>(fluid_->last_step().pressure_iterations),
                              fluid_->kinetic_energy_J_m(), stored, frame > 0 ? balance : 0.0,
@@ -530,6 +545,15 @@ class Run {
       const std::vector<double> more = wall_model_->row();
       row.insert(row.end(), more.begin(), more.end());
     }
+    if (nucleation_) {
+      const double width = fluid_config_.domain.x_max - fluid_config_.domain.x_min;
+      const double flux = heater_ ? window_flux()
+                          : frame > 0 && last_dt_ > 0.0
+                              ? bottom_wall_heat_J_m(fluid_->particles(), fluid_->wall_heat_J_m()) / (width * last_dt_)
+                              : 0.0;
+      const std::vector<double> more = nucleation_->row(*fluid_, frame > 0 ? flux : 0.0);
+      row.insert(row.end(), more.begin(), more.end());
+    }
     // Frames first, then their row: after any kill the rows never outnumber the frames.
     if (heater_) {
       const std::string name = heater_frame_name(frame);
@@ -542,7 +566,9 @@ class Run {
                                 {fluid_->displacement_x_m(), fluid_->displacement_y_m(), fluid_->courant()});
       fluid_pvd.add_frame(t, name);
     }
-    series.append(row, wall_model_ ? wall_model_->text_row() : std::vector<std::string>{});
+    series.append(row, wall_model_   ? wall_model_->text_row()
+                       : nucleation_ ? nucleation_->text_row()
+                                     : std::vector<std::string>{});
     warn(heater_ ? sanity_.heater(t, *heater_) : std::vector<std::string>{});
     warn(fluid_ ? sanity_.fluid(t, fluid_->particles(), has_phase_change_, vapour_follows_T_) : std::vector<std::string>{});
   }
@@ -592,11 +618,16 @@ class Run {
                              last_dt_};
     const std::vector<double> s = summary_.state();
     v.insert(v.end(), s.begin(), s.end());
+    if (nucleation_) {
+      const std::vector<double> n = nucleation_->state();
+      v.insert(v.end(), n.begin(), n.end());
+    }
     return v;
   }
 
   void restore_run_totals(const std::vector<double>& v) {
-    if (v.size() != 16) throw std::invalid_argument("corrupt (run totals)");
+    const std::size_t own = 16, nucleation = nucleation_ ? nucleation_->state_size() : 0;
+    if (v.size() != own + nucleation) throw std::invalid_argument("corrupt (run totals)");
     fluid_heat_in_J_m_ = v[0];
     fluid_wall_heat_J_m_ = v[1];
     heater_wall_heat_J_m_ = v[2];
@@ -608,7 +639,8 @@ class Run {
     last_window_.fluid_heat_J_m = v[8];
     last_window_.heater_heat_J_m = v[9];
     last_dt_ = v[10];
-    summary_.restore({v.begin() + 11, v.end()});
+    summary_.restore({v.begin() + 11, v.begin() + own});
+    if (nucleation_) nucleation_->restore({v.begin() + own, v.end()});
   }
 
   // Saves the heater and the fluid. `rebuild`: continue on new solvers restored from that
@@ -832,7 +864,11 @@ class Run {
       output::write_file_atomically(options_.out_dir / "summary.json", summary_.json_fluid());
       return;
     }
-    if (!scheme_ && !wall_model_) return;
+    if (nucleation_) nucleation_->summarise(summary_);
+    if (!scheme_ && !wall_model_) {
+      if (nucleation_) output::write_file_atomically(options_.out_dir / "summary.json", summary_.json_fluid());
+      return;
+    }
     const heater::EnergyLedger e = heater_->energy();
     summary_.set("energy_generated_J_m", e.generated_J_m);
     summary_.set("energy_stored_J_m", e.stored_J_m);
@@ -869,6 +905,7 @@ class Run {
   std::optional<fluid::FluidSolver> fluid_;
   SanityWarnings sanity_{scene_.layer_melting_K};
   std::optional<LaplaceJump> laplace_jump_;     // a resting vapour disc: its jump against σ/R
+  std::optional<NucleationRun> nucleation_;     // [fluid.nucleation]: sites, events, their outputs
   std::optional<coupling::WallExchanger> exchanger_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;
   const fluid::water::Saturation& saturation_ = fluid::water::kSaturation1atm;

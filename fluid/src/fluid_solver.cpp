@@ -349,7 +349,9 @@ double FluidSolver::liquid_mass_kg_m() const { return impl_->phase_mass(Phase::l
 
 double FluidSolver::latent_heat_J_m() const {
   if (!impl_->evaporation.enabled()) return 0.0;
-  return impl_->evaporation.latent_heat_J_kg() * (impl_->phase_mass(Phase::vapour) - impl_->initial_vapour_mass);
+  const Impl& m = *impl_;
+  return m.evaporation.latent_heat_J_kg() *
+         (m.phase_mass(Phase::vapour) - m.initial_vapour_mass - m.nucleation.vapour_inserted_kg_m);
 }
 
 double FluidSolver::enthalpy_J_m() const {
@@ -379,7 +381,7 @@ double FluidSolver::thermal_energy_J_m() const {
 }
 
 FluidCheckpoint FluidSolver::checkpoint() const {
-  return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats,
+  return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats, impl_->nucleation,
                          impl_->pressure_equation.linear_solver().kept_state()};
 }
 
@@ -398,6 +400,7 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   m.time = cp.time_s;
   m.wall_heat = cp.wall_heat_J_m;
   m.stats = cp.last_step;
+  m.nucleation = cp.nucleation;
   m.pressure_equation.linear_solver().adopt_state(cp.pressure_solver_state);
   if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
     m.size_work_arrays();

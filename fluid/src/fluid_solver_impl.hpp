@@ -97,6 +97,7 @@ struct FluidSolver::Impl {
   std::vector<double> volume_source;
   std::vector<std::uint8_t> volume_changed;
   double initial_vapour_mass = 0.0;  // kg/m: what has evaporated since t = 0 is the rest
+  NucleationLedger nucleation;       // seed bubbles placed (nucleation/vapour_cap.cpp)
 
   explicit Impl(const FluidConfig& c);
 

@@ -12,7 +12,7 @@
 
 namespace boilcht::output {
 
-constexpr std::uint32_t checkpoint_version = 2;
+constexpr std::uint32_t checkpoint_version = 3;
 
 struct RunCheckpoint {
   std::uint64_t scene_fingerprint = 0;  // FNV-1a of the resolved scene: a restart runs the same scene

@@ -1,4 +1,5 @@
-add_executable(test_coupling_unit test_interface_mapping.cpp test_boiling_onset.cpp test_boiling_curve.cpp)
+add_executable(test_coupling_unit test_interface_mapping.cpp test_boiling_onset.cpp test_boiling_curve.cpp
+               test_nucleation_sites.cpp)
 target_link_libraries(test_coupling_unit PRIVATE boilcht::coupling GTest::gtest_main)
 boilcht_warnings(test_coupling_unit)
 gtest_discover_tests(test_coupling_unit TEST_PREFIX "coupling." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)

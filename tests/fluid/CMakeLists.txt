@@ -12,6 +12,7 @@ boilcht_fluid_test(test_fluid_neighbours unit)
 boilcht_fluid_test(test_fluid_operators unit)
 boilcht_fluid_test(test_surface_tension unit)
 boilcht_fluid_test(test_fluid_solver unit)
+boilcht_fluid_test(test_wall_nucleation unit)
 boilcht_fluid_test(test_fluid_verification verification)
 target_compile_definitions(test_fluid_verification PRIVATE
   BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference")

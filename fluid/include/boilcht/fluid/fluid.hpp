@@ -18,6 +18,7 @@
 
 #include "boilcht/fluid/fluid_config.hpp"
 #include "boilcht/fluid/particles.hpp"
+#include "boilcht/fluid/wall_bubbles.hpp"
 
 namespace boilcht::fluid {
 
@@ -65,6 +66,17 @@ struct StepStats {
   double evaporated_kg_m = 0.0;
 };
 
+// Seed bubbles placed at nucleation sites (FluidSolver::place_vapour_cap), cumulative from t = 0.
+// A cap turns liquid into vapour at fixed area, so it is a source of its own in the balances:
+// fluid mass = initial + vapour_inserted − liquid_removed, and the enthalpy (enthalpy_J_m) gains
+// enthalpy_J_m = Σ [h_fg m_v − m_l c_p,l (T_l − T_sat)] over the particles turned.
+struct NucleationLedger {
+  double vapour_inserted_kg_m = 0.0;
+  double liquid_removed_kg_m = 0.0;
+  double enthalpy_J_m = 0.0;
+  double caps = 0.0;  // caps placed (a count, kept as a double for the checkpoint's plain copy)
+};
+
 // Everything FluidSolver::step() reads: the whole particle set (positions, velocities, the
 // pressure that warm-starts the solve and enters the compressibility term, temperatures, wall
 // temperatures, ...), the time, the wall heat accumulators and the last step's statistics.
@@ -75,6 +87,7 @@ struct FluidCheckpoint {
   double time_s = 0.0;
   std::vector<double> wall_heat_J_m;
   StepStats last_step;
+  NucleationLedger nucleation;
   // The pressure solver's kept state (an AMG hierarchy with amg_setup_interval > 1, shared, not
   // copied), so that restore() repeats the step bit for bit.
   std::shared_ptr<const void> pressure_solver_state;
@@ -153,8 +166,16 @@ class FluidSolver {
   // Phase change: h_fg times the vapour mass made since t = 0 (the latent heat taken up), J/m;
   // and the fluid's energy relative to saturated liquid, Σ m c_p (T − T_sat) + h_fg M_vapour,
   // which changes by the wall heat alone (0 without phase change: see thermal_energy_J_m).
+  // Seed bubbles (latent_heat_J_m counts evaporation only, not the vapour they inserted).
   double latent_heat_J_m() const;
   double enthalpy_J_m() const;
+
+  // Nucleation at the bottom wall (issue #24): the liquid particles whose centres lie in `cap`
+  // become vapour at T_sat, keeping their areas, velocities and pressures; the change is booked
+  // in nucleation(). Returns the particles turned (0: the cap held no liquid). Needs phase change
+  // (ConfigError otherwise): the seed must be able to grow and condense.
+  std::size_t place_vapour_cap(const WallCap& cap);
+  const NucleationLedger& nucleation() const;
 
  private:
   struct Impl;
