@@ -230,9 +230,10 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
 
   f.liquid = read_phase(t.table("liquid"), defaults.liquid);
   // The second phase's keys act only where a block of vapour exists (the solver's two-phase
-  // switch); in a single-phase scene they are unused, hence rejected.
+  // switch) or where nucleation sites will place it; in a single-phase scene they are unused, hence rejected.
   const bool two_phase =
-      std::any_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.phase == fluid::Phase::vapour; });
+      std::any_of(f.blocks.begin(), f.blocks.end(), [](const auto& b) { return b.phase == fluid::Phase::vapour; }) ||
+      t.table("nucleation").boolean("enabled", false);
   if (two_phase) {
     // Saturated steam at 1 atm unless given (IAPWS-95, shared/reference/sat_water_1atm.csv);
     // "iapws": k, c_p, μ and ρ at each particle's temperature from the steam table instead.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "boilcht/fluid/wall_bubbles.hpp"
@@ -126,19 +127,27 @@ TEST(WallNucleation, LedgerClosesTheBalances) {
   EXPECT_LT(std::abs(energy), 1e-10);  // measured 3e-14
 }
 
-// Subcooled liquid turned: the ledger books the latent heat in and the sensible heat out.
+// Subcooled liquid turned: the ledger books the latent heat in and the sensible heat out; the
+// first steps of the cap in 73 K subcooled water condense no vapour particle whole (the
+// phase-change limit has the new interface's estimated flux before it has a step of its own).
 TEST(WallNucleation, LedgerBooksTheSubcoolingOfTheLiquidRemoved) {
   FluidConfig c = pool(10.0);
   c.blocks.front().temperature_K = 300.15;
   FluidSolver f(c);
   const double e0 = f.enthalpy_J_m();
+  const double dt_liquid = f.max_dt();
   f.place_vapour_cap({0.5 * c.domain.x_max, kRadius, 45.0});
+  const StableStep first = f.stable_step();
+  std::printf("subcooled cap: stable step %.3e s (%s) against %.3e s before\n", first.dt_s,
+              std::string(name_of(first.limit)).c_str(), dt_liquid);
+  EXPECT_EQ(first.limit, TimeStepLimit::phase_change);
   const NucleationLedger& n = f.nucleation();
   const double t_sat = c.phase_change.saturation_temperature_K;
   const double expected = c.phase_change.latent_heat_J_kg * n.vapour_inserted_kg_m -
                           n.liquid_removed_kg_m * c.liquid.specific_heat_J_kgK * (300.15 - t_sat);
   EXPECT_NEAR(n.enthalpy_J_m, expected, 1e-12 * std::abs(expected));
   EXPECT_NEAR(f.enthalpy_J_m() - e0, n.enthalpy_J_m, 1e-10 * std::abs(e0));
+  for (int s = 0; s < 3; ++s) EXPECT_NO_THROW(f.step(f.max_dt()));
 }
 
 TEST(WallNucleation, RefusedWithoutPhaseChange) {
