@@ -364,6 +364,37 @@ INSTANTIATE_TEST_SUITE_P(
                              {"fluid.bottom.temperature_K", "beyond the steam table's 800 K"}}),
     [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
 
+// Nucleation sites ([fluid.nucleation]), on the rapid-transient scene (Δr = 5 µm, wall 0.3 mm).
+class BadNucleation : public ::testing::TestWithParam<BadSet> {};
+
+TEST_P(BadNucleation, ExitsTwoNamingTheKey) {
+  boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/rapid_transient_nucleate.toml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadNucleation,
+    ::testing::Values(BadSet{"under_ten_particles", "fluid.nucleation.initial_radius_m=4e-5",
+                             {"rapid_transient_nucleate.toml", "fluid.nucleation.initial_radius_m", "8 particle spacings", "at least 10"}},
+                      BadSet{"coarse_spacing", "fluid.spacing_m=6e-6",
+                             {"fluid.nucleation.initial_radius_m", "at least 10"}},
+                      BadSet{"unknown_criterion", "fluid.nucleation.criterion=\"rohsenow\"",
+                             {"fluid.nucleation.criterion", "unknown choice \"rohsenow\"", "\"davis_anderson\""}},
+                      BadSet{"superheat_missing", "fluid.nucleation.criterion=\"superheat\"",
+                             {"fluid.nucleation.superheat_K", "required key is missing"}},
+                      BadSet{"negative_time", "fluid.nucleation.criterion=\"time\"' --set 'fluid.nucleation.time_s=-1",
+                             {"fluid.nucleation.time_s", ">= 0"}},
+                      BadSet{"site_off_the_wall", "fluid.nucleation.sites_x_m=[5e-4]",
+                             {"fluid.nucleation.sites_x_m", "<= 0.0003"}},
+                      BadSet{"sites_not_numbers", "fluid.nucleation.sites_x_m=\"middle\"",
+                             {"fluid.nucleation.sites_x_m", "array of numbers"}},
+                      BadSet{"sites_and_spacing", "fluid.nucleation.site_spacing_m=1e-4",
+                             {"fluid.nucleation.site_spacing_m", "not both"}},
+                      BadSet{"flat_contact_angle", "fluid.nucleation.contact_angle_deg=180",
+                             {"fluid.nucleation.contact_angle_deg", "< 180"}},
+                      BadSet{"no_phase_change", "fluid.phase_change.enabled=false",
+                             {"fluid.nucleation.enabled", "[fluid.phase_change] enabled = true"}}),
+    [](const ::testing::TestParamInfo<BadSet>& p) { return p.param.name; });
+
 // A misspelt table is reported on its own line with the name it was meant to have (not as a
 // missing key of the table it should have been).
 TEST(BadInputFile, MisspeltTableIsNamedWithASuggestion) {
