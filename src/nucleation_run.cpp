@@ -66,7 +66,8 @@ std::vector<std::string> NucleationRun::columns() const {
   return c;
 }
 
-std::vector<double> NucleationRun::row(const fluid::FluidSolver& fluid, double wall_flux_W_m2) {
+std::vector<double> NucleationRun::row(const fluid::FluidSolver& fluid, double wall_flux_W_m2,
+                                       std::optional<WallTemperatures> face) {
   const fluid::ParticleSet& ps = fluid.particles();
   const double wall_y = fluid_config_.domain.y_min;
   const double period = fluid_config_.periodic_x ? fluid_config_.domain.x_max - fluid_config_.domain.x_min : 0.0;
@@ -79,7 +80,8 @@ std::vector<double> NucleationRun::row(const fluid::FluidSolver& fluid, double w
     hottest = std::max(hottest, ps.temperature[i]);
     ++count;
   }
-  const double mean_T = count ? sum / static_cast<double>(count) : never;
+  double mean_T = count ? sum / static_cast<double>(count) : never;
+  if (face) mean_T = face->mean_K, hottest = face->max_K;
   const double t_sat = saturation_.temperature_K;
   largest_superheat_K_ = std::max(largest_superheat_K_, hottest - t_sat);
 

@@ -7,6 +7,7 @@
 #include <boilcht/coupling/nucleation_sites.hpp>
 #include <boilcht/fluid/fluid.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,14 @@ class NucleationRun {
 
   std::vector<std::string> columns() const;
   static std::vector<std::string> text_columns() { return {"boiling_mode"}; }
-  // One row at t: wall_flux_W_m2 is the mean flux into the fluid over the last step.
-  std::vector<double> row(const fluid::FluidSolver& fluid, double wall_flux_W_m2);
+  // One row at t: wall_flux_W_m2 is the mean flux into the fluid over the last step; the wall's
+  // mean and largest temperature are the heater face's when given (coupled: the particles carry
+  // the face temperature of the window's start), else the bottom wall layer's.
+  struct WallTemperatures {
+    double mean_K, max_K;
+  };
+  std::vector<double> row(const fluid::FluidSolver& fluid, double wall_flux_W_m2,
+                          std::optional<WallTemperatures> face = std::nullopt);
   std::vector<std::string> text_row() const { return {coupling::boiling_mode_name(mode_)}; }
   void summarise(output::Summary& summary) const;
 

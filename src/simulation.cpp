@@ -551,7 +551,13 @@ class Run {
                           : frame > 0 && last_dt_ > 0.0
                               ? bottom_wall_heat_J_m(fluid_->particles(), fluid_->wall_heat_J_m()) / (width * last_dt_)
                               : 0.0;
-      const std::vector<double> more = nucleation_->row(*fluid_, frame > 0 ? flux : 0.0);
+      std::optional<NucleationRun::WallTemperatures> face;
+      if (heater_) {
+        const std::vector<double> wall = heater_->top_face_temperature();
+        face = NucleationRun::WallTemperatures{area_mean(wall, heater_->mesh().x_faces_m),
+                                               *std::max_element(wall.begin(), wall.end())};
+      }
+      const std::vector<double> more = nucleation_->row(*fluid_, frame > 0 ? flux : 0.0, face);
       row.insert(row.end(), more.begin(), more.end());
     }
     // Frames first, then their row: after any kill the rows never outnumber the frames.

@@ -131,6 +131,7 @@ TEST_P(GenerativeMutations, ExitZeroTwoOrThreeWithinTheTimeLimit) {
   ASSERT_GE(scenes.size(), 10u);
   const fs::path dir = scratch_dir(fmt::format("generative{}", shard));
   fs::copy_file(fs::path(CASES_DIR) / "heater_pulse.csv", dir / "heater_pulse.csv");
+  fs::copy_file(fs::path(CASES_DIR) / "rapid_transient_nucleate_power.csv", dir / "rapid_transient_nucleate_power.csv");
   std::map<int, int> statuses;
   for (int m = 0; m < mutations_per_shard; ++m) {
     const unsigned seed = static_cast<unsigned>(shard * mutations_per_shard + m);
