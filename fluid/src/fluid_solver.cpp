@@ -389,11 +389,14 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   Impl& m = *impl_;
   const std::size_t n = m.ps.size(), nc = cp.particles.size();
   const bool same_count = nc == n;
-  // "ale" inserts and merges fluid points behind the solid ones: any fluid count, same solids.
+  // "ale" and phase change (a grown vapour particle split, a condensed one merged; a seed bubble's
+  // run rebuilt at a checkpoint found it) insert and merge fluid points behind the solid ones:
+  // any fluid count, same solids.
   const auto solids = [](const ParticleSet& p) {
     return static_cast<std::size_t>(std::count_if(p.kind.begin(), p.kind.end(), [](Kind k) { return k != Kind::fluid; }));
   };
-  const bool same_solids = m.ale.motion() == Motion::ale && solids(cp.particles) == solids(m.ps);
+  const bool population_changes = m.ale.motion() == Motion::ale || m.evaporation.enabled();
+  const bool same_solids = population_changes && solids(cp.particles) == solids(m.ps);
   if (!(same_count || same_solids) || cp.wall_heat_J_m.size() != nc)
     throw ConfigError("fluid: restore() from a checkpoint of a different particle set");
   m.ps = cp.particles;
@@ -405,6 +408,8 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
     m.size_work_arrays();
     if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points
+  } else if (m.evaporation.enabled()) {  // the checkpoint's grown and split vapour particles: radii, work arrays
+    m.size_work_arrays();
   } else if (m.vapour_follows_T) {  // the checkpoint's vapour particles have their own expanded radii
     for (std::size_t i = 0; i < nc; ++i) m.update_search_radius(i);
   }

@@ -100,6 +100,8 @@ void write_checkpoint(const std::filesystem::path& file, const RunCheckpoint& c)
     put(out, c.fluid.time_s);
     put_vector(out, c.fluid.wall_heat_J_m);
     put(out, c.fluid.last_step);
+    static_assert(std::is_trivially_copyable_v<fluid::NucleationLedger>);
+    put(out, c.fluid.nucleation);
   }
   put_vector(out, c.run_totals);
   put(out, fnv1a(out));
@@ -146,6 +148,7 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& file, std::uint64_t s
       c.fluid.time_s = r.get<double>();
       r.get_vector(c.fluid.wall_heat_J_m);
       c.fluid.last_step = r.get<fluid::StepStats>();
+      c.fluid.nucleation = r.get<fluid::NucleationLedger>();
     }
     r.get_vector(c.run_totals);
   } catch (const std::invalid_argument& e) {
