@@ -141,6 +141,65 @@ INSTANTIATE_TEST_SUITE_P(Restart, FluidRestart,
                                                       {"--set", "coupling.scheme=serial-implicit"}}),
                          [](const ::testing::TestParamInfo<FluidScene>& p) { return p.param.label; });
 
+// A nucleating pool ([fluid.nucleation], issue #24): saturated water in a closed box over a wall
+// 10 K superheated, a seed bubble at the first step that grows by evaporation and splits vapour
+// particles. Killed and restarted, it repeats the uninterrupted run's rows (the nucleation ledger
+// and the sites' state included), frames and summary.json byte for byte.
+TEST(Restart, NucleatingPoolKilledAndRestartedEqualsTheUninterruptedRun) {
+  const fs::path dir = scratch_dir("restart_nucleating_pool");
+  const fs::path file = dir / "nucleating_pool.toml";
+  boilcht::testing::write_text(file, R"([run]
+end_time_s = 1.0e-4
+output_interval_s = 2.0e-6
+
+[physics]
+heater = false
+fluid = "mps"
+
+[fluid]
+spacing_m = 5.0e-6
+periodic_x = true
+gravity_y_m_s2 = -9.80665
+
+[fluid.domain]
+x_min_m = 0.0
+x_max_m = 3.0e-4
+y_min_m = 0.0
+y_max_m = 4.0e-4
+
+[fluid.bottom]
+bc = "temperature"
+temperature_K = 383.124
+
+[fluid.top]
+bc = "adiabatic"
+
+[[fluid.blocks]]              # no edges: the whole domain
+temperature_K = 373.124
+
+[fluid.liquid]
+density_kg_m3 = 958.3674966784074
+viscosity_Pa_s = 2.8165796231786026e-4
+conductivity_W_mK = 0.6772008002788759
+specific_heat_J_kgK = 4215.644106850009
+
+[fluid.phase_change]
+enabled = true
+
+[fluid.nucleation]
+enabled = true
+criterion = "superheat"
+superheat_K = 5.0
+sites_x_m = [1.5e-4]
+)");
+  const std::vector<std::string> scene = {file.string(), "--quiet", "--set", "run.checkpoint_interval_s=8e-6"};
+  const CommandResult whole = run_boilcht("run" + quoted(with(scene, {"--out", (dir / "whole").string()})));
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  EXPECT_GE(kill_and_restart(scene, dir / "killed", 2024, 300, 1500), 3) << "the runs ended before enough kills";
+  expect_same_outputs(dir / "whole", dir / "killed", "fluid", 51);
+  EXPECT_EQ(read_bytes(dir / "whole" / "summary.json"), read_bytes(dir / "killed" / "summary.json"));
+}
+
 TEST(Restart, ARunMayBeContinuedPastItsEndTime) {
   const fs::path dir = scratch_dir("restart_extend");
   ASSERT_EQ(run_boilcht("run" + quoted(with(ramp, {"--out", (dir / "whole").string()}))).status, 0);
