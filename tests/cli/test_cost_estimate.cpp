@@ -20,7 +20,7 @@ namespace {
 using boilcht::testing::run_boilcht;
 
 struct Measured {
-  std::string steps_of;  // "fluid" or "cvode"
+  std::string steps_of;  // "fluid" or "cvode" (or "stopped": not a full run)
   double steps = 0.0, frames = 0.0, wall_s = 0.0;
 };
 
@@ -61,6 +61,7 @@ TEST_P(CostEstimate, StepsWithinTwiceTheRun) {
   const auto table = measured();
   const auto it = table.find(GetParam());
   if (it == table.end()) GTEST_SKIP() << GetParam() << " has no measured full run in measured_cost.csv";
+  if (it->second.steps_of == "stopped") GTEST_SKIP() << GetParam() << "'s run stops before its end (exit 3): no full run";
   const auto r = run_boilcht(fmt::format("check '{}/{}.toml'", CASES_DIR, GetParam()));
   ASSERT_EQ(r.status, 0) << r.output;
   const double estimate = estimated(r.output, it->second.steps_of);
