@@ -105,6 +105,7 @@ std::vector<double> NucleationRun::row(const fluid::FluidSolver& fluid, double w
   const double alpha = l.conductivity_W_mK / (l.density_kg_m3 * l.specific_heat_J_kgK);
   w.peclet = std::isfinite(o.thermal_layer_m) ? fluid::largest_fluid_speed(ps) * o.thermal_layer_m / alpha : 0.0;
   mode_ = boiling_mode_of(w);
+  most_advanced_mode_ = std::max(most_advanced_mode_, mode_);
   if (std::isnan(onset_s_) && mode_ >= coupling::BoilingMode::nucleate) onset_s_ = fluid.time_s();
   if (std::isnan(film_s_) && mode_ == coupling::BoilingMode::film) film_s_ = fluid.time_s();
 
@@ -133,19 +134,21 @@ void NucleationRun::summarise(output::Summary& s) const {
   s.set("bubble_radius_largest_m", largest_radius_m_);
   s.set("wall_void_fraction_max", largest_void_fraction_);
   s.set("wall_superheat_max_K", largest_superheat_K_);
+  s.set_text("boiling_mode", coupling::boiling_mode_name(mode_));
+  s.set_text("boiling_mode_most_advanced", coupling::boiling_mode_name(most_advanced_mode_));
 }
 
 std::vector<double> NucleationRun::state() const {
   std::vector<double> v = {initial_mass_kg_m_, static_cast<double>(mode_), nucleations_, departures_, collapses_,
                            first_nucleation_s_, first_departure_s_, first_collapse_s_, last_departure_s_,
                            last_collapse_s_, onset_s_, film_s_, largest_radius_m_, largest_void_fraction_,
-                           largest_superheat_K_};
+                           largest_superheat_K_, static_cast<double>(most_advanced_mode_)};
   const std::vector<double> sites = sites_.state();
   v.insert(v.end(), sites.begin(), sites.end());
   return v;
 }
 
-std::size_t NucleationRun::state_size() const { return 15 + sites_.size(); }
+std::size_t NucleationRun::state_size() const { return 16 + sites_.size(); }
 
 void NucleationRun::restore(const std::vector<double>& v) {
   if (v.size() != state_size()) throw std::invalid_argument("corrupt (nucleation state)");
@@ -155,7 +158,8 @@ void NucleationRun::restore(const std::vector<double>& v) {
   first_nucleation_s_ = v[5], first_departure_s_ = v[6], first_collapse_s_ = v[7];
   last_departure_s_ = v[8], last_collapse_s_ = v[9], onset_s_ = v[10], film_s_ = v[11];
   largest_radius_m_ = v[12], largest_void_fraction_ = v[13], largest_superheat_K_ = v[14];
-  sites_.restore({v.begin() + 15, v.end()});
+  most_advanced_mode_ = static_cast<coupling::BoilingMode>(static_cast<int>(v[15]));
+  sites_.restore({v.begin() + 16, v.end()});
 }
 
 }  // namespace boilcht

@@ -61,6 +61,7 @@ class NucleationRun {
   bool heater_present_;
   double initial_mass_kg_m_;
   coupling::BoilingMode mode_ = coupling::BoilingMode::conduction;
+  coupling::BoilingMode most_advanced_mode_ = coupling::BoilingMode::conduction;  // over the rows
   // Counts and dates of the events since t = 0 (NaN: none yet), running maxima over the rows.
   double nucleations_ = 0.0, departures_ = 0.0, collapses_ = 0.0;
   double first_nucleation_s_, first_departure_s_, first_collapse_s_, last_departure_s_, last_collapse_s_;

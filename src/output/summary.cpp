@@ -49,6 +49,7 @@ std::string Summary::json() const {
   s += fmt::format("  \"onset_hsu_time_s\": {},\n", maybe(hsu_time_s_));
   s += fmt::format("  \"onset_davis_anderson_time_s\": {}", maybe(davis_anderson_time_s_));
   for (const auto& [k, v] : values_) s += fmt::format(",\n  \"{}\": {}", k, number(v));
+  for (const auto& [k, v] : texts_) s += fmt::format(",\n  \"{}\": \"{}\"", k, v);
   s += "\n}\n";
   return s;
 }
@@ -56,6 +57,7 @@ std::string Summary::json() const {
 std::string Summary::json_fluid() const {
   std::string s = "{";
   for (const auto& [k, v] : values_) s += fmt::format("{}\n  \"{}\": {}", s.size() > 1 ? "," : "", k, number(v));
+  for (const auto& [k, v] : texts_) s += fmt::format("{}\n  \"{}\": \"{}\"", s.size() > 1 ? "," : "", k, v);
   s += "\n}\n";
   return s;
 }

@@ -17,6 +17,8 @@ class Summary {
   void note_wall(double t_s, double wall_T_mean_K, double heater_T_max_K, double saturation_K, bool hsu_met,
                  bool davis_anderson_met);
   void set(const std::string& key, double value) { values_[key] = value; }
+  // A text entry (a regime's name), written as a JSON string after the numbers.
+  void set_text(const std::string& key, const std::string& value) { texts_[key] = value; }
   std::string json() const;
   // A fluid without a heater: only the values set (no heater or wall entries).
   std::string json_fluid() const;
@@ -30,6 +32,7 @@ class Summary {
 
  private:
   std::map<std::string, double> values_;
+  std::map<std::string, std::string> texts_;
   double heater_T_max_K_ = 0.0;
   double wall_T_max_K_ = 0.0;
   std::optional<double> saturation_time_s_, hsu_time_s_, davis_anderson_time_s_;
