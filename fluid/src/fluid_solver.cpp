@@ -349,7 +349,9 @@ double FluidSolver::liquid_mass_kg_m() const { return impl_->phase_mass(Phase::l
 
 double FluidSolver::latent_heat_J_m() const {
   if (!impl_->evaporation.enabled()) return 0.0;
-  return impl_->evaporation.latent_heat_J_kg() * (impl_->phase_mass(Phase::vapour) - impl_->initial_vapour_mass);
+  const Impl& m = *impl_;
+  return m.evaporation.latent_heat_J_kg() *
+         (m.phase_mass(Phase::vapour) - m.initial_vapour_mass - m.nucleation.vapour_inserted_kg_m);
 }
 
 double FluidSolver::enthalpy_J_m() const {
@@ -379,7 +381,7 @@ double FluidSolver::thermal_energy_J_m() const {
 }
 
 FluidCheckpoint FluidSolver::checkpoint() const {
-  return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats,
+  return FluidCheckpoint{impl_->ps, impl_->time, impl_->wall_heat, impl_->stats, impl_->nucleation,
                          impl_->pressure_equation.linear_solver().kept_state()};
 }
 
@@ -387,21 +389,27 @@ void FluidSolver::restore(const FluidCheckpoint& cp) {
   Impl& m = *impl_;
   const std::size_t n = m.ps.size(), nc = cp.particles.size();
   const bool same_count = nc == n;
-  // "ale" inserts and merges fluid points behind the solid ones: any fluid count, same solids.
+  // "ale" and phase change (a grown vapour particle split, a condensed one merged; a seed bubble's
+  // run rebuilt at a checkpoint found it) insert and merge fluid points behind the solid ones:
+  // any fluid count, same solids.
   const auto solids = [](const ParticleSet& p) {
     return static_cast<std::size_t>(std::count_if(p.kind.begin(), p.kind.end(), [](Kind k) { return k != Kind::fluid; }));
   };
-  const bool same_solids = m.ale.motion() == Motion::ale && solids(cp.particles) == solids(m.ps);
+  const bool population_changes = m.ale.motion() == Motion::ale || m.evaporation.enabled();
+  const bool same_solids = population_changes && solids(cp.particles) == solids(m.ps);
   if (!(same_count || same_solids) || cp.wall_heat_J_m.size() != nc)
     throw ConfigError("fluid: restore() from a checkpoint of a different particle set");
   m.ps = cp.particles;
   m.time = cp.time_s;
   m.wall_heat = cp.wall_heat_J_m;
   m.stats = cp.last_step;
+  m.nucleation = cp.nucleation;
   m.pressure_equation.linear_solver().adopt_state(cp.pressure_solver_state);
   if (m.ale.motion() == Motion::ale) {  // sizes may differ from the checkpoint's: radii, work arrays
     m.size_work_arrays();
     if (!same_count) m.ale.clear_diagnostics(nc);  // the last step's belong to other points
+  } else if (m.evaporation.enabled()) {  // the checkpoint's grown and split vapour particles: radii, work arrays
+    m.size_work_arrays();
   } else if (m.vapour_follows_T) {  // the checkpoint's vapour particles have their own expanded radii
     for (std::size_t i = 0; i < nc; ++i) m.update_search_radius(i);
   }

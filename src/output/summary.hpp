@@ -19,6 +19,8 @@ class Summary {
   void set(const std::string& key, double value) { values_[key] = value; }
   // A list of numbers (json: an array), written after the values.
   void set_list(const std::string& key, std::vector<double> values) { lists_[key] = std::move(values); }
+  // A text entry (a regime's name), written as a JSON string after the numbers.
+  void set_text(const std::string& key, const std::string& value) { texts_[key] = value; }
   std::string json() const;
   // A fluid without a heater: only the values set (no heater or wall entries).
   std::string json_fluid() const;
@@ -33,6 +35,7 @@ class Summary {
  private:
   std::map<std::string, double> values_;
   std::map<std::string, std::vector<double>> lists_;
+  std::map<std::string, std::string> texts_;
   double heater_T_max_K_ = 0.0;
   double wall_T_max_K_ = 0.0;
   std::optional<double> saturation_time_s_, hsu_time_s_, davis_anderson_time_s_;
