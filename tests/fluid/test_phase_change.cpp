@@ -15,6 +15,7 @@ namespace {
 
 struct StefanRun {
   double delta_change, delta_error, flux_error, mass_drift, energy_error;
+  double liquid_velocity_ratio;  // mean liquid v at the end over (1 − ρ_v/ρ_l) dδ/dt
   int steps;
   std::size_t vapour_particles_added;  // by splits, less those merged
 };
@@ -62,10 +63,19 @@ StefanRun run_stefan(double superheat, double spacing, int vapour_rows, double g
   r.mass_drift = (f.fluid_mass_kg_m() - m0) / m0;
   r.energy_error = (f.enthalpy_J_m() - e0 - wall) / wall;
   r.steps = steps;
+  const ParticleSet& p = f.particles();
+  double v_sum = 0.0, liquid = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid && p.phase[i] == Phase::liquid) {
+      v_sum += p.v[i];
+      liquid += 1.0;
+    }
+  const double epsilon = 1.0 - c.vapour.density_kg_m3 / c.liquid.density_kg_m3;
+  r.liquid_velocity_ratio = v_sum / liquid / (epsilon * exact / (2.0 * t_end));  // dδ/dt = δ/(2t)
   r.vapour_particles_added = vapour_particles() - vapour0;
   std::printf("Stefan dT = %g K, dr = %.3g m, delta %.4e m (exact %.4e, %+.3f %%), wall flux %+.3f %%, "
-              "mass %.2e, energy %.2e of the wall heat, %d steps, vapour particles made %zu\n",
-              superheat, spacing, delta, exact, 100 * r.delta_error, 100 * r.flux_error, r.mass_drift,
+              "liquid velocity %.3f of (1 - rho_v/rho_l) d(delta)/dt, mass %.2e, energy %.2e of the wall heat, %d steps, vapour particles made %zu\n",
+              superheat, spacing, delta, exact, 100 * r.delta_error, 100 * r.flux_error, r.liquid_velocity_ratio, r.mass_drift,
               r.energy_error, steps, r.vapour_particles_added);
   return r;
 }
