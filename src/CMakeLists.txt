@@ -10,6 +10,7 @@ add_library(boilcht_app STATIC
   scene_fluid.cpp
   scene_boiling_curve.cpp
   power_table_csv.cpp
+  radial_profile_csv.cpp
   cost_estimate.cpp
   resource_estimate.cpp
   stop_signal.cpp

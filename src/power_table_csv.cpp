@@ -6,30 +6,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "csv_text.hpp"
 #include "errors.hpp"
 #include "scene.hpp"
 
 namespace boilcht {
-
-namespace {
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  const auto b = s.find_last_not_of(" \t\r");
-  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-bool parse_number(const std::string& text, double& value) {
-  const std::string t = trim(text);
-  if (t.empty()) return false;
-  std::size_t used = 0;
-  try {
-    value = std::stod(t, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == t.size() && std::isfinite(value);
-}
-}  // namespace
 
 void read_power_table(const std::filesystem::path& file, std::vector<double>& time_s,
                       std::vector<double>& power_density_W_m3) {

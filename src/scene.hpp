@@ -67,5 +67,7 @@ coupling::BoilingCurveConfig read_boiling_curve(const SceneTable& t, const heate
 // Reads a power table CSV (columns time_s,power_density_W_m3). Throws InputError.
 void read_power_table(const std::filesystem::path& file, std::vector<double>& time_s,
                       std::vector<double>& power_density_W_m3);
+// Reads a radial profile CSV (radius_m,temperature_K[,radial_velocity_m_s]). Throws InputError.
+void read_radial_profile(const std::filesystem::path& file, fluid::FluidBlock::RadialProfile& profile);
 
 }  // namespace boilcht

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <numbers>
@@ -221,8 +222,27 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
         b.fail("y_max_m", hint);
       }
     }
-    block.temperature_K = b.real("temperature_K", fluid::FluidBlock{}.temperature_K,
-                                 Range::positive());
+    // A circle's temperature may follow a radial profile about its centre instead (its last row
+    // beyond it); "" is none.
+    const std::string profile = block.shape == fluid::FluidBlock::Shape::circle
+                                    ? b.text("radial_profile_file", "", {})
+                                    : std::string();
+    if (profile.empty()) {
+      block.temperature_K = b.real("temperature_K", fluid::FluidBlock{}.temperature_K, Range::positive());
+    } else {
+      if (b.optional_real("temperature_K", Range::positive()))
+        b.fail("temperature_K", "a block with a radial_profile_file takes its temperature from the profile: leave "
+                                "temperature_K out");
+      std::filesystem::path path(profile);
+      if (path.is_relative()) path = std::filesystem::absolute(b.reader().file()).parent_path() / path;
+      b.set_resolved("radial_profile_file", path.lexically_normal().string());
+      try {
+        read_radial_profile(path, block.profile);
+      } catch (const InputError& e) {
+        b.fail("radial_profile_file", e.what());
+      }
+      block.temperature_K = block.profile.temperature_K.back();
+    }
     block.velocity_x_m_s = b.real("velocity_x_m_s", 0.0, Range{});
     block.velocity_y_m_s = b.real("velocity_y_m_s", 0.0, Range{});
     f.blocks.push_back(block);
@@ -279,13 +299,16 @@ fluid::FluidConfig read_fluid(const SceneTable& t, std::optional<double> heater_
       const double t_sat = f.phase_change.saturation_temperature_K;
       for (std::size_t k = 0; k < f.blocks.size(); ++k) {
         const fluid::FluidBlock& b = f.blocks[k];
-        if (b.phase == fluid::Phase::vapour && b.temperature_K < t_sat)
-          blocks[k].fail("temperature_K", fmt::format("a vapour block at {} K is below saturation ({} K) with phase "
-                                                     "change on", b.temperature_K, t_sat));
-        if (b.phase == fluid::Phase::liquid && b.temperature_K > fluid::water::kLimitOfSuperheat1atm_K)
-          blocks[k].fail("temperature_K", fmt::format("a liquid block at {} K is beyond the limit of superheat ({} K "
-                                                     "at 1 atm, Lienhard 1976)", b.temperature_K,
-                                                     fluid::water::kLimitOfSuperheat1atm_K));
+        const std::vector<double>& q = b.profile.temperature_K;
+        const char* key = q.empty() ? "temperature_K" : "radial_profile_file";
+        const double lo = q.empty() ? b.temperature_K : *std::min_element(q.begin(), q.end());
+        const double hi = q.empty() ? b.temperature_K : *std::max_element(q.begin(), q.end());
+        if (b.phase == fluid::Phase::vapour && lo < t_sat)
+          blocks[k].fail(key, fmt::format("a vapour block at {} K is below saturation ({} K) with phase change on", lo,
+                                          t_sat));
+        if (b.phase == fluid::Phase::liquid && hi > fluid::water::kLimitOfSuperheat1atm_K)
+          blocks[k].fail(key, fmt::format("a liquid block at {} K is beyond the limit of superheat ({} K at 1 atm, "
+                                          "Lienhard 1976)", hi, fluid::water::kLimitOfSuperheat1atm_K));
       }
     }
   }

@@ -75,6 +75,12 @@ boilcht_fluid_test(test_graded_cloud verification)
 # prescribed angle (Brackbill wall adhesion, method.md §4).
 boilcht_fluid_test(test_contact_angle verification)
 
+# Cylindrical bubble growth in superheated water (issue [phase-change], verification.md §3.3):
+# the similarity solution checked, then the fluid's R(t) against it.
+boilcht_fluid_test(test_bubble_growth verification)
+target_compile_definitions(test_bubble_growth PRIVATE BOILCHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference"
+  BOILCHT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
 # ALE particle quality: the dam break in "ale" against pure Lagrangian MPS (issue 5).
 boilcht_fluid_test(test_ale_particle_quality verification)
 

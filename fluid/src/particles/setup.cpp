@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -114,6 +115,19 @@ void validate(const FluidConfig& c) {
               "fluid blocks must lie inside the domain");
     }
     require(positive_finite(b.temperature_K), "block temperature must be > 0 K");
+    const FluidBlock::RadialProfile& q = b.profile;
+    if (q.radius_m.empty()) continue;
+    require(b.shape == FluidBlock::Shape::circle, "a radial profile needs a circular block (its centre)");
+    require(q.radius_m.size() >= 2 && q.temperature_K.size() == q.radius_m.size() &&
+                (q.radial_velocity_m_s.empty() || q.radial_velocity_m_s.size() == q.radius_m.size()),
+            "a radial profile needs two rows or more, with one value of each column a row");
+    for (std::size_t k = 0; k < q.radius_m.size(); ++k) {
+      require(q.radius_m[k] >= 0.0 && (k == 0 || q.radius_m[k] > q.radius_m[k - 1]),
+              "a radial profile's radii must be >= 0 and rise strictly");
+      require(positive_finite(q.temperature_K[k]), "a radial profile's temperatures must be > 0 K");
+      require(q.radial_velocity_m_s.empty() || std::isfinite(q.radial_velocity_m_s[k]),
+              "a radial profile's velocities must be finite");
+    }
   }
   for (const WallSide* s : {&c.bottom, &c.top, &c.left, &c.right})
     require(!s->present || s->thermal == WallThermal::adiabatic || positive_finite(s->temperature_K),
@@ -171,6 +185,20 @@ void add_fluid(ParticleSet& ps, const FluidConfig& c, double x, double y, double
   ps.temperature[k] = b->temperature_K;
   ps.u[k] = b->velocity_x_m_s;
   ps.v[k] = b->velocity_y_m_s;
+  const FluidBlock::RadialProfile& q = b->profile;
+  if (q.radius_m.empty()) return;
+  const double dx = x - b->centre_x_m, dy = y - b->centre_y_m, r = std::hypot(dx, dy);
+  // The row pair [j−1, j] that holds r, clamped to the ends.
+  const auto j = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+      std::upper_bound(q.radius_m.begin(), q.radius_m.end(), r) - q.radius_m.begin(), 1,
+      static_cast<std::ptrdiff_t>(q.radius_m.size()) - 1));
+  const double w = std::clamp((r - q.radius_m[j - 1]) / (q.radius_m[j] - q.radius_m[j - 1]), 0.0, 1.0);
+  const auto at = [j, w](const std::vector<double>& v) { return v[j - 1] + w * (v[j] - v[j - 1]); };
+  ps.temperature[k] = at(q.temperature_K);
+  if (q.radial_velocity_m_s.empty() || r == 0.0) return;
+  const double ur = at(q.radial_velocity_m_s);
+  ps.u[k] += ur * dx / r;
+  ps.v[k] += ur * dy / r;
 }
 
 // A solid particle behind `behind` sides; `owner` (first of bottom, top, left, right) gives its

@@ -44,6 +44,13 @@ struct FluidBlock {
   enum class Shape { rectangle, circle } shape = Shape::rectangle;
   double centre_x_m = 0.0, centre_y_m = 0.0, radius_m = 0.0;  // Shape::circle
   Phase phase = Phase::liquid;
+  // Shape::circle only: the temperature, and the velocity along the radius (outward, added to
+  // velocity_x/y), as functions of the distance from the centre, linear between the rows
+  // (radius_m rising strictly), the end rows' values beyond them; empty: temperature_K throughout.
+  // A thermal layer about a bubble started from a similarity solution (cases/README.md).
+  struct RadialProfile {
+    std::vector<double> radius_m, temperature_K, radial_velocity_m_s;  // velocity empty: none
+  } profile{};
 };
 
 // The fluid's configuration. Every key, its range and its measured effect is documented in
