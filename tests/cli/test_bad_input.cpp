@@ -389,3 +389,34 @@ TEST(BadInputFile, MisspeltTableIsNamedWithASuggestion) {
 }
 
 }  // namespace
+
+namespace {
+
+// A radial profile ([[fluid.blocks]] radial_profile_file), on the bubble-growth scene: the file's
+// line and reason, or the key that conflicts with it.
+TEST(BadRadialProfile, ExitsTwoNamingTheFileAndKey) {
+  const auto dir = scratch_dir("radial_profile");
+  const std::string header = "radius_m,temperature_K,radial_velocity_m_s\n";
+  write_text(dir / "header.csv", "r_m,T_K\n1e-4,373.2\n2e-4,376\n");
+  write_text(dir / "falling.csv", header + "1e-4,373.2,0.1\n0.9e-4,376,0.1\n");
+  write_text(dir / "one_row.csv", header + "1e-4,373.2,0.1\n");
+  write_text(dir / "text.csv", header + "1e-4,373.2,0.1\n2e-4,hot,0.1\n");
+  write_text(dir / "superheat_limit.csv", header + "1e-4,373.2,0.1\n2e-4,600,0.1\n");
+  const std::string key = "fluid.blocks[1].radial_profile_file";
+  const auto file = [&](const char* name) { return key + "=\"" + (dir / name).string() + "\""; };
+  const std::vector<BadSet> cases = {
+      {"missing", key + "=\"nope.csv\"", {key, "nope.csv", "not found"}},
+      {"header", file("header.csv"), {key, "header.csv:1", "header must be"}},
+      {"falling", file("falling.csv"), {key, "falling.csv:3", "rise strictly"}},
+      {"one_row", file("one_row.csv"), {key, "at least two rows"}},
+      {"text", file("text.csv"), {key, "text.csv:3", "expected 3 numbers"}},
+      {"superheat_limit", file("superheat_limit.csv"), {key, "limit of superheat"}},
+      {"with_temperature", "fluid.blocks[1].temperature_K=376", {"fluid.blocks[1].temperature_K", "leave temperature_K out"}},
+  };
+  for (const BadSet& c : cases) {
+    SCOPED_TRACE(c.name);
+    boilcht::testing::expect_rejected(std::string(CASES_DIR) + "/bubble_growth_superheated.toml", c);
+  }
+}
+
+}  // namespace

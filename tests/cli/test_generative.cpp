@@ -130,7 +130,8 @@ TEST_P(GenerativeMutations, ExitZeroTwoOrThreeWithinTheTimeLimit) {
   const std::vector<std::string> scenes = shipped_scenes();
   ASSERT_GE(scenes.size(), 10u);
   const fs::path dir = scratch_dir(fmt::format("generative{}", shard));
-  fs::copy_file(fs::path(CASES_DIR) / "heater_pulse.csv", dir / "heater_pulse.csv");
+  for (const char* table : {"heater_pulse.csv", "bubble_growth_superheated_profile.csv"})
+    fs::copy_file(fs::path(CASES_DIR) / table, dir / table);
   std::map<int, int> statuses;
   for (int m = 0; m < mutations_per_shard; ++m) {
     const unsigned seed = static_cast<unsigned>(shard * mutations_per_shard + m);

@@ -100,12 +100,12 @@ struct CylindricalBubbleGrowth {
   // A bubble of radius r0 = `per_radius` Δr at T_sat about a lattice corner, in a disc of liquid
   // of 5 r0 with no wall anywhere (gravity and surface tension off: the similarity solution has
   // neither): the liquid's outer surface is free, so the outflow is radial to any distance and the
-  // superheated liquid reaches beyond the thermal layer at 3 r0 (T_∞ from 1.4 r0 on at t₀, from
-  // 4 r0 on at 9 t₀). t₀ is the time of the lattice disc's area (count × Δr² = π R(t₀)²), the
+  // superheated liquid reaches beyond the thermal layer at 3 r0 (T_∞ within 2e-6 K from 1.35 R on,
+  // the profile being one of r/R: 4.1 r0 at R = 3 r0). t₀ is the time of the lattice disc's area (count × Δr² = π R(t₀)²), the
   // liquid at the profile of t₀.
   FluidConfig config(int per_radius, double r0, double& t0) const {
     const double dr = r0 / per_radius, outer = 5.0 * r0;
-    const long half = static_cast<long>(std::ceil(1.2 * outer / dr));  // room for the surface to move out
+    const long half = static_cast<long>(std::ceil(2.0 * outer / dr));  // room for the surface to move out
     long sites = 0;
     for (long a = -per_radius; a < per_radius; ++a)
       for (long b = -per_radius; b < per_radius; ++b) sites += (a + 0.5) * (a + 0.5) + (b + 0.5) * (b + 0.5) < per_radius * per_radius;
