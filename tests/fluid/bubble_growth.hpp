@@ -38,7 +38,7 @@ inline double cylinder_growth_jakob(double beta, double epsilon) {
 
 // Scriven's sphere, Simpson's rule in ζ (the integrand falls on the scale 1/(√3 β) from ζ = 0).
 inline double sphere_growth_jakob(double beta, double epsilon) {
-  const int n = 200000;
+  const int n = 50000;
   const double h = 1.0 / n, b2 = beta * beta;
   const auto f = [b2, epsilon](double z) {
     return z >= 1.0 ? 0.0 : std::exp(-b2 * (1.0 / ((1.0 - z) * (1.0 - z)) - 2.0 * epsilon * z - 1.0));
