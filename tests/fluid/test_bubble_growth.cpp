@@ -214,11 +214,11 @@ TEST(BubbleGrowth, GrowsAtEveryStepWithMassAndEnergyConserved) {
 // The target: R(t) within 3 % of the similarity solution from R₀ to 3 R₀ at R₀/Δr = 5,
 // 10, 20, converging in Δr. Not met (measured, one thread unless said): R/R_exact − 1 at R_exact =
 // 1.05 / 1.1 / 1.2 R₀ is −1.8 / −4.0 / −8.5 % at R₀/Δr = 5, −1.5 / −3.6 / −5.9 % at 10, −1.5 /
-// −1.9 % at 20 (two threads, read every 20 steps), growing with R (−20 % at 1.5 R₀ at 5) and
-// falling with Δr at order 0.16 / 0.92 at 1.1 R₀. No run reaches 2 R₀: the vapour inside the
-// bubble is stirred (over 1 m/s from t − t₀ = 0.80 ms / 85 µs / 18 µs at 5 / 10 / 20), then a
-// particle leaves the domain at 0.94 ms (R_exact = 2.1 R₀, R −24 %) at 5, the time step collapses
-// at 0.196 ms (R_exact = 1.32 R₀) at 10 and at 70 µs (1.13 R₀, vapour at 7e4 m/s) at 20.
+// −1.9 % at 20 (two threads, read every 20 steps), growing with R (−19 / −27 % at 1.5 / 2 R₀ at
+// 5) and falling with Δr at order 0.16 / 0.92 at 1.1 R₀. No bubble reaches 2 R₀: the vapour inside
+// it is stirred (over 1 m/s from t − t₀ = 0.80 ms / 85 µs / 18 µs at 5 / 10 / 20), then a particle
+// leaves the domain at 0.94 ms (R_exact = 2.13 R₀, R −24 %, worst −27 %) at 5, the time step
+// collapses at 0.196 ms (R_exact = 1.32 R₀) at 10 and at 70 µs (1.13 R₀, vapour at 7e4 m/s) at 20.
 TEST(BubbleGrowth, DISABLED_MatchesTheSimilaritySolution) {
   double worst[3];
   for (int k = 0; k < 3; ++k) {
