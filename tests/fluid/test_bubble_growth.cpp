@@ -217,8 +217,9 @@ TEST(BubbleGrowth, GrowsAtEveryStepWithMassAndEnergyConserved) {
 // −1.9 % at 20 (two threads, read every 20 steps), growing with R (−19 / −27 % at 1.5 / 2 R₀ at
 // 5) and falling with Δr at order 0.16 / 0.92 at 1.1 R₀. No bubble reaches 2 R₀: the vapour inside
 // it is stirred (over 1 m/s from t − t₀ = 0.80 ms / 85 µs / 18 µs at 5 / 10 / 20), then a particle
-// leaves the domain at 0.94 ms (R_exact = 2.13 R₀, R −24 %, worst −27 %) at 5, the time step
-// collapses at 0.196 ms (R_exact = 1.32 R₀) at 10 and at 70 µs (1.13 R₀, vapour at 7e4 m/s) at 20.
+// leaves the domain at 0.94 ms (R_exact = 2.13 R₀, R −24 %, worst −27 %) at 5 and, after the time
+// step collapses, at 0.197 ms (R_exact = 1.32 R₀) at 10; at 20 the step collapses at 70 µs
+// (1.13 R₀, vapour at 7e4 m/s). Mass and energy hold throughout (2.2e-14, 1.9e-10 at 10).
 TEST(BubbleGrowth, DISABLED_MatchesTheSimilaritySolution) {
   double worst[3];
   for (int k = 0; k < 3; ++k) {
