@@ -46,6 +46,13 @@ struct FluidBlock {
   Phase phase = Phase::liquid;
   // Shape::film: the domain's width from its bottom up to the seed's eq. 15 (below), y_c and ε.
   double film_height_m = 0.0, film_amplitude_m = 0.0;
+  // Shape::circle only: the temperature, and the velocity along the radius (outward, added to
+  // velocity_x/y), as functions of the distance from the centre, linear between the rows
+  // (radius_m rising strictly), the end rows' values beyond them; empty: temperature_K throughout.
+  // A thermal layer about a bubble started from a similarity solution (cases/README.md).
+  struct RadialProfile {
+    std::vector<double> radius_m, temperature_K, radial_velocity_m_s;  // velocity empty: none
+  } profile{};
 };
 
 // The seed's initial vapour film (eq. 15, its wave number n = 1): y_s(x) = y_c + ε[cos(2πx/L) +
