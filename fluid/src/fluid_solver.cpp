@@ -117,13 +117,8 @@ void FluidSolver::Impl::find_phases() {
 void FluidSolver::Impl::find_interface_normals() {
   if (!phase_change) return;
   const double t0 = now();
-  interface_normals.compute(ps, cloud(lap_pairs), k_lap, cfg.spacing_m);
+  interface_normals.compute(ps, cloud(lap_pairs), k_lap);
   stats.t_operators += now() - t0;
-}
-
-VelocityJump FluidSolver::Impl::velocity_jump() const {
-  if (!phase_change) return {};
-  return {&ps, &interface_normals, evaporation.jump_mass_flux()};
 }
 
 void FluidSolver::Impl::evaporate(double dt) {
@@ -167,8 +162,10 @@ void FluidSolver::Impl::follow_vapour_temperature(double dt) {
   const std::size_t n = ps.size();
   volume_source.assign(n, 0.0);
   volume_changed.assign(n, 0);
-  if (phase_change) {  // a particle may both grow and expand
+  if (phase_change) {  // the evaporated volume first: a particle may both grow and expand
+    const auto s = evaporation.volume_source();
     const auto g = evaporation.growing();
+    std::copy(s.begin(), s.end(), volume_source.begin());
     std::copy(g.begin(), g.end(), volume_changed.begin());
   }
   const VapourExpansion expansion{volume_source, volume_changed, dt, std::max(cfg.re_number_density, cfg.re_laplacian)};
@@ -196,9 +193,9 @@ void FluidSolver::Impl::solve_pressure(double dt) {
     in.volume_source = volume_source;
     in.source_only = volume_changed;
   } else if (phase_change) {
+    in.volume_source = evaporation.volume_source();
     in.source_only = evaporation.growing();
   }
-  in.velocity_jump = velocity_jump();
   const PressureSolveStats s = pressure_equation.solve(ps, in, dt, time);
   stats.pressure_unknowns = s.unknowns;
   stats.pressure_iterations = s.iterations;
@@ -230,7 +227,7 @@ void FluidSolver::Impl::capillary_curvature() {
 void FluidSolver::Impl::predict(double dt) {
   const double t0 = now();
   const Cloud c_lap = cloud(lap_pairs), c_nd = cloud(nd_pairs);  // r^n, as the number density
-  const PredictionInputs in{c_lap, k_lap, norm, c_nd, k_nd, full_stress, free_slip_side, gx(), gy(), velocity_jump()};
+  const PredictionInputs in{c_lap, k_lap, norm, c_nd, k_nd, full_stress, free_slip_side, gx(), gy()};
   prediction.step(ps, in, dt, u_star, v_star, x0, y0);
   stats.t_operators += now() - t0;
 }

@@ -33,7 +33,6 @@
 #include "particles/wall_mirror.hpp"
 #include "phase_change/evaporation.hpp"
 #include "phase_change/interface_geometry.hpp"
-#include "phase_change/velocity_jump.hpp"
 #include "properties/vapour_properties.hpp"
 #include "wall_clock.hpp"
 
@@ -155,7 +154,6 @@ struct FluidSolver::Impl {
   // phase_change/evaporation.hpp, phases of their own (the calls in fluid_solver.cpp)
   void find_interface_normals();
   void evaporate(double dt);
-  VelocityJump velocity_jump() const;  // of this step's transfer (none without phase change)
   void make_vapour_particles();
   double phase_mass(Phase phase) const;  // Σ m over the fluid particles of that phase, kg/m
   // properties/vapour_properties.hpp, a phase of its own (the call in fluid_solver.cpp)

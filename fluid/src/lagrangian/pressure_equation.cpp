@@ -105,27 +105,17 @@ PressureSolveStats PressureEquation::solve(ParticleSet& ps, const PressureEquati
   }
   auto solved = [&](std::size_t j) { return unknown_[j] >= 0 && !ps.free_surface[j]; };
   st.unknowns = interior;
-  // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity), a
-  // neighbour of the other phase with the velocity jump of phase change.
+  // Divergence of u* (eq. 8) at r*, over all neighbours (solids carry the wall velocity).
+  auto uu = [&](std::size_t j) { return in.u_star[j]; };
+  auto vv = [&](std::size_t j) { return in.v_star[j]; };
   const bool neu = opt_.wall_pressure == WallPressure::neumann;
   auto div_from = [&](std::size_t j) { return !neu || ps.kind[j] == Kind::fluid; };
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    auto uu = [&](std::size_t j) {
-      double du = 0.0, dv = 0.0;
-      in.velocity_jump(i, j, du, dv);
-      return in.u_star[j] + du;
-    };
-    auto vv = [&](std::size_t j) {
-      double du = 0.0, dv = 0.0;
-      in.velocity_jump(i, j, du, dv);
-      return in.v_star[j] + dv;
-    };
+  for (std::size_t i = 0; i < n; ++i)
     div_[i] = solved(i) && !(neu && ps.kind[i] == Kind::wall)
                  ? divergence_at(c_nd, in.k_nd, i, in.u_star[i], in.v_star[i], ps.number_density[i], div_from,
                                  uu, vv)
                  : 0.0;
-  }
   auto in_ppe = [&](std::size_t j) { return neu || ps.kind[j] != Kind::dummy; };
   // Row r is written into a slot of its Laplacian pair list's length + 1 (at least its entries:
   // the list holds every pair within r_e), then the rows are packed: no counting pass over the pairs.

@@ -15,7 +15,6 @@
 #include "interface/capillary_jump.hpp"
 #include "lagrangian/pressure_poisson.hpp"
 #include "particles/operators.hpp"
-#include "phase_change/velocity_jump.hpp"
 
 namespace boilcht::fluid {
 
@@ -31,15 +30,11 @@ struct PressureEquationInputs {
   std::span<const double> u_star, v_star;   // the predicted velocity
   double gx, gy;                            // gravity, m/s²
   const CapillaryJump& jump;
-  // The volume source S_i = (dV_i/dt)/V_i, 1/s, so that ⟨∇·u⟩ = S (empty: none): the vapour's
-  // expansion with temperature (properties/vapour_properties.hpp); on the particles marked in
-  // `source_only` the number-density error is not corrected: the gap the evaporated or expanded
-  // volume opens next to them is no compression.
+  // Phase change (phase_change/evaporation.hpp): the volume source S_i = (dV_i/dt)/V_i, 1/s, so that
+  // ⟨∇·u⟩ = S (empty: none); on the particles marked in `source_only` the number-density error
+  // is not corrected: the gap the evaporated volume opens next to them is no compression.
   std::span<const double> volume_source = {};
   std::span<const std::uint8_t> source_only = {};
-  // Phase change: ⟨∇·u*⟩ reads a neighbour of the other phase with the velocity jump
-  // (phase_change/velocity_jump.hpp).
-  VelocityJump velocity_jump = {};
 };
 
 struct PressureSolveStats {

@@ -34,9 +34,7 @@ void ViscousPrediction::interface_stress(const ParticleSet& ps, const Prediction
       axx += f * p.dx * p.dx;
       axy += f * p.dx * p.dy;
       ayy += f * p.dy * p.dy;
-      double ju = 0.0, jv = 0.0;
-      in.velocity_jump(i, p.j, ju, jv);
-      const double du_ = (ps.u[p.j] + ju - ps.u[i]) * f, dv_ = (ps.v[p.j] + jv - ps.v[i]) * f;
+      const double du_ = (ps.u[p.j] - ps.u[i]) * f, dv_ = (ps.v[p.j] - ps.v[i]) * f;
       const double dm = (ps.viscosity[p.j] - ps.viscosity[i]) * f;
       bu[0] += du_ * p.dx, bu[1] += du_ * p.dy;
       bv[0] += dv_ * p.dx, bv[1] += dv_ * p.dy;
@@ -92,11 +90,6 @@ void ViscousPrediction::step(ParticleSet& ps, const PredictionInputs& in, double
         const double m = wall_mirror_ratio(ps, periodicity, i, j);
         uj = ps.wall_u[j] - m * (ui - ps.wall_u[j]);
         vj = ps.wall_v[j] - m * (vi - ps.wall_v[j]);
-      } else {
-        double ju = 0.0, jv = 0.0;
-        in.velocity_jump(i, j, ju, jv);
-        uj += ju;
-        vj += jv;
       }
       // A solid takes the fluid partner's μ, as conduction takes its k: the mirror continues the
       // fluid (with the liquid's μ on the walls a vapour particle there saw ≈ 2 μ_v).

@@ -2,9 +2,7 @@
 // explicit viscous and gravity terms,
 //   u* = u + Δt[(1/ρ)(⟨∇·(μ∇u)⟩ + (∇u)ᵀ·∇μ) + g],  r* = r + Δt u*,
 // the Laplacian with the wall mirror on no-slip walls (free-slip walls left out), (∇u)ᵀ·∇μ on
-// interface particles when asked for (ViscousStress::full); across the interface of phase change
-// both read the neighbour's velocity with the jump (phase_change/velocity_jump.hpp): the normal
-// jump is no shear.
+// interface particles when asked for (ViscousStress::full).
 #pragma once
 
 #include <array>
@@ -13,7 +11,6 @@
 
 #include "boilcht/fluid/particles.hpp"
 #include "particles/operators.hpp"
-#include "phase_change/velocity_jump.hpp"
 
 namespace boilcht::fluid {
 
@@ -26,7 +23,6 @@ struct PredictionInputs {
   bool full_stress;                       // (∇u)ᵀ·∇μ on interface particles
   const std::array<bool, 5>& free_slip;   // by Side: the wall is left out of the viscous sum
   double gx, gy;                          // gravity, m/s²
-  VelocityJump velocity_jump = {};        // phase change: a neighbour of the other phase read with it
 };
 
 class ViscousPrediction {

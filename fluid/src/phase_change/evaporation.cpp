@@ -28,7 +28,7 @@ void Evaporation::exchange_mass(ParticleSet& ps, std::size_t i, double dm) const
 double Evaporation::transfer(ParticleSet& ps, const Cloud& lap, double k_lap, std::span<const double> heat_norm,
                              const InterfaceNormals& normals, double dt, double time_s) {
   const std::size_t n = ps.size();
-  jump_flux_.assign(n, 0.0);
+  source_.assign(n, 0.0);
   dm_.assign(n, 0.0);
   growing_.assign(n, 0);
   std::fill(ps.mass_flux.begin(), ps.mass_flux.end(), 0.0);
@@ -54,38 +54,15 @@ double Evaporation::transfer(ParticleSet& ps, const Cloud& lap, double k_lap, st
     if (!(ps.mass[i] - dm > 0.0) || !(ps.mass[r] + dm > 0.0))
       throw FluidFailure("phase change: a particle would change phase whole in one step (reduce the time step)",
                          static_cast<std::ptrdiff_t>(i), ps.x[i], ps.y[i], time_s);
+    source_[i] -= dm / (ps.mass[i] * dt);  // dV/V = dm/m at the particle's density
+    source_[r] += dm / (ps.mass[r] * dt);
     exchange_mass(ps, i, -dm);
     exchange_mass(ps, r, dm);
     ps.mass_flux[i] = dm / (dt * ps.spacing[i]);  // per unit of the liquid particle's share of the interface
-    jump_flux_[r] += ps.mass_flux[i];  // ṁ″ at the front: what all its donors gave
     growing_[i] = growing_[r] = 1;
     net += dm;
   }
-  interface_mass_flux(ps, lap, k_lap, normals);
   return net;
-}
-
-// ṁ″ of the velocity jump on every particle near the interface, not only on those that exchanged
-// mass (each pair across the interface has a jump): a liquid particle takes its front's, a vapour
-// particle that is no one's front the w-weighted mean of its liquid neighbours'.
-void Evaporation::interface_mass_flux(const ParticleSet& ps, const Cloud& lap, double k_lap,
-                                      const InterfaceNormals& normals) {
-  const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (ps.kind[i] == Kind::fluid && ps.phase[i] == Phase::liquid && normals.front[i] >= 0)
-      jump_flux_[i] = jump_flux_[static_cast<std::size_t>(normals.front[i])];
-  auto liquid = [&](std::size_t j) { return ps.kind[j] == Kind::fluid && ps.phase[j] == Phase::liquid; };
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!normals.near[i] || ps.phase[i] != Phase::vapour || normals.is_front[i]) continue;
-    double sum = 0.0, weight = 0.0;
-    for_each_pair(lap, k_lap, i, liquid, [&](const Pair& p) {
-      sum += p.w * jump_flux_[p.j];
-      weight += p.w;
-    });
-    jump_flux_[i] = weight > 0.0 ? sum / weight : 0.0;
-  }
 }
 
 bool Evaporation::make_vapour_particles(ParticleSet& ps, const NeighbourList& nl, const Periodicity& per,
@@ -115,14 +92,14 @@ bool Evaporation::make_vapour_particles(ParticleSet& ps, const NeighbourList& nl
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid || ps.phase[i] != Phase::vapour || dead_[i]) continue;
     if (split_[i]) {
-      // Two halves at the centres of the two halves of its cell along the normal: the cell grew
-      // towards the liquid from its back (InterfaceNormals::back, Δr₀/2 behind the particle on the
-      // lattice) to a height A/Δr₀.
-      const double back = normals.back[i] + 0.25 * area(i) / spacing, ahead = back + 0.5 * area(i) / spacing;
-      const double nx = normals.nx[i], ny = normals.ny[i];
-      new_.push_back({i, per.wrap(ps.x[i] + ahead * nx), ps.y[i] + ahead * ny});
-      ps.x[i] = per.wrap(ps.x[i] + back * nx);
-      ps.y[i] += back * ny;
+      // Two halves, a quarter of its height A/Δr₀ either side of its centre along the normal: the
+      // volume source grew its cell towards the liquid, and the pressure equation kept the
+      // particle at the cell's centre.
+      const double h = 0.25 * area(i) / spacing;
+      const double hx = h * normals.nx[i], hy = h * normals.ny[i];
+      new_.push_back({i, per.wrap(ps.x[i] + hx), ps.y[i] + hy});
+      ps.x[i] = per.wrap(ps.x[i] - hx);
+      ps.y[i] -= hy;
       ps.mass[i] *= 0.5;
       ps.spacing[i] = std::sqrt(ps.mass[i] / ps.density[i]);
       ps.effective_radius[i] = kernel_ratio_ * ps.spacing[i];

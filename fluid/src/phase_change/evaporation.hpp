@@ -5,12 +5,13 @@
 //     each liquid particle gives its pairs' mass to its front vapour particle (the nearest,
 //     InterfaceNormals::front), which grows:
 //     Δr = √(m/ρ_v). The mass crosses at T_sat (each side keeps its sensible heat), so
-//     Σ m c_p (T − T_sat) + h_fg M_vapour changes only by the wall heat. The volume it makes
-//     enters the pressure equation and the viscous term as the velocity jump ṁ″(1/ρ_v − 1/ρ_l) n
-//     across the interface (phase_change/velocity_jump.hpp), ṁ″ from this step's transfer.
+//     Σ m c_p (T − T_sat) + h_fg M_vapour changes only by the wall heat. The volume source
+//     S = (dV/dt)/V of the pressure equation: +dm/(ρ_v V Δt) on the vapour particle, −dm/(ρ_l V Δt)
+//     on the liquid one (the jump ṁ″(1/ρ_v − 1/ρ_l)); the grown particle's larger radius makes the
+//     number density's γ correction push its neighbours the same way.
 //   make_vapour_particles (after the correction): a vapour particle grown to twice the area of
-//     the spacing Δr₀ splits into two of Δr₀, one in its place and one Δr₀ ahead along the normal
-//     (its cell grew towards the liquid); one shrunk below half of it by condensation merges into its nearest vapour
+//     the spacing Δr₀ splits into two of Δr₀, ½Δr₀ either side of it along the normal (it grew
+//     towards the liquid); one shrunk below half of it by condensation merges into its nearest vapour
 //     neighbour; mass, momentum and heat conserved.
 // Solid particles come first in the set ("ale" layout), so a new or removed fluid particle never
 // moves a solid's index.
@@ -46,9 +47,8 @@ class Evaporation {
   // Returns the net mass evaporated in the step, kg/m.
   double transfer(ParticleSet& ps, const Cloud& lap, double k_lap, std::span<const double> heat_norm,
                   const InterfaceNormals& normals, double dt, double time_s);
-  // ṁ″ of the last transfer's velocity jump, kg/(m² s), on the particles near the interface (0
-  // elsewhere): at a front vapour particle the sum of its donors' ṁ″ (each dm/(Δt Δr_i)).
-  std::span<const double> jump_mass_flux() const { return jump_flux_; }
+  // 1/s on every particle of the last transfer (0 away from the interface).
+  std::span<const double> volume_source() const { return source_; }
   // 1 on the particles that exchanged mass in the last transfer: their number density is low or
   // high by the volume they gained or lost, not by compression.
   std::span<const std::uint8_t> growing() const { return growing_; }
@@ -69,13 +69,12 @@ class Evaporation {
   // Adds dm (> 0 or < 0) of the other phase's mass at T_sat to particle i, keeping its sensible
   // heat m e and its density: its area follows its mass.
   void exchange_mass(ParticleSet& ps, std::size_t i, double dm) const;
-  void interface_mass_flux(const ParticleSet& ps, const Cloud& lap, double k_lap, const InterfaceNormals& normals);
 
   bool enabled_;
   bool vapour_enthalpy_;  // VapourProperties::iapws
   double t_sat_, h_fg_, kernel_ratio_;
   double h_sat_;          // H(T_sat) of the vapour table, J/kg (0 at 1 atm's T_sat)
-  std::vector<double> jump_flux_, dm_;
+  std::vector<double> source_, dm_;
   std::vector<std::uint8_t> growing_, dead_, split_;
   std::vector<std::size_t> origin_;
   std::vector<AddedPoint> new_;

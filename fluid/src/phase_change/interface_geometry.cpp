@@ -5,14 +5,13 @@
 
 namespace boilcht::fluid {
 
-void InterfaceNormals::compute(const ParticleSet& ps, const Cloud& lap, double k_lap, double spacing) {
+void InterfaceNormals::compute(const ParticleSet& ps, const Cloud& lap, double k_lap) {
   const std::size_t n = ps.size();
   nx.assign(n, 0.0);
   ny.assign(n, 0.0);
   near.assign(n, 0);
   depth.assign(n, 0.0);
   front.assign(n, -1);
-  back.assign(n, -0.5 * spacing);
   auto fluid = [&](std::size_t j) { return ps.kind[j] == Kind::fluid; };
   auto colour = [&](std::size_t j) { return ps.phase[j] == Phase::liquid ? 1.0 : 0.0; };
 #pragma omp parallel for schedule(static)
@@ -43,45 +42,20 @@ void InterfaceNormals::compute(const ParticleSet& ps, const Cloud& lap, double k
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!near[i] || ps.phase[i] != Phase::liquid) continue;
-    double nearest = std::numeric_limits<double>::infinity();
+    double nearest = std::numeric_limits<double>::infinity(), h = 0.0;
+    std::size_t f = i;
     for_each_pair(lap, k_lap, i, fluid, [&](const Pair& p) {
       if (ps.phase[p.j] == Phase::liquid || p.r2 >= nearest) return;
       nearest = p.r2;
-      front[i] = static_cast<std::ptrdiff_t>(p.j);
+      f = p.j;
+      double mx = nx[i] + nx[p.j], my = ny[i] + ny[p.j];
+      const double m = std::hypot(mx, my);
+      h = m > 0.0 ? std::abs(p.dx * mx + p.dy * my) / m : std::sqrt(p.r2);
     });
-  }
-  is_front.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (front[i] >= 0) is_front[static_cast<std::size_t>(front[i])] = 1;
-  const auto area = [&](std::size_t j) { return ps.mass[j] / ps.density[j]; };
-  // The back of a front's cell: the front of the cell of the vapour particle right behind it
-  // along its normal (that one at its cell's centre), else half the spacing Δr₀ behind it.
-#pragma omp parallel for schedule(static)
-  for (std::size_t f = 0; f < n; ++f) {
-    if (!is_front[f]) continue;
-    bool behind = false;
-    double b = 0.0;
-    for_each_pair(lap, k_lap, f, fluid, [&](const Pair& p) {
-      if (ps.phase[p.j] != Phase::vapour) return;
-      const double along = p.dx * nx[f] + p.dy * ny[f], across = std::abs(p.dx * ny[f] - p.dy * nx[f]);
-      const double sj = std::sqrt(area(p.j));
-      if (along < -0.5 * sj && across < 0.5 * sj && (!behind || along + 0.5 * sj > b)) {
-        behind = true;
-        b = along + 0.5 * sj;
-      }
-    });
-    if (behind) back[f] = b;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (front[i] < 0) continue;
-    const auto f = static_cast<std::size_t>(front[i]);
-    const double dx = lap.periodicity.dx(ps.x[i], ps.x[f]), dy = ps.y[f] - ps.y[i];
-    double mx = nx[i] + nx[f], my = ny[i] + ny[f];
-    const double m = std::hypot(mx, my);
-    const double h = m > 0.0 ? std::abs(dx * mx + dy * my) / m : std::hypot(dx, dy);
-    const double ahead = back[f] + area(f) / ps.spacing[i];  // the interface, from f
+    const double s = ps.spacing[i];
+    const double ahead = 0.5 * ps.mass[f] / (ps.density[f] * s);  // of the front particle
     depth[i] = std::max(h - ahead, kInterfaceFractionMin * h);
+    front[i] = static_cast<std::ptrdiff_t>(f);
   }
 }
 

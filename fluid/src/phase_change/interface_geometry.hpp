@@ -26,21 +26,13 @@ struct InterfaceNormals {
   std::vector<std::uint8_t> near;   // 1: a neighbour of the other phase within the Laplacian radius
   // Of a liquid particle near the interface: its distance from the interface along the normal.
   // The front vapour particle f (the nearest) holds its area A_f = m_f/ρ_f in a cell as wide as
-  // the liquid's spacing s, grown ahead of f only (the vapour rests while the velocity jump moves
-  // the liquid away, phase_change/velocity_jump.hpp) from its back, the front of the cell of the
-  // vapour particle b right behind f (b at its cell's centre; s/2 behind f without one): the
-  // interface lies A_f/s in front of that back (s/2 in front of f on the lattice).
+  // the liquid's spacing s and centred on it (the volume source grows the cell on both sides of
+  // its particle, measured): the interface lies A_f/(2s) in front of f (s/2 on the lattice).
   std::vector<double> depth;
   std::vector<std::ptrdiff_t> front;  // of a liquid particle near the interface: f; else −1
-  std::vector<std::uint8_t> is_front;  // 1: a vapour particle that is some liquid particle's f
-  // Of a vapour particle: where its cell begins along its normal, from it (−Δr₀/2 but for a front
-  // with a vapour particle behind it).
-  std::vector<double> back;
   // The colour C (1 liquid, 0 vapour) differentiated by the corrected gradient over the fluid
-  // neighbours of each particle near the interface, normalised; then the fronts' cells and the
-  // liquid depths. Δr₀ = spacing.
-  void compute(const ParticleSet& ps, const Cloud& lap, double k_lap, double spacing);
-
+  // neighbours of each particle near the interface, normalised; then the liquid depths.
+  void compute(const ParticleSet& ps, const Cloud& lap, double k_lap);
 };
 
 // Nearest the segment's ends the interface is kept a twentieth of it away from a particle: the
