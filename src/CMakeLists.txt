@@ -18,6 +18,7 @@ add_library(boilcht_app STATIC
   simulation.cpp
   boiling_curve_run.cpp
   nucleation_run.cpp
+  phase_change_balance.cpp
   first_crossing_time.cpp
   laplace_jump.cpp
   bottom_wall_columns.cpp

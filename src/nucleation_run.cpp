@@ -14,6 +14,12 @@ namespace {
 constexpr double never = std::numeric_limits<double>::quiet_NaN();  // summary.json null, CSV nan
 }  // namespace
 
+double fluid_mass_balance_rel(const fluid::FluidSolver& fluid, double initial_mass_kg_m) {
+  const fluid::NucleationLedger& n = fluid.nucleation();
+  return std::abs(fluid.fluid_mass_kg_m() - initial_mass_kg_m - (n.vapour_inserted_kg_m - n.liquid_removed_kg_m)) /
+         initial_mass_kg_m;
+}
+
 coupling::BoilingMode boiling_mode_of(const WallRegime& w) {
   using coupling::BoilingMode;
   if (w.first_row_void_fraction >= 0.9) return BoilingMode::film;
@@ -111,8 +117,7 @@ std::vector<double> NucleationRun::row(const fluid::FluidSolver& fluid, double w
 
   const fluid::NucleationLedger& n = fluid.nucleation();
   const double nucleation_mass = n.vapour_inserted_kg_m - n.liquid_removed_kg_m;
-  const double mass_balance =
-      std::abs(fluid.fluid_mass_kg_m() - initial_mass_kg_m_ - nucleation_mass) / initial_mass_kg_m_;
+  const double mass_balance = fluid_mass_balance_rel(fluid, initial_mass_kg_m_);
   std::vector<double> r;
   if (!heater_present_) r.push_back(mean_T - t_sat);
   r.insert(r.end(), {hottest - t_sat, void_fraction, static_cast<double>(bubbles.size()), on_wall, radius_max,

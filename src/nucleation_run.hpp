@@ -26,6 +26,10 @@ struct WallRegime {
 };
 coupling::BoilingMode boiling_mode_of(const WallRegime& wall);
 
+// The fluid's mass (liquid + vapour) against its initial mass and the seed bubbles' net mass
+// (vapour inserted − liquid removed), relative to the initial mass: 0 to round-off.
+double fluid_mass_balance_rel(const fluid::FluidSolver& fluid, double initial_mass_kg_m);
+
 class NucleationRun {
  public:
   NucleationRun(const coupling::NucleationConfig& config, const fluid::FluidConfig& fluid_config,

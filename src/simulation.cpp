@@ -30,6 +30,7 @@
 #include "first_crossing_time.hpp"
 #include "laplace_jump.hpp"
 #include "nucleation_run.hpp"
+#include "phase_change_balance.hpp"
 #include "output/atomic_file.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/fluid_frame.hpp"
@@ -174,6 +175,7 @@ class Run {
         refuse_empty_blocks(config);
         refuse_too_many_steps();
         fluid_energy0_ = fluid_->thermal_energy_J_m();
+        fluid_mass0_ = fluid_->fluid_mass_kg_m();
         if (!heater_) laplace_jump_ = LaplaceJump::for_scene(config, scene.run.end_time_s);
         // Bulk liquid: the first liquid block (a bubble is listed before its pool).
         bulk_temperature_K_ = config.blocks.front().temperature_K;
@@ -402,6 +404,7 @@ class Run {
     }
     fluid_heat_in_J_m_ += fluid_->total_wall_heat_J_m();
     if (nucleation_) nucleation_->after_step(t_end, last_dt_, *fluid_);
+    check_phase_change_balances(t_end);
     inserted_ += fluid_->last_step().particles_inserted;
     merged_ += fluid_->last_step().particles_merged;
     fluid_cost_.add(fluid_->last_step(), fluid_->particles().size());
@@ -414,6 +417,25 @@ class Run {
                                    scene_.heater_melting_K, t_end));
     }
     return t_end;
+  }
+
+  // The fluid's energy balance: stored − heat in through its walls − the seed bubbles' enthalpy
+  // (nucleation), relative to the largest of those terms and, with phase change, the latent heat,
+  // a scale of its own (a layer fed from superheated liquid over a wall at T_sat takes in no wall
+  // heat at all).
+  double fluid_energy_balance() const {
+    const double stored = fluid_->thermal_energy_J_m() - fluid_energy0_;
+    const double latent = has_phase_change_ ? std::abs(fluid_->latent_heat_J_m()) : 0.0;
+    const double nucleation = fluid_->nucleation().enthalpy_J_m;
+    return std::abs(stored - fluid_heat_in_J_m_ - nucleation) /
+           std::max({std::abs(fluid_heat_in_J_m_), std::abs(stored), latent, std::abs(nucleation), 1e-300});
+  }
+
+  // A phase-change run whose mass or energy balance drifts stops at the step that shows it.
+  void check_phase_change_balances(double t) const {
+    if (!has_phase_change_) return;
+    if (auto failure = phase_change_balance_failure(fluid_mass_balance_rel(*fluid_, fluid_mass0_), fluid_energy_balance(), t))
+      throw RunFailure(*failure);
   }
 
   // What the scene is about, for the progress line: the wall in a coupled scene, the heater's
@@ -557,13 +579,7 @@ class Run {
     }
     if (fluid_) {
       const double stored = fluid_->thermal_energy_J_m() - fluid_energy0_;
-      // With phase change the heat that crosses the interface is a scale of its own: a layer fed
-      // from superheated liquid over a wall at T_sat takes in no wall heat at all.
-      const double latent = has_phase_change_ ? std::abs(fluid_->latent_heat_J_m()) : 0.0;
-      const double nucleation = fluid_->nucleation().enthalpy_J_m;  // the seed bubbles' source
-      const double balance = std::abs(stored - fluid_heat_in_J_m_ - nucleation) /
-                             std::max({std::abs(fluid_heat_in_J_m_), std::abs(stored), latent, std::abs(nucleation),
-                                       1e-300});
+      const double balance = fluid_energy_balance();
       row.insert(row.end(), {static_cast<double>(fluid_->fluid_particle_count()), frame > 0 ? last_dt_ : 0.0,
                              static_cast<double>(fluid_->last_step().pressure_iterations),
                              fluid_->kinetic_energy_J_m(), stored, frame > 0 ? balance : 0.0,
@@ -1014,6 +1030,7 @@ class Run {
   coupling::WindowReport last_window_;
   output::Summary summary_;
   double fluid_energy0_ = 0.0;
+  double fluid_mass0_ = 0.0;          // the fluid's initial mass, kg/m
   double bulk_temperature_K_ = 0.0;
   double fluid_heat_in_J_m_ = 0.0;    // every solid particle, cumulative (the fluid's own balance)
   double fluid_wall_heat_J_m_ = 0.0;  // coupled wall (a fluid alone: its bottom wall), fluid side, cumulative

@@ -61,3 +61,9 @@ add_executable(test_film_release test_film_release.cpp)
 target_link_libraries(test_film_release PRIVATE boilcht_app GTest::gtest_main)
 boilcht_warnings(test_film_release)
 gtest_discover_tests(test_film_release TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)
+
+# The stop of a phase-change run whose balances drift (src/phase_change_balance.hpp).
+add_executable(test_phase_change_balance test_phase_change_balance.cpp)
+target_link_libraries(test_phase_change_balance PRIVATE boilcht_app GTest::gtest_main)
+boilcht_warnings(test_phase_change_balance)
+gtest_discover_tests(test_phase_change_balance TEST_PREFIX "cli." PROPERTIES ENVIRONMENT ${BOILCHT_TEST_ENVIRONMENT} LABELS unit)
