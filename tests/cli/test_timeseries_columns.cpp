@@ -34,6 +34,9 @@ std::vector<std::string> expected_columns(const toml::table& scene) {
     for (const auto& b : *blocks)
       vapour = vapour || (*b.as_table())["phase"].value_or(std::string("liquid")) == "vapour";
   }
+  // Nucleation sites seed vapour: the vapour's columns from the first row, the sites' at the end.
+  const bool nucleation = scene["fluid"]["nucleation"]["enabled"].value_or(false);
+  vapour = vapour || nucleation;
   std::vector<std::string> c = always_present;
   const auto add = [&c](std::initializer_list<const char*> names) { c.insert(c.end(), names.begin(), names.end()); };
   if (heater) add({"heater_cvode_steps"});
@@ -63,6 +66,13 @@ std::vector<std::string> expected_columns(const toml::table& scene) {
          "onset_superheat_davis_anderson_K"});
   }
   if (fluid == "boiling_curve") add({"wall_superheat_K", "wall_htc_W_m2K", "onset_superheat_K", "boiling_mode"});
+  if (nucleation) {
+    if (!heater) add({"wall_superheat_K"});  // a coupled scene has it among the coupling's
+    add({"wall_superheat_max_K", "wall_void_fraction", "bubble_count", "bubbles_on_wall", "bubble_radius_max_m",
+         "bubble_radius_mean_m", "nucleation_events", "bubble_departures", "bubble_collapses", "last_departure_time_s",
+         "last_collapse_time_s", "nucleation_mass_kg_m", "nucleation_energy_J_m", "fluid_mass_balance_rel",
+         "boiling_mode"});
+  }
   return c;
 }
 
