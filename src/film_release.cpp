@@ -1,61 +1,18 @@
 #include "film_release.hpp"
 
+#include <boilcht/fluid/wall_bubbles.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace boilcht {
 
 double wall_vapour_area_m2(const fluid::ParticleSet& p, const fluid::Rect& domain, bool periodic_x) {
-  std::vector<std::size_t> vapour;
-  double largest = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == fluid::Kind::fluid && p.phase[i] == fluid::Phase::vapour) {
-      vapour.push_back(i);
-      largest = std::max(largest, p.spacing[i]);
-    }
-  if (vapour.empty()) return 0.0;
-  // Cells of the longest link, 1.5 Δr_max: a particle's partners lie in its own and the 8 next cells.
-  const double cell = 1.5 * largest;
-  const double width = domain.x_max - domain.x_min;
-  const long columns = std::max(1L, static_cast<long>(std::floor(width / cell)));
-  const auto column_of = [&](double x) {
-    return std::clamp(static_cast<long>(std::floor((x - domain.x_min) / cell)), 0L, columns - 1);
-  };
-  const auto row_of = [&](double y) { return static_cast<long>(std::floor((y - domain.y_min) / cell)); };
-  const auto key = [&](long c, long r) { return r * (columns + 2) + c; };
-  std::unordered_map<long, std::vector<std::size_t>> cells;
-  for (std::size_t k = 0; k < vapour.size(); ++k) cells[key(column_of(p.x[vapour[k]]), row_of(p.y[vapour[k]]))].push_back(k);
-
-  std::vector<char> reached(vapour.size(), 0);
-  std::vector<std::size_t> front;
-  for (std::size_t k = 0; k < vapour.size(); ++k)
-    if (p.y[vapour[k]] - domain.y_min < p.spacing[vapour[k]]) reached[k] = 1, front.push_back(k);
+  // The connected vapour regions (fluid/wall_bubbles.hpp, the same link rule) that touch the wall.
   double area = 0.0;
-  while (!front.empty()) {
-    const std::size_t k = front.back();
-    front.pop_back();
-    const std::size_t i = vapour[k];
-    area += p.spacing[i] * p.spacing[i];
-    const long c0 = column_of(p.x[i]), r0 = row_of(p.y[i]);
-    for (long dc = -1; dc <= 1; ++dc) {
-      long c = c0 + dc;
-      if (periodic_x) c = (c + columns) % columns;
-      else if (c < 0 || c >= columns) continue;
-      for (long dr = -1; dr <= 1; ++dr) {
-        const auto found = cells.find(key(c, r0 + dr));
-        if (found == cells.end()) continue;
-        for (const std::size_t m : found->second) {
-          if (reached[m]) continue;
-          const std::size_t j = vapour[m];
-          double dx = std::abs(p.x[j] - p.x[i]);
-          if (periodic_x) dx = std::min(dx, width - dx);
-          if (std::hypot(dx, p.y[j] - p.y[i]) < 0.75 * (p.spacing[i] + p.spacing[j])) reached[m] = 1, front.push_back(m);
-        }
-      }
-    }
-  }
+  for (const fluid::Bubble& b : fluid::find_bubbles(p, domain.y_min, periodic_x ? domain.x_max - domain.x_min : 0.0))
+    if (b.on_wall) area += b.area_m2;
   return area;
 }
 

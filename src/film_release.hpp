@@ -10,11 +10,10 @@
 
 namespace boilcht {
 
-// Area of the vapour joined to the bottom wall, m² per metre: the vapour fluid particles reached
-// from those of the wall's first row (centre within their own spacing of y_min) through vapour
-// pairs closer than 0.75 (Δr_i + Δr_j) (lattice neighbours and diagonals; two vapour particles
-// with a liquid one between them, 2Δr apart, are not joined). Across the periodic sides when
-// `periodic_x`.
+// Area of the vapour joined to the bottom wall, m² per metre: the bubbles of fluid::find_bubbles
+// (vapour pairs closer than 0.75 (Δr_i + Δr_j): lattice neighbours and diagonals; two vapour
+// particles with a liquid one between them, 2Δr apart, are not joined) that reach the wall's first
+// row (a centre within its own spacing of y_min). Across the periodic sides when `periodic_x`.
 double wall_vapour_area_m2(const fluid::ParticleSet& p, const fluid::Rect& domain, bool periodic_x);
 
 // A bubble leaves the film between two rows when the wall's vapour area falls by more than this
