@@ -3,6 +3,9 @@
 // validated, echoed in scene.resolved.toml and silently not used.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "lid_driven_cavity.hpp"
 #include "errors.hpp"
 #include "scene.hpp"
@@ -271,6 +274,31 @@ TEST(SceneMapping, BlockEdgesGivenOverrideTheDomain) {
   EXPECT_EQ(s.fluid->blocks.at(0).region.x_max, 5e-5);
   EXPECT_THROW(boilcht::load_scene(std::string(CASES_DIR) + "/conjugate_contact.toml", {"fluid.blocks[0].y_max_m=2e-4"}),
                boilcht::InputError);
+}
+
+// [fluid.nucleation]: a site spacing puts the sites at the centres of equal intervals of the
+// wall (0.3 mm at 0.1 mm: 0.05, 0.15, 0.25 mm), and the reported wall layer is the key's.
+TEST(SceneMapping, NucleationSiteSpacingAndWallLayerReachTheSites) {
+  const auto dir = std::filesystem::temp_directory_path() / "boilcht_scene_mapping_nucleation";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::string(CASES_DIR) + "/rapid_transient_nucleate.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  const std::string sites = "sites_x_m = [1.5e-4]";
+  ASSERT_NE(scene.find(sites), std::string::npos);
+  scene.replace(scene.find(sites), sites.size(), "site_spacing_m = 1.0e-4");
+  std::ofstream(dir / "scene.toml") << scene;
+  std::filesystem::copy_file(std::filesystem::path(CASES_DIR) / "rapid_transient_nucleate_power.csv",
+                             dir / "rapid_transient_nucleate_power.csv",
+                             std::filesystem::copy_options::overwrite_existing);
+  const boilcht::Scene s = boilcht::load_scene(dir / "scene.toml", {"fluid.nucleation.wall_layer_thickness_m=3e-5"});
+  ASSERT_TRUE(s.nucleation);
+  ASSERT_EQ(s.nucleation->sites_x_m.size(), 3u);
+  EXPECT_NEAR(s.nucleation->sites_x_m[0], 0.5e-4, 1e-15);
+  EXPECT_NEAR(s.nucleation->sites_x_m[1], 1.5e-4, 1e-15);
+  EXPECT_NEAR(s.nucleation->sites_x_m[2], 2.5e-4, 1e-15);
+  EXPECT_EQ(s.nucleation->wall_layer_m, 3e-5);
 }
 
 }  // namespace
