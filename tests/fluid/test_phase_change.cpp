@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "boilcht/fluid/fluid.hpp"
 #include "stefan_problem.hpp"
@@ -102,4 +105,66 @@ TEST(PhaseChange, StefanVapourLayerThroughItsFirstRowOfSplits) {
   EXPECT_LT(std::abs(r.delta_error), 0.01);
   EXPECT_LT(std::abs(r.mass_drift), 1e-12);
   EXPECT_LT(std::abs(r.energy_error), 1e-6);
+}
+
+namespace {
+
+// The alternate-column component of the first liquid row's heights, |Σ_k (−1)^k y_k| / columns,
+// the finest lateral mode the particles carry (columns of width Δr from x = 0).
+double alternate_column_amplitude(const ParticleSet& p, double spacing, int columns) {
+  std::vector<double> lowest(static_cast<std::size_t>(columns), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid || p.phase[i] != Phase::liquid) continue;
+    const int k = static_cast<int>(std::floor(p.x[i] / spacing)) % columns;
+    lowest[static_cast<std::size_t>(k)] = std::min(lowest[static_cast<std::size_t>(k)], p.y[i]);
+  }
+  double s = 0.0;
+  for (int k = 0; k < columns; ++k) s += (k % 2 == 0 ? 1.0 : -1.0) * lowest[static_cast<std::size_t>(k)];
+  return std::abs(s) / columns;
+}
+
+// Growth per step of that mode, seeded at 1e-9 Δr on the first liquid row of the Stefan layer
+// (ΔT = 10 K, Δr = 20 µm, 8 columns, from δ₀ = 5Δr) and measured over `steps` steps, with phase
+// change on or off (off: the layer at rest, the wall at T_sat).
+double alternate_column_growth(bool phase_change, SourceDensity source_density, int steps) {
+  const double spacing = 2.0e-5;
+  const int columns = 8;
+  const StefanVapourLayer s(10.0);
+  FluidConfig c = s.config(spacing, columns, 5, 8, 4);
+  c.phase_change.enabled = phase_change;
+  if (!phase_change) c.bottom.temperature_K = s.t_sat_K;
+  c.pressure.source_density = source_density;
+  FluidSolver f(c);
+  FluidCheckpoint seeded = f.checkpoint();
+  ParticleSet& p = seeded.particles;
+  const double first_row = 5.5 * spacing, seed = 1.0e-9 * spacing;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid && p.phase[i] == Phase::liquid && std::abs(p.y[i] - first_row) < 0.25 * spacing)
+      p.y[i] += (static_cast<int>(std::floor(p.x[i] / spacing)) % 2 == 0 ? seed : -seed);
+  f.restore(seeded);
+  const double a0 = alternate_column_amplitude(f.particles(), spacing, columns);
+  const double dt = f.max_dt();
+  for (int n = 0; n < steps; ++n) f.step(dt);
+  const double a = alternate_column_amplitude(f.particles(), spacing, columns);
+  const double growth = std::pow(a / a0, 1.0 / steps);
+  std::printf("alternate columns, phase change %s, source density %s: %.3e -> %.3e m in %d steps, %.5f a step\n",
+              phase_change ? "on" : "off", std::string(name_of(source_density)).c_str(), a0, a, steps, growth);
+  return growth;
+}
+
+}  // namespace
+
+// A flat vapour film heated through the vapour is stable at every wavelength along the wall (a
+// thinner spot takes more heat, evaporates faster and recedes), so the 1-D layer must stay 1-D:
+// the finest lateral mode must not grow (the issue [rest-stability]'s 1 + 1e-4 a step). It grows
+// (cases/README.md, "Stefan layer, what goes wrong first"): with phase change on, and at rest with
+// the default γ source; disabled until the scheme is neutral.
+TEST(PhaseChange, DISABLED_StefanLayerKeepsItsColumnsAlike) {
+  EXPECT_LT(alternate_column_growth(false, SourceDensity::number_density, 1500), 1.0 + 1e-4);
+  EXPECT_LT(alternate_column_growth(true, SourceDensity::number_density, 1500), 1.0 + 1e-4);
+  EXPECT_LT(alternate_column_growth(true, SourceDensity::divergence_potential, 1500), 1.0 + 1e-4);
+}
+// At rest the divergence-potential source keeps it (the default does not: the test above).
+TEST(PhaseChange, RestingStefanLayerKeepsItsColumnsAlikeOnTheDivergencePotential) {
+  EXPECT_LT(alternate_column_growth(false, SourceDensity::divergence_potential, 1500), 1.0 + 1e-4);
 }
