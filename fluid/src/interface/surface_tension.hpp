@@ -32,21 +32,17 @@ struct SurfaceTensionOptions {
   // Kernel averages of the colour before its gradient, C̃_i = Σ_j w_ij C_j / Σ_j w_ij (j = i
   // included); 0 = the sharp colour. A staircase interface on the lattice gives normals that
   // wobble at the particle scale, so −∇·n̂ carries O(1/Δr) noise; smoothing the colour first
-  // removes most of it. Two passes (the solver's choice): on the static bubble (R = 10 Δr, 1000
-  // steps) one pass left the mean Δp 4.8 / 2.8 / 5.4 % below σ/R at ρ_l/ρ_v = 10 / 1000 / 1604,
-  // two passes 0.7 / 1.1 / 1.9 % (Ca ≤ 6.4e-4 either way, measured).
+  // removes most of it. Two passes (the solver's choice; cases/README.md, "Surface tension's
+  // rules").
   int colour_smoothing_passes = 2;
   // κ_i is undefined where the band neighbours of i do not span the plane: the corrective matrix
   // of −∇·n̂, A = Σ_j w_ij r_ij r_ijᵀ/r_ij², has λ_min < min_conditioning · λ_max (a protruding
   // or detached particle whose band neighbours lie near one line). An undefined κ_i is no source
   // of the smoothing, whose first pass gives it the |∇C|-weighted average of its defined band
-  // neighbours (0 when it has none, or without smoothing passes). Measured (static bubble R = 10 Δr, ratio 1603.5, ALE, population off): without
-  // this check a particle with λ_min/λ_max = 1.2e-8 read κΔr = 930 at step 1537 and the σκ jump
-  // shot a liquid particle into the bubble at 37 m/s (Δt fell to 1e-7 s); another read κΔr = 2.4
-  // at 1.3e-3. 0.01 catches both and leaves the sessile-bubble angles as they were (45° at ratio
-  // 100: 41.38° against 40.99° without the check; 45° at 1603.5, R0/Δr = 15: 41.51°, the same);
-  // 0.03 and 0.1 moved them erratically (37.58° / 40.69° and 40.20° / 40.09°), because the
-  // contact-line particles' band neighbours are cut by the wall.
+  // neighbours (0 when it has none, or without smoothing passes). Without the check a detached
+  // particle read κΔr = 930 and the σκ jump shot a liquid particle into the bubble; 0.01 catches
+  // such particles and leaves the contact angles as they were (cases/README.md, "Surface
+  // tension's rules").
   double min_conditioning = 0.01;
 };
 
@@ -61,18 +57,13 @@ struct SurfaceTensionOptions {
 // surface (the first fluid row, centred Δr/2 from it); n_w is the kernel-weighted mean normal of
 // the wall-layer neighbours within r_e (corner particles carry none). Where n̂ has no tangential
 // part t_w is undefined and the normal is kept.
-// Why one row and not all of r_e (method.md's wording, two rows at r_e = 2.1 Δr): with two rows
-// the interface kept a kink at the wall: after 2000 steps a circle fitted to all interface points
-// of a 120° bubble read 131.4° where the fit above r_e read 114.4°; with one row, 116.9° and
-// 115.5° (ρ_l/ρ_v = 10, liquid viscosity 10 × water's, otherwise the set-up of
-// tests/fluid/test_contact_angle.cpp; measured).
+// One row and not all of r_e (method.md's wording, two rows at r_e = 2.1 Δr): two rows kept a
+// kink in the interface at the wall.
 // θ holds at the contact line, but the first row is centred a height d ≈ Δr/2 above it: there the
 // interface normal has already turned by κ ℓ, ℓ = d / sin θ the arc up to that height, so the
 // imposed normal is the wall's turned by κ ℓ (κ of the last step, `curvature`; none at the first
-// step). Imposing the wall's own normal at the first row kinked the interface there and read as a
-// wetting bias of 2–6° (45° → 41.4°, 120° → 117.7° at ρ_l/ρ_v = 100; 45° → 39.2–39.5° at 1603.5,
-// R0/Δr = 10); turned, 45.6°, 119.7° and 43.2° (test_contact_angle.cpp, measured); turned the
-// other way, 35.8° and 116.0°.
+// step); the wall's own normal there read as a wetting bias (cases/README.md, "Surface tension's
+// rules"; tests/fluid/test_contact_angle.cpp).
 struct WallAdhesion {
   double contact_angle_rad = 0.0;              // θ in (0, π)
   std::span<const double> normal_x, normal_y;  // wall normal into the fluid, on solid particles

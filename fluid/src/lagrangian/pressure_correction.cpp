@@ -23,13 +23,10 @@ double pair_density_weight(const ParticleSet& ps, std::size_t i, std::size_t j) 
 // Pressure that particle i sees on neighbour j in the gradient: a dummy carries i's pressure
 // extrapolated hydrostatically, P_d = P_i + ρ_i g·(r_d − r_i) (the Neumann condition
 // ∂P/∂n = ρ g·n of a fixed wall); so does a P = 0 wall particle above the liquid when i belongs
-// to a liquid body ("neumann" walls): its stored 0 next to the dummies' extrapolation bent the
-// linear fit of the contact-line particle and pushed it off the wall, the start of the tank's
-// surface motion (hydrostatic tank, Δr = 5 mm: KE 2e-4 → 2e-6 J/m with the surface-particle
-// rule of corrected_pressure_gradient, measured). A splash particle keeps the stored 0: with
-// only ghosts around it, it floated on their hydrostatic field and slid into the wall (dam
-// break a/Δr = 40, t = 0.06 s). A particle of the other phase: its pressure less the capillary
-// jump (ghost fluid, capillary_jump.hpp).
+// to a liquid body ("neumann" walls), whose stored 0 would bend the contact-line particle's
+// linear fit; a splash particle keeps the stored 0. A particle of the other phase: its pressure
+// less the capillary jump (ghost fluid, capillary_jump.hpp). Why each rule: cases/README.md,
+// "The pressure gradient's rules".
 double pressure_seen_by(const ParticleSet& ps, const PressureGradientInputs& in, std::size_t i, std::size_t j) {
   const bool ghost = ps.kind[j] == Kind::dummy ||
                      (ps.kind[j] == Kind::wall && in.walls == WallPressure::neumann && ps.free_surface[j] && in.attached[i]);
@@ -44,29 +41,18 @@ double pressure_seen_by(const ParticleSet& ps, const PressureGradientInputs& in,
 //   C_i = [Σ r_ij⊗r_ij/r_ij² w_ij]⁻¹ (Khayyer & Gotoh 2011),  P̌_i = min(P_i, min_j [P_j − ρ_i g·(r_j − r_i)]).
 // The first term is exact for a linear field on any arrangement, so a hydrostatic pressure
 // balances gravity exactly; the second is the repulsion of the stabilised form built from the
-// deviation from hydrostatic only: it vanishes at hydrostatic rest, where the full P_i − min_j P_j
-// (≈ 2ρ|g|Δr) gives the square lattice a negative shear stiffness (adjacent columns slide
-// vertically against each other, growth rate ≈ 0.7 sqrt(|g|/Δr), measured), and keeps particles
+// deviation from hydrostatic only, so that it vanishes at hydrostatic rest (the full
+// P_i − min_j P_j ≈ 2ρ|g|Δr gives the lattice a negative shear stiffness) and keeps particles
 // apart in flow.
 // On a free-surface particle of a liquid body the repulsion acts only through the neighbours
-// closer than kSurfaceRepulsionRange ½(Δr_i + Δr_j) (0.9: below the lattice distance, which at
-// exactly 1 switched pairs in and out with round-off): its P_i = 0 is imposed, so Σ r_ij/r_ij² w_ij over
-// the one-sided neighbourhood measures that one-sidedness, not a compression; at the contact
-// line it pushed the particle off the wall and lifted the surface row (hydrostatic tank). With
-// no repulsion at all, surface points closing up in a straining flow blew up (ALE stretching
-// block, t = 0.053 s). A splash particle keeps the full form: it is what keeps it off the walls.
+// closer than kSurfaceRepulsionRange ½(Δr_i + Δr_j) (below the lattice distance, so no pair
+// switches with round-off): its P_i = 0 is imposed, so Σ r_ij/r_ij² w_ij over the one-sided
+// neighbourhood measures one-sidedness, not compression. A splash particle keeps the full form.
 // Two phases: the repulsion is scaled by ρ_i ⟨2/(ρ_i + ρ_j)⟩_w = Σ w_ij wr_ij / Σ w_ij (wr the
-// pair-density weight below, over the pairs that repel), so that the inertia it acts on is the
-// one the particle's pressure-equation row gives it: 1 inside a phase and for one phase alone (bit
-// for bit), ~½ for a vapour particle on the interface, ~1/800 for a vapour particle caught in
-// water. Unscaled, such a particle (steam bubble at 1604, 12 liquid neighbours and 1 vapour one)
-// took a vapour-level deviation (8.4 Pa) over its liquid neighbours' lopsided Σ r/r² w at 1/ρ_v:
-// 3.6 m/s in one step, alternating in sign and growing, then the liquid around it, and the run
-// stopped (t = 22.7 ms, measured). Weighting each pair of Σ r/r² w by wr instead (the direction
-// changes) made it stable but pushed the liquid off the vapour on every interface: the static
-// bubble's Laplace jump fell 7–13 % (27 % without "mean_free"); dropping only the light side's
-// cross-phase repulsion let the vapour into the liquid (a particle out of the box at 16 ms); no
-// cross-phase repulsion at all, within 2 ms (all measured).
+// pair-density weight below, over the pairs that repel), the inertia the particle's
+// pressure-equation row gives it: 1 inside a phase and for one phase alone (bit for bit), ~½ for
+// a vapour particle on the interface, ~1/800 for a vapour particle caught in water. The
+// alternatives measured against each rule: cases/README.md, "The pressure gradient's rules".
 // Returns false where C_i is singular: the caller falls back to the stabilised form (whose
 // min_j P_j only it needs, so it is found only then).
 bool corrected_gradient(const ParticleSet& ps, const PressureGradientInputs& in, std::size_t i, double& gpx,
@@ -81,10 +67,7 @@ bool corrected_gradient(const ParticleSet& ps, const PressureGradientInputs& in,
     const double hydro = pj - ps.density[i] * (in.gx * p.dx + in.gy * p.dy);
     // Across the interface pj is the ghost pressure (capillary jump removed), and the
     // deviation carries the pair-density weight of the gradient term, so that a vapour
-    // particle is pushed by ~(P_i − P_j)/ρ̄_ij, not /ρ_v. Without cross-phase repulsion the two
-    // phases interpenetrated at ρ_l/ρ_v = 10 (Ca 1.25e-3, drift 0.62 Δr after 1000 steps);
-    // unweighted, a vapour particle left the domain within 3 steps at 1604 (static bubble,
-    // R = 10 Δr, measured).
+    // particle is pushed by ~(P_i − P_j)/ρ̄_ij, not /ρ_v.
     const double wr = pair_density_weight(ps, i, p.j);
     pdev = std::min(pdev, wr == 1.0 ? hydro : pi - wr * (pi - hydro));
     sums.add(p, wr * (pj - pi));
