@@ -2,6 +2,7 @@
 // wall against its similarity solution (verification.md §3.1), with mass and energy conserved.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -167,4 +168,43 @@ TEST(PhaseChange, DISABLED_StefanLayerKeepsItsColumnsAlike) {
 // At rest the divergence-potential source keeps it (the default does not: the test above).
 TEST(PhaseChange, RestingStefanLayerKeepsItsColumnsAlikeOnTheDivergencePotential) {
   EXPECT_LT(alternate_column_growth(false, SourceDensity::divergence_potential, 1500), 1.0 + 1e-4);
+}
+
+// A split re-discretises the front; it must not act on the flow: the largest pressure over the
+// layer in the ten steps after the first row of splits within twice its largest over the hundred
+// steps before (ΔT = 10 K, Δr = 20 µm, 8 columns, from δ₀ = 5Δr). It kicks the layer
+// (cases/README.md, "Stefan layer, what goes wrong first": the back halves land 0.79 Δr₀ in
+// front of the row behind them); disabled until it does not.
+TEST(PhaseChange, DISABLED_FirstRowOfSplitsLeavesThePressureAlone) {
+  const StefanVapourLayer s(10.0);
+  const double spacing = 2.0e-5;
+  FluidSolver f(s.config(spacing, 8, 5, 8, 6));
+  auto vapour_count = [&f] {
+    const ParticleSet& p = f.particles();
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) k += p.kind[i] == Kind::fluid && p.phase[i] == Phase::vapour;
+    return k;
+  };
+  auto largest_pressure = [&f] {
+    const ParticleSet& p = f.particles();
+    double m = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::fluid) m = std::max(m, std::abs(p.pressure[i]));
+    return m;
+  };
+  const std::size_t before_splits = vapour_count();
+  const double dt = f.max_dt();
+  std::vector<double> history;
+  int split_step = -1;
+  for (int n = 0; n < 8000 && (split_step < 0 || n < split_step + 10); ++n) {
+    f.step(dt);
+    history.push_back(largest_pressure());
+    if (split_step < 0 && vapour_count() > before_splits) split_step = n;
+  }
+  ASSERT_GE(split_step, 100) << "no row of splits within 8000 steps";
+  const double before = *std::max_element(history.begin() + (split_step - 100), history.begin() + split_step);
+  const double after = *std::max_element(history.begin() + split_step + 1, history.end());
+  std::printf("first row of splits at step %d: largest |P| %.3g Pa over the 100 steps before, %.3g Pa over the 10 after\n",
+              split_step, before, after);
+  EXPECT_LT(after, 2.0 * before);
 }
