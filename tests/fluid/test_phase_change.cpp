@@ -74,42 +74,6 @@ StefanRun run_stefan(double superheat, double spacing, int vapour_rows, double g
   return r;
 }
 
-}  // namespace
-
-// Δr = 20 µm, 8 columns, from δ₀ = 5Δr (t₀ = 0.0275 s) to 1.1 δ₀ (1903 steps): the targets
-// are δ within 1e-3 and the wall flux within 1 % at t = 1 s; this run is short of both (see
-// cases/README.md, [fluid.phase_change]: longer runs are not stable yet), so it checks the growth
-// at 1 % and 2 %, and the conservation that holds by the pair accounting whatever the accuracy.
-TEST(PhaseChange, StefanVapourLayerGrowsAsTheSimilaritySolution) {
-  const StefanRun r = run_stefan(10.0, 2.0e-5, 5, 0.1);
-  EXPECT_LT(std::abs(r.delta_error), 0.01);
-  EXPECT_LT(std::abs(r.flux_error), 0.02);
-  EXPECT_LT(std::abs(r.mass_drift), 1e-12);
-  EXPECT_LT(std::abs(r.energy_error), 1e-6);
-}
-
-// The wall 10 K below T_sat under the same layer: the vapour cools, the interface takes heat from
-// it and the layer condenses (it thins), with mass and energy conserved the same way.
-TEST(PhaseChange, VapourLayerOnASubcooledWallCondenses) {
-  const StefanRun r = run_stefan(-10.0, 2.0e-5, 5, 0.02);
-  EXPECT_LT(r.delta_change, -1e-3);
-  EXPECT_LT(std::abs(r.mass_drift), 1e-12);
-  EXPECT_LT(std::abs(r.energy_error), 1e-6);
-}
-
-// On to 1.3 δ₀ (about 6,300 steps): the front row grows to twice the lattice area and splits, every
-// column in the same step (8 new vapour particles); the layer keeps the similarity solution's
-// thickness within 1 % through it, with mass and energy conserved as before.
-TEST(PhaseChange, StefanVapourLayerThroughItsFirstRowOfSplits) {
-  const StefanRun r = run_stefan(10.0, 2.0e-5, 5, 0.3);
-  EXPECT_EQ(r.vapour_particles_added, 8u);
-  EXPECT_LT(std::abs(r.delta_error), 0.01);
-  EXPECT_LT(std::abs(r.mass_drift), 1e-12);
-  EXPECT_LT(std::abs(r.energy_error), 1e-6);
-}
-
-namespace {
-
 // The alternate-column component of the first liquid row's heights, |Σ_k (−1)^k y_k| / columns,
 // the finest lateral mode the particles carry (columns of width Δr from x = 0).
 double alternate_column_amplitude(const ParticleSet& p, double spacing, int columns) {
@@ -153,7 +117,40 @@ double alternate_column_growth(bool phase_change, SourceDensity source_density, 
   return growth;
 }
 
+
 }  // namespace
+
+// Δr = 20 µm, 8 columns, from δ₀ = 5Δr (t₀ = 0.0275 s) to 1.1 δ₀ (1903 steps): the targets
+// are δ within 1e-3 and the wall flux within 1 % at t = 1 s; this run is short of both (see
+// cases/README.md, [fluid.phase_change]: longer runs are not stable yet), so it checks the growth
+// at 1 % and 2 %, and the conservation that holds by the pair accounting whatever the accuracy.
+TEST(PhaseChange, StefanVapourLayerGrowsAsTheSimilaritySolution) {
+  const StefanRun r = run_stefan(10.0, 2.0e-5, 5, 0.1);
+  EXPECT_LT(std::abs(r.delta_error), 0.01);
+  EXPECT_LT(std::abs(r.flux_error), 0.02);
+  EXPECT_LT(std::abs(r.mass_drift), 1e-12);
+  EXPECT_LT(std::abs(r.energy_error), 1e-6);
+}
+
+// The wall 10 K below T_sat under the same layer: the vapour cools, the interface takes heat from
+// it and the layer condenses (it thins), with mass and energy conserved the same way.
+TEST(PhaseChange, VapourLayerOnASubcooledWallCondenses) {
+  const StefanRun r = run_stefan(-10.0, 2.0e-5, 5, 0.02);
+  EXPECT_LT(r.delta_change, -1e-3);
+  EXPECT_LT(std::abs(r.mass_drift), 1e-12);
+  EXPECT_LT(std::abs(r.energy_error), 1e-6);
+}
+
+// On to 1.3 δ₀ (about 6,300 steps): the front row grows to twice the lattice area and splits, every
+// column in the same step (8 new vapour particles); the layer keeps the similarity solution's
+// thickness within 1 % through it, with mass and energy conserved as before.
+TEST(PhaseChange, StefanVapourLayerThroughItsFirstRowOfSplits) {
+  const StefanRun r = run_stefan(10.0, 2.0e-5, 5, 0.3);
+  EXPECT_EQ(r.vapour_particles_added, 8u);
+  EXPECT_LT(std::abs(r.delta_error), 0.01);
+  EXPECT_LT(std::abs(r.mass_drift), 1e-12);
+  EXPECT_LT(std::abs(r.energy_error), 1e-6);
+}
 
 // A flat vapour film heated through the vapour is stable at every wavelength along the wall (a
 // thinner spot takes more heat, evaporates faster and recedes), so the 1-D layer must stay 1-D:
