@@ -39,8 +39,6 @@ PowerRamp::PowerRamp(const PowerConfig& config) : config_(config) {
               "heater.power.period_s must be finite and > 0 (got " + num(config.period_s) + ")");
       break;
     case PowerShape::table: {
-      require(config.max_power_density_W_m3 == 0.0, "heater.power.max_power_density_W_m3 applies to a linear or "
-                                                     "exponential ramp, not a table");
       const auto& t = config.table_time_s;
       const auto& q = config.table_power_density_W_m3;
       require(t.size() == q.size(), "heater.power table: " + std::to_string(t.size()) +

@@ -17,6 +17,15 @@ using boilcht::fluid::testing::StefanVapourLayer;
 
 namespace {
 
+std::size_t vapour_particle_count(const ParticleSet& p) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) k += p.kind[i] == Kind::fluid && p.phase[i] == Phase::vapour;
+  return k;
+}
+
+// The column of a particle of the Stefan layers (columns of width Δr from x = 0).
+int column_of(double x, double spacing) { return static_cast<int>(std::floor(x / spacing)); }
+
 struct StefanRun {
   double delta_change, delta_error, flux_error, mass_drift, energy_error;
   int steps;
@@ -28,13 +37,7 @@ StefanRun run_stefan(double superheat, double spacing, int vapour_rows, double g
   FluidConfig c = s.config(spacing, 8, vapour_rows, 8, static_cast<int>(std::ceil(std::abs(growth) * vapour_rows)) + 4);
   c.bottom.temperature_K = s.t_sat_K + superheat;  // below T_sat: the layer condenses
   FluidSolver f(c);
-  const auto vapour_particles = [&f] {
-    const ParticleSet& p = f.particles();
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) k += p.kind[i] == Kind::fluid && p.phase[i] == Phase::vapour;
-    return k;
-  };
-  const std::size_t vapour0 = vapour_particles();
+  const std::size_t vapour0 = vapour_particle_count(f.particles());
   const double width = 8 * spacing;
   const double t0 = s.time_of_thickness_s(vapour_rows * spacing);
   const double t_end = s.time_of_thickness_s((1.0 + std::abs(growth)) * vapour_rows * spacing);
@@ -66,7 +69,7 @@ StefanRun run_stefan(double superheat, double spacing, int vapour_rows, double g
   r.mass_drift = (f.fluid_mass_kg_m() - m0) / m0;
   r.energy_error = (f.enthalpy_J_m() - e0 - wall) / wall;
   r.steps = steps;
-  r.vapour_particles_added = vapour_particles() - vapour0;
+  r.vapour_particles_added = vapour_particle_count(f.particles()) - vapour0;
   std::printf("Stefan dT = %g K, dr = %.3g m, delta %.4e m (exact %.4e, %+.3f %%), wall flux %+.3f %%, "
               "mass %.2e, energy %.2e of the wall heat, %d steps, vapour particles made %zu\n",
               superheat, spacing, delta, exact, 100 * r.delta_error, 100 * r.flux_error, r.mass_drift,
@@ -80,7 +83,7 @@ double alternate_column_amplitude(const ParticleSet& p, double spacing, int colu
   std::vector<double> lowest(static_cast<std::size_t>(columns), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid || p.phase[i] != Phase::liquid) continue;
-    const int k = static_cast<int>(std::floor(p.x[i] / spacing)) % columns;
+    const int k = column_of(p.x[i], spacing) % columns;
     lowest[static_cast<std::size_t>(k)] = std::min(lowest[static_cast<std::size_t>(k)], p.y[i]);
   }
   double s = 0.0;
@@ -105,7 +108,7 @@ double alternate_column_growth(bool phase_change, SourceDensity source_density, 
   const double first_row = 5.5 * spacing, seed = 1.0e-9 * spacing;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.kind[i] == Kind::fluid && p.phase[i] == Phase::liquid && std::abs(p.y[i] - first_row) < 0.25 * spacing)
-      p.y[i] += (static_cast<int>(std::floor(p.x[i] / spacing)) % 2 == 0 ? seed : -seed);
+      p.y[i] += column_of(p.x[i], spacing) % 2 == 0 ? seed : -seed;
   f.restore(seeded);
   const double a0 = alternate_column_amplitude(f.particles(), spacing, columns);
   const double dt = f.max_dt();
@@ -176,12 +179,6 @@ TEST(PhaseChange, DISABLED_FirstRowOfSplitsLeavesThePressureAlone) {
   const StefanVapourLayer s(10.0);
   const double spacing = 2.0e-5;
   FluidSolver f(s.config(spacing, 8, 5, 8, 6));
-  auto vapour_count = [&f] {
-    const ParticleSet& p = f.particles();
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) k += p.kind[i] == Kind::fluid && p.phase[i] == Phase::vapour;
-    return k;
-  };
   auto largest_pressure = [&f] {
     const ParticleSet& p = f.particles();
     double m = 0.0;
@@ -189,14 +186,14 @@ TEST(PhaseChange, DISABLED_FirstRowOfSplitsLeavesThePressureAlone) {
       if (p.kind[i] == Kind::fluid) m = std::max(m, std::abs(p.pressure[i]));
     return m;
   };
-  const std::size_t before_splits = vapour_count();
+  const std::size_t before_splits = vapour_particle_count(f.particles());
   const double dt = f.max_dt();
   std::vector<double> history;
   int split_step = -1;
   for (int n = 0; n < 8000 && (split_step < 0 || n < split_step + 10); ++n) {
     f.step(dt);
     history.push_back(largest_pressure());
-    if (split_step < 0 && vapour_count() > before_splits) split_step = n;
+    if (split_step < 0 && vapour_particle_count(f.particles()) > before_splits) split_step = n;
   }
   ASSERT_GE(split_step, 100) << "no row of splits within 8000 steps";
   const double before = *std::max_element(history.begin() + (split_step - 100), history.begin() + split_step);

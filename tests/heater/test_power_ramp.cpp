@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "boilcht/heater/heater.hpp"
 
@@ -57,6 +59,44 @@ TEST(PowerRamp, OutOfRangeTableTimeThrows) {
   EXPECT_THROW(p.power_density(1.0 + 1e-9), ConfigError);
   EXPECT_THROW(p.power_density(-1e-9), ConfigError);
   EXPECT_THROW(p.integral(0.5, 2.0), ConfigError);
+}
+
+// A hold (max_power_density_W_m3): the ramp reaches the level at t_h and stays there, t_h is a
+// corner in (t0, t1] (dq/dt jumps), and only a rising linear or exponential ramp takes one.
+TEST(PowerRamp, HoldStopsTheRampAndIsACorner) {
+  PowerConfig c;
+  c.shape = PowerShape::exponential;
+  c.power_density_W_m3 = 1e9;
+  c.period_s = 1e-3;
+  c.max_power_density_W_m3 = 8e9;
+  const PowerRamp e(c);
+  const double th = 1e-3 * std::log(8.0);
+  EXPECT_NEAR(e.hold_time_s(), th, 1e-18);
+  EXPECT_NEAR(e.power_density(0.5 * th) / (1e9 * std::exp(0.5 * th / 1e-3)), 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(e.power_density(th), 8e9);
+  EXPECT_DOUBLE_EQ(e.power_density(10.0 * th), 8e9);
+  EXPECT_NEAR(e.integral(0.0, 3.0 * th) / simpson(e, 0.0, 3.0 * th, 200000), 1.0, 1e-6);
+  EXPECT_EQ(e.corners(0.0, th), (std::vector<double>{th}));
+  EXPECT_TRUE(e.corners(th, 2.0 * th).empty());
+  c.shape = PowerShape::linear;
+  c.ramp_rate_W_m3_s = 7e12;
+  EXPECT_NEAR(PowerRamp(c).hold_time_s(), 1e-3, 1e-15);
+  c.ramp_rate_W_m3_s = -1e12;  // falling
+  EXPECT_THROW(PowerRamp{c}, ConfigError);
+  c.ramp_rate_W_m3_s = 7e12;
+  c.max_power_density_W_m3 = 0.5e9;  // below the start
+  EXPECT_THROW(PowerRamp{c}, ConfigError);
+  c.max_power_density_W_m3 = 8e9;
+  c.shape = PowerShape::constant;
+  EXPECT_THROW(PowerRamp{c}, ConfigError);
+  PowerConfig t;
+  t.shape = PowerShape::table;
+  t.table_time_s = {0.0, 1.0};
+  t.table_power_density_W_m3 = {1.0, 2.0};
+  t.max_power_density_W_m3 = 3.0;
+  EXPECT_THROW(PowerRamp{t}, ConfigError);
+  t.max_power_density_W_m3 = 0.0;
+  EXPECT_EQ(PowerRamp(t).hold_time_s(), std::numeric_limits<double>::infinity());
 }
 
 TEST(PowerRamp, BadConfigurationsThrowConfigError) {
